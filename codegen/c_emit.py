@@ -46,9 +46,9 @@ def controller_functions(variant: str) -> tuple[str, ...]:
     return CONTROLLER_FUNCTIONS if variant == "double" else LOW_PRECISION_CONTROLLER_FUNCTIONS
 #: registry functions of the simulated world (double only)
 SIL_FUNCTIONS = ("sfjm_plant_step", "sfjm_sil_exo", "sfjm_sil_ref")
-#: controller state layout z (sfjm_sym.discrete: [x̂ (4); v̂, d̂_l, û_s, d̂_s; ∫s, u_n, k̂_ξ])
+#: controller state layout z (sfjm_sym.discrete: [x̂ (4); v̂, d̂_l, û_s, d̂_s; ∫s̃, u_n, k̂_ξ, φ])
 Z_NAMES = tuple(f"{n}_hat" for n in STATE_NAMES) + ("v_hat", "d_l_hat", "u_s_hat", "d_s_hat", "int_s", "u_n",
-                                                      "k_xi_hat")
+                                                      "k_xi_hat", "phi")
 #: reference sample layout r = [x_r; ẋ_r]
 R_NAMES = tuple(f"{n}_ref" for n in STATE_NAMES) + tuple(f"{n}_ref_dot" for n in STATE_NAMES)
 #: columns of the CSV written by main_sil.c
@@ -109,7 +109,7 @@ def plan(es: EmbeddedSet | None = None, opts: CodegenOptions | None = None) -> P
     F = es.functions
     _expect(F["sfjm_ctrl_step"], [("t", 1), ("z", nz), ("y", ny), ("r", nr)], [("u", nu), ("z_next", nz)])
     _expect(F["sfjm_ctrl_delta"], [("t", 1), ("z", nz), ("y", ny), ("r", nr)], [("u", nu), ("dz", nz)])
-    _expect(F["sfjm_ctrl_init"], [("y0", ny)], [("z0", nz)])
+    _expect(F["sfjm_ctrl_init"], [("y0", ny), ("r0", nr)], [("z0", nz)])
     _expect(F["sfjm_plant_step"], [("t", 1), ("x", nx), ("u", nu), ("w0", nw), ("wh", nw), ("w1", nw)],
             [("x_next", nx), ("y", ny)])
     _expect(F["sfjm_sil_exo"], [("t", 1)], [("w", nw)])
@@ -245,8 +245,9 @@ typedef struct sfjm_controller{suf} {{
   {T} {scratch}[SFJM_NZ];{extra_member}
 }} sfjm_controller{suf};
 
-/* z := sfjm_ctrl_init{suf}(y0). Returns 0. */
-int sfjm_controller_init{suf}(sfjm_controller{suf} *c, const {T} y0[SFJM_NY]);
+/* z := sfjm_ctrl_init{suf}(y0, r0): y0 the first measured output, r0 the reference sample at the
+ * same instant (SFJM_R_* indices; it sets the sliding-surface offset, erratum E21). Returns 0. */
+int sfjm_controller_init{suf}(sfjm_controller{suf} *c, const {T} y0[SFJM_NY], const {T} r0[SFJM_NR]);
 
 /* One sample (period SFJM_TS): u := command to hold until the next sample, z := z_next.
  * y: measured output, r: reference sample [x_r; dx_r/dt] (SFJM_R_* indices). Returns 0. */
@@ -264,10 +265,11 @@ _WRAPPER_C = """{banner}#include "sfjm_ctrl{suf}.h"
 #include "sfjm_ctrl_step{suf}.h"
 #include "sfjm_ctrl_init{suf}.h"
 
-int sfjm_controller_init{suf}(sfjm_controller{suf} *c, const {T} y0[SFJM_NY]) {{
+int sfjm_controller_init{suf}(sfjm_controller{suf} *c, const {T} y0[SFJM_NY], const {T} r0[SFJM_NR]) {{
   const {T} *arg[sfjm_ctrl_init{suf}_SZ_ARG];
   {T} *res[sfjm_ctrl_init{suf}_SZ_RES];
   arg[0] = y0;
+  arg[1] = r0;
   res[0] = c->z;
   return sfjm_ctrl_init{suf}(arg, res, 0, 0, 0);
 }}
@@ -356,8 +358,10 @@ int main(int argc, char **argv) {{
   for (i = 0; i < SFJM_NX; ++i) x[i] = x0[i];
   exo(0.0, w0);
   plant(0.0, x, 0.0, w0, w0, w0, x_next, y);
+  ref(0.0, r);
   for (i = 0; i < SFJM_NY; ++i) yc[i] = (ctrl_real)y[i];
-  CTRL_INIT(&ctrl, yc);
+  for (i = 0; i < SFJM_NR; ++i) rc[i] = (ctrl_real)r[i];
+  CTRL_INIT(&ctrl, yc, rc);
   fprintf(out, "{header}\n");
   for (k = 0; k < n; ++k) {{
     exo(t, w0);
@@ -394,12 +398,13 @@ _WRAPPER_C_COMP = """{banner}#include "sfjm_ctrl{suf}.h"
 #include "sfjm_ctrl_delta{suf}.h"
 #include "sfjm_ctrl_init{suf}.h"
 
-int sfjm_controller_init{suf}(sfjm_controller{suf} *c, const {T} y0[SFJM_NY]) {{
+int sfjm_controller_init{suf}(sfjm_controller{suf} *c, const {T} y0[SFJM_NY], const {T} r0[SFJM_NR]) {{
   const {T} *arg[sfjm_ctrl_init{suf}_SZ_ARG];
   {T} *res[sfjm_ctrl_init{suf}_SZ_RES];
   int i;
   for (i = 0; i < SFJM_NZ; ++i) c->comp[i] = 0;
   arg[0] = y0;
+  arg[1] = r0;
   res[0] = c->z;
   return sfjm_ctrl_init{suf}(arg, res, 0, 0, 0);
 }}

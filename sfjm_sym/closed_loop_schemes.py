@@ -20,7 +20,8 @@ from typing import Any
 import casadi as cs
 import numpy as np
 
-from .controller import ControllerConfig, controller_state_derivative, sliding_mode_law, zero_dynamics_gains
+from .controller import (ControllerConfig, controller_state0, controller_state_derivative, sliding_mode_law,
+                         zero_dynamics_gains)
 from .model import EXO_NAMES, default_model
 from .params import Params
 from .scenarios import Scenario
@@ -37,22 +38,29 @@ def _y0(scenario: Scenario) -> np.ndarray:
     return np.array(m.output_function(0.0, scenario.x0, 0.0, w0, np.ones(m.np_)).full()).ravel()
 
 
+def _controller0(params: Params, config: ControllerConfig, scenario: Scenario, x_hat0: np.ndarray) -> np.ndarray:
+    """[∫s̃, u_n, k̂_ξ, φ](0) for the observer's x̂(0) and the reference at t = 0 (E16, E21)."""
+    x_r0 = np.asarray(scenario.reference_values(np.array([0.0]), params, order=1))[0][0]
+    return controller_state0(zero_dynamics_gains(params, config.omega), config, np.asarray(x_hat0) - x_r0)
+
+
 @dataclass
 class ImplementableScheme:
     """Implementable observer (:mod:`sfjm_sym.observer_impl`) + sliding-mode controller.
 
-    State ``z = [x̂ (4); v̂; d̂_l; û_s; d̂_s; ∫s; u_n; k̂_ξ]``; x̂(0) = y(0), unknown inputs 0.
+    State ``z = [x̂ (4); v̂; d̂_l; û_s; d̂_s; ∫s̃; u_n; k̂_ξ; φ]``; x̂(0) = y(0), unknown inputs 0.
     """
 
     params: Params
     L: np.ndarray
     config: ControllerConfig = field(default_factory=ControllerConfig)
     name: str = "implementable"
-    nz: int = 11
+    nz: int = 12
 
     def z0(self, scenario: Scenario, params: Params) -> np.ndarray:
-        """x̂(0) = y(0); v̂, d̂_l, û_s, d̂_s, ∫s = 0; u_n(0), k̂(0) from the config."""
-        return np.concatenate([_y0(scenario), np.zeros(4), [0.0, self.config.u_n0, self.config.k_xi0]])
+        """x̂(0) = y(0); v̂, d̂_l, û_s, d̂_s, ∫s̃ = 0; u_n(0), k̂(0) from the config; φ(0) (E21)."""
+        y0 = _y0(scenario)
+        return np.concatenate([y0, np.zeros(4), _controller0(params, self.config, scenario, y0)])
 
     def _parts(self, t: cs.SX, z: cs.SX, y: cs.SX, refs: tuple[cs.SX, ...]):
         from .observer_impl import implementable_observer_function
@@ -91,7 +99,7 @@ class ImplementableScheme:
         names = ("theta_m", "theta_l", "w_m", "w_l", "v", "d_l", "u_s", "d_s")
         return SchemeTerms(u=law.u, dz=cs.vertcat(dxh, law.dstate),
                            estimates={n: xh[i] for i, n in enumerate(names)},
-                           extras={"sigma": law.sigma, "s": law.s, "k_xi_hat": cst[2]})
+                           extras={"sigma": law.sigma, "s": law.s, "k_xi_hat": cst[2], "phi": cst[3]})
 
 
 def _read_gains(path: str, scheme: str, params: Params) -> dict[str, Any]:
@@ -128,7 +136,7 @@ register("implementable", _implementable)
 class PaperScheme:
     """The paper's composite observer (22)-(25), (47) with oracle inputs (E12) + the same controller.
 
-    State ``z = [ẑ_p (2); g (2); ẑ_q (6); s3; z3 (3); ∫s; u_n; k̂_ξ]`` (17): the observer state of
+    State ``z = [ẑ_p (2); g (2); ẑ_q (6); s3; z3 (3); ∫s̃; u_n; k̂_ξ; φ]`` (18): the observer state of
     :mod:`sfjm_sym.observer_paper`, the output integrals s3, z3 (ṡ3 = s1, ż3 = s2, E9) and the
     controller states.  The oracle inputs are the true z_q = [z2; z3] and d_p = [d_l; d_s].
     Simulation only.
@@ -138,15 +146,16 @@ class PaperScheme:
     gains: Any  # PaperObserverGains
     config: ControllerConfig = field(default_factory=ControllerConfig)
     name: str = "paper"
-    nz: int = 17
+    nz: int = 18
 
     def z0(self, scenario: Scenario, params: Params) -> np.ndarray:
-        """ẑ(0) = ϕ y(0), s3 = z3 = 0 (so ŝ_p, ŝ_q start exact), g = 0, controller states from the config."""
+        """ẑ(0) = ϕ y(0), s3 = z3 = 0 (so ŝ_p, ŝ_q start exact), g = 0, controller states as implementable's."""
         from .augmented import augmented_system
 
-        z = np.array(augmented_system().th.phi.full()) @ _y0(scenario)
+        y0 = _y0(scenario)
+        z = np.array(augmented_system().th.phi.full()) @ y0
         xo = np.concatenate([[z[0], 0.0], [0.0, 0.0], z[1:], np.zeros(3)])
-        return np.concatenate([xo, np.zeros(4), [0.0, self.config.u_n0, self.config.k_xi0]])
+        return np.concatenate([xo, np.zeros(4), _controller0(params, self.config, scenario, y0)])
 
     def terms(self, t: cs.SX, z: cs.SX, y: cs.SX, refs: tuple[cs.SX, ...], oracle: dict[str, cs.SX]) -> SchemeTerms:
         """Observer (22)-(25), (47) with oracle injections, and the law (51)-(53), (57)."""
@@ -182,7 +191,7 @@ class PaperScheme:
         est = {n: x_hat[i] for i, n in enumerate(names)}
         est.update({"v": Bf_fq[2], "u_s": f_q_hat[2], "d_l": d_p_hat[0], "d_s": d_p_hat[1]})
         return SchemeTerms(u=law.u, dz=cs.vertcat(out[0], s[0], s[1:], law.dstate), estimates=est,
-                           extras={"sigma": law.sigma, "s": law.s, "k_xi_hat": cst[2]})
+                           extras={"sigma": law.sigma, "s": law.s, "k_xi_hat": cst[2], "phi": cst[3]})
 
 
 def _paper(params: Params, gains: str | None = None, tuning: Any = None) -> PaperScheme:

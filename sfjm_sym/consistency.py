@@ -12,16 +12,31 @@ so, with |sin a − sin b| ≤ |a − b| and RMS over a window (triangle inequal
 
 A controller cannot make both RMS errors small when rms(δ) is large: the references are
 inconsistent.  :func:`inconsistency_bound` evaluates both sides from a trajectory.
+
+How small both can be made at best is :func:`best_possible`: the optimal-control problem
+
+    min  w ∫ e_m² dt + (1 − w) ∫ e_l² dt + r ∫ u² dt,   subject to eq (1) from x0, |u| ≤ u_max,
+
+solved over the whole horizon with the whole reference known in advance (non-causal, no
+disturbances).  No controller, causal or not, reaches a point below the curve it traces over
+w: a controller is Pareto-dominated by the optimum of some w, and can be beaten on both angles
+only if its own point lies above that curve.
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass, field
+
+import casadi as cs
 import numpy as np
 
+from .errors import SfjmError
+from .model import SFJMModel, default_model
 from .params import Params
+from .scenarios import Scenario
 from .simulate import Trajectory
 
-__all__ = ["reference_residual", "inconsistency_bound"]
+__all__ = ["reference_residual", "inconsistency_bound", "BestPossible", "best_possible"]
 
 
 def reference_residual(traj: Trajectory, params: Params) -> np.ndarray:
@@ -43,3 +58,71 @@ def inconsistency_bound(traj: Trajectory, params: Params, window: tuple[float, f
     rms = lambda a: float(np.sqrt(np.mean(a[k] ** 2)))  # noqa: E731
     lhs = params.a41 * rms(e_m) + (params.a41 + params.c_g) * rms(e_l) + rms(edd)
     return {"lhs": lhs, "rms_delta": rms(reference_residual(traj, params)), "rms_e_m": rms(e_m), "rms_e_l": rms(e_l)}
+
+
+@dataclass(frozen=True)
+class BestPossible:
+    """Optimum of :func:`best_possible`: RMS angle errors over the horizon, max |u|, the solver status,
+    and the optimal input ``u`` (held over each interval of the grid ``t``)."""
+
+    weight: float
+    theta_m_rms: float
+    theta_l_rms: float
+    u_max: float
+    status: str
+    t: np.ndarray = field(repr=False, default_factory=lambda: np.zeros(0))
+    u: np.ndarray = field(repr=False, default_factory=lambda: np.zeros(0))
+
+    def summary(self) -> dict[str, float | str]:
+        """The scalar fields (for JSON)."""
+        return {"weight": self.weight, "theta_m_rms": self.theta_m_rms, "theta_l_rms": self.theta_l_rms,
+                "u_max": self.u_max, "status": self.status}
+
+
+def best_possible(scenario: Scenario, params: Params, weight: float = 0.5, *, dt: float = 0.01,
+                  u_max: float | None = None, r: float = 1e-6, model: SFJMModel | None = None) -> BestPossible:
+    """The non-causal optimum of the module docstring (trapezoidal collocation on a grid ``dt``, IPOPT).
+
+    Parameters
+    ----------
+    scenario, params
+        References and x0 of ``scenario`` on the nominal plant (1) of ``params`` (its signals are not used).
+    weight : float
+        w ∈ (0, 1) on e_m; 1 − w on e_l.
+    dt : float
+        Collocation step (the RMS are taken on this grid).
+    u_max : float or None
+        Optional input bound.
+    r : float
+        Small input weight (regularisation).
+    """
+    if not 0.0 < weight < 1.0:
+        raise SfjmError(f"weight={weight!r} must lie in (0, 1)")
+    if not dt > 0 or scenario.t_end / dt > 20000:
+        raise SfjmError(f"dt={dt!r} must be > 0 and give at most 20000 intervals over t_end = {scenario.t_end}")
+    m = model or default_model()
+    f = cs.Function("sfjm_nominal", [m.x, m.u, m.p], [m.f_nominal])
+    n = int(round(scenario.t_end / dt))
+    t = np.arange(n + 1) * dt
+    ref = np.asarray(scenario.reference_values(t, params, order=1))[0]
+    p = cs.DM(params.vector())
+    opti = cs.Opti()
+    X, U = opti.variable(4, n + 1), opti.variable(1, n)
+    opti.subject_to(X[:, 0] == np.asarray(scenario.x0, dtype=float))
+    F = f.map(n)
+    fx0, fx1 = F(X[:, :-1], U, p), F(X[:, 1:], U, p)  # u held over each interval
+    opti.subject_to(X[:, 1:] == X[:, :-1] + dt / 2 * (fx0 + fx1))
+    if u_max is not None:
+        opti.subject_to(opti.bounded(-u_max, U, u_max))
+    e_m, e_l = X[0, :] - ref[:, 0].reshape(1, -1), X[1, :] - ref[:, 1].reshape(1, -1)
+    opti.minimize(dt * (weight * cs.sumsqr(e_m) + (1 - weight) * cs.sumsqr(e_l) + r * cs.sumsqr(U)))
+    opti.solver("ipopt", {"print_time": False}, {"print_level": 0, "sb": "yes", "max_iter": 1000})
+    try:
+        sol = opti.solve()
+    except RuntimeError as exc:
+        raise SfjmError(f"best_possible({scenario.name}, weight={weight}): IPOPT failed: "
+                        f"{opti.stats().get('return_status', exc)}") from None
+    Xv, Uv = np.atleast_2d(sol.value(X)), np.atleast_1d(sol.value(U))
+    rms = lambda a: float(np.sqrt(np.mean(a ** 2)))  # noqa: E731
+    return BestPossible(weight, rms(Xv[0] - ref[:, 0]), rms(Xv[1] - ref[:, 1]), float(np.max(np.abs(Uv))),
+                        str(opti.stats()["return_status"]), t=t, u=Uv)

@@ -17,7 +17,11 @@ Reading used (errata E9, E15, E16):
   injection), so that σ = u_n + β2 λ · (output injection), the measurable
   counterpart of (55);
 * u̇_n = −(k̂ + η) sw(σ) − k_a σ (52), k̂̇ = γ|σ| outside the deadzone |σ| ≤ ρ (57),
-  sw ∈ {sign, sat(σ/ε), tanh(σ/ε)} (Remark 15).
+  sw ∈ {sign, sat(σ/ε), tanh(σ/ε)} (Remark 15);
+* optional (erratum E21, off with ``surface_offset_rate = 0``, the printed (48)): the surface
+  is shifted by φ(t) = s(0) e^{−c t}, s̃ = λ·e − φ, so that s̃(0) = 0 and the slow reaching
+  phase that the printed β1..β3 impose on s (poles of β2 p² + β1 p + β3: −0.56 ± 0.90j) is
+  replaced by the decay e^{−c t} (a time-varying, "global" sliding surface).
 """
 
 from __future__ import annotations
@@ -32,7 +36,9 @@ from .errors import ParameterError
 from .params import Params
 
 __all__ = ["ControllerConfig", "zero_dynamics_gains", "zero_dynamics_check", "SlidingModeLaw", "sliding_mode_law",
-           "controller_state_derivative"]
+           "controller_state_derivative", "controller_state0", "NC"]
+
+NC = 4  #: controller states [∫s̃, u_n, k̂_ξ, φ]
 
 Switching = Literal["sign", "sat", "tanh"]
 
@@ -55,6 +61,8 @@ class ControllerConfig:
         Optional actuator limit |u| ≤ u_max (off for the paper reproduction).
     k_xi0, u_n0 : float
         Initial adaptive gain and initial u_n.
+    surface_offset_rate : float
+        c ≥ 0 of the surface offset φ(t) = s(0) e^{−c t} (E21); 0 keeps the printed surface (48).
     """
 
     beta1: float = 0.5
@@ -70,6 +78,7 @@ class ControllerConfig:
     u_max: float | None = None
     k_xi0: float = 0.0
     u_n0: float = 0.0
+    surface_offset_rate: float = 0.0
 
     def __post_init__(self) -> None:
         for f in fields(self):
@@ -84,7 +93,7 @@ class ControllerConfig:
                 raise ParameterError(f"controller parameter {f.name}={v!r} must be a finite number")
             if f.name in ("beta1", "beta2", "beta3", "omega", "eps", "u_max") and v <= 0:
                 raise ParameterError(f"controller parameter {f.name}={v!r} must be > 0")
-            if f.name in ("k_a", "eta", "gamma", "rho", "k_xi0") and v < 0:
+            if f.name in ("k_a", "eta", "gamma", "rho", "k_xi0", "surface_offset_rate") and v < 0:
                 raise ParameterError(f"controller parameter {f.name}={v!r} must be >= 0")
 
     def as_dict(self) -> dict[str, Any]:
@@ -150,8 +159,8 @@ class SlidingModeLaw:
 
     u: cs.SX
     sigma: cs.SX
-    s: cs.SX
-    dstate: cs.SX  # d/dt [∫s, u_n, k̂]
+    s: cs.SX       # s̃ = λ·e − φ (= λ·e, the printed (48), when the offset is off)
+    dstate: cs.SX  # d/dt [∫s̃, u_n, k̂, φ]
 
 
 def _switch(sigma: cs.SX, cfg: ControllerConfig) -> cs.SX:
@@ -178,24 +187,39 @@ def sliding_mode_law(lam_x: np.ndarray, cfg: ControllerConfig, *, e: cs.SX, edot
         ∂(dx̂/dt)/∂u (the input direction of the observer model).
     injection : SX (4,)
         Output-injection part of dx̂/dt (measurable; the H2 C_q e_q term of (50), (55)).
-    cstate : SX (3,)
-        Controller states [∫s, u_n, k̂_ξ].
+    cstate : SX (4,)
+        Controller states [∫s̃, u_n, k̂_ξ, φ] (φ: surface offset of E21, identically 0 when it is off).
     """
     lam = cs.DM(np.asarray(lam_x, dtype=float)).T
-    I_s, u_n = cstate[0], cstate[1]
-    s = lam @ e
+    I_s, u_n, phi = cstate[0], cstate[1], cstate[3]
+    c = cfg.surface_offset_rate
+    s = lam @ e - phi                      # (48), shifted by φ (E21)
     gain = cfg.beta2 * (lam @ edot_u)
-    u = (u_n - cfg.beta1 * s - cfg.beta3 * I_s - cfg.beta2 * (lam @ edot_model0)) / gain  # (51)
+    u = (u_n - cfg.beta1 * s - cfg.beta3 * I_s - cfg.beta2 * (lam @ edot_model0 + c * phi)) / gain  # (51)
     if cfg.u_max is not None:
         u = cs.fmin(cfg.u_max, cs.fmax(-cfg.u_max, u))
-    sdot = lam @ (edot_model0 + edot_u * u + injection)
+    sdot = lam @ (edot_model0 + edot_u * u + injection) + c * phi  # dφ/dt = −c φ
     sigma = cfg.beta1 * s + cfg.beta2 * sdot + cfg.beta3 * I_s  # (49) without the f_q term (E15)
     return SlidingModeLaw(u=u, sigma=sigma, s=s, dstate=controller_state_derivative(s, sigma, cstate, cfg))
 
 
 def controller_state_derivative(s: cs.SX, sigma: cs.SX, cstate: cs.SX, cfg: ControllerConfig) -> cs.SX:
-    """d/dt [∫s, u_n, k̂_ξ] = [s, −(k̂+η) sw(σ) − k_a σ (52), γ|σ| outside |σ| ≤ ρ (53), (57)]."""
+    """d/dt [∫s̃, u_n, k̂_ξ, φ] = [s̃, −(k̂+η) sw(σ) − k_a σ (52), γ|σ| outside |σ| ≤ ρ (53), (57), −c φ (E21)]."""
     k_hat = cstate[2]
     du_n = -(k_hat + cfg.eta) * _switch(sigma, cfg) - cfg.k_a * sigma  # (52)
     dk = cs.if_else(cs.fabs(sigma) > cfg.rho, cfg.gamma * cs.fabs(sigma), 0)  # (53), (57)
-    return cs.vertcat(s, du_n, dk)
+    return cs.vertcat(s, du_n, dk, -cfg.surface_offset_rate * cstate[3])
+
+
+def controller_state0(lam_x: np.ndarray, cfg: ControllerConfig, e0: Any) -> Any:
+    """Initial controller state [∫s̃, u_n, k̂_ξ, φ](0) for the initial tracking error e0 = x̂(0) − x_r(0).
+
+    ∫s̃ = 0, u_n(0) and k̂_ξ(0) from ``cfg`` (E16); φ(0) = λ·e0 when the surface offset is on
+    (so that s̃(0) = 0, E21), else 0.  ``e0`` may be numeric (returns an array) or SX (returns SX).
+    """
+    lam = np.asarray(lam_x, dtype=float)
+    if isinstance(e0, (cs.SX, cs.MX)):
+        phi0 = cs.DM(lam).T @ e0 if cfg.surface_offset_rate > 0 else cs.SX(0)
+        return cs.vertcat(0, cfg.u_n0, cfg.k_xi0, phi0)
+    phi0 = float(lam @ np.asarray(e0, dtype=float)) if cfg.surface_offset_rate > 0 else 0.0
+    return np.array([0.0, cfg.u_n0, cfg.k_xi0, phi0])

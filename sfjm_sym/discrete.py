@@ -12,7 +12,9 @@
   0.10389) at half the operations (410 vs 803 after CSE), which is what the embedded step costs.
 * ``sfjm_ctrl_delta(t, z, y, r) -> (u, dz)``: the same sample as an increment (z_next = z + dz),
   for compensated summation in single precision.
-* ``sfjm_ctrl_init(y0) -> z0``: x̂(0) = y(0), estimates and ∫s zero, u_n(0), k̂(0) from the config.
+* ``sfjm_ctrl_init(y0, r0) -> z0``: x̂(0) = y(0), estimates and ∫s̃ zero, u_n(0), k̂(0) from the
+  config, φ(0) = λ·(y(0) − x_r(0)) if the surface offset is on (E21), else 0; ``r0`` is the
+  reference sample at the start time (only its first 4 entries, x_r(0), are used).
 * ``sfjm_plant_step(t, x, u, w0, wh, w1) -> (x_next, y)``: RK4 of eq (2) over one period with
   the exogenous signals sampled at t, t + dt/2, t + dt; y = output at (x, w0).
 
@@ -28,6 +30,7 @@ import casadi as cs
 import numpy as np
 
 from .closed_loop_schemes import ImplementableScheme
+from .controller import controller_state0, zero_dynamics_gains
 from .errors import SfjmError
 from .model import STATE_NAMES, default_model
 from .params import Params
@@ -37,7 +40,7 @@ __all__ = ["controller_step_function", "controller_delta_function", "controller_
            "sampled_closed_loop", "SampledRun", "NR", "NZ"]
 
 NR = 8   #: reference sample size [x_r; ẋ_r]
-NZ = 11  #: controller state size [x̂ (4); v̂, d̂_l, û_s, d̂_s; ∫s, u_n, k̂_ξ]
+NZ = 12  #: controller state size [x̂ (4); v̂, d̂_l, û_s, d̂_s; ∫s̃, u_n, k̂_ξ, φ]
 
 
 def _check_dt(dt: float) -> float:
@@ -90,10 +93,12 @@ def controller_delta_function(scheme: ImplementableScheme, dt: float = 1e-3, met
 
 
 def controller_init_function(scheme: ImplementableScheme) -> cs.Function:
-    """``sfjm_ctrl_init(y0) -> z0``."""
+    """``sfjm_ctrl_init(y0, r0) -> z0`` (the same initial state as :meth:`ImplementableScheme.z0`)."""
     y0 = cs.SX.sym("y0", 4)
-    z0 = cs.vertcat(y0, cs.SX.zeros(4), 0, scheme.config.u_n0, scheme.config.k_xi0)
-    return cs.Function("sfjm_ctrl_init", [y0], [z0], ["y0"], ["z0"])
+    r0 = cs.SX.sym("r0", NR)
+    lam = zero_dynamics_gains(scheme.params, scheme.config.omega)
+    z0 = cs.vertcat(y0, cs.SX.zeros(4), controller_state0(lam, scheme.config, y0 - r0[:4]))
+    return cs.Function("sfjm_ctrl_init", [y0, r0], [z0], ["y0", "r0"], ["z0"])
 
 
 def plant_step_function(params: Params, dt: float = 1e-3) -> cs.Function:
@@ -155,7 +160,8 @@ def sampled_closed_loop(scenario: Scenario, params: Params, scheme: Implementabl
     x0 = np.asarray(scenario.x0, dtype=float)
     w00 = np.array(cs.Function("w0", [T], [w(T)])(0.0).full()).ravel()
     y0 = np.array(default_model().output_function(0.0, x0, 0.0, w00, params.vector()).full()).ravel()
-    z0 = np.array(init(y0).full()).ravel()
+    r00 = np.array(cs.Function("r0", [T], [cs.vertcat(refs[0], refs[1])])(0.0).full()).ravel()
+    z0 = np.array(init(y0, r00).full()).ravel()
     S0 = np.concatenate([[0.0], x0, z0])
     states, outs = sim(S0)
     states = np.array(states.full()).T

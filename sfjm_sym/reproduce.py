@@ -24,6 +24,7 @@ __all__ = ["reproduce", "SCENARIOS", "SCHEME_ORDER", "PRESET_ORDER"]
 SCENARIOS = ("case1-printed", "case1-corrected", "case2-printed", "case2-consistent")
 SCHEME_ORDER = ("implementable", "paper", "lqr", "smc")
 PRESET_ORDER = ("printed", "classic")
+BEST_WEIGHTS = (0.25, 0.5, 0.75)  #: weights on θ_m of the non-causal optimum reported for Case 1 (E17)
 
 
 @dataclass
@@ -188,6 +189,12 @@ def _simulate(out: Path, progress: _Progress, schemes: tuple[str, ...], compiled
                 tr.to_csv(sim_dir / f"{scen}_{sname}_{pname}.csv")
                 trajs.append(tr)
                 progress.step(f"simulate {key}: theta_l RMS {m['theta_l_rms']:.3g} rad")
+            if scen.startswith("case1"):
+                from .consistency import best_possible
+
+                rows[f"{scen}/best-possible/{pname}"] = {
+                    "status": "ok", "best_possible": [best_possible(sc, params, w).summary() for w in BEST_WEIGHTS]}
+                progress.step(f"best possible {scen}/{pname} (non-causal optimum, E17)")
             if trajs:
                 case = 1 if scen.startswith("case1") else 2
                 plot_case(trajs, fig_dir / f"{scen}_{pname}", case)
@@ -269,6 +276,19 @@ def _report(out: Path, summary: dict[str, Any], schemes: tuple[str, ...]) -> str
                       "rms(e_l) + rms(ë_l) ≥ rms(δ) (`sfjm_sym.consistency`), so no controller makes both angle "
                       "errors small; on t ∈ [10, 20] s:", "", "| run | left side | rms(δ) |", "|---|---|---|"]
             lines += [f"| {k} | {v['lhs']:.3f} | {v['rms_delta']:.3f} |" for k, v in sorted(b17.items())] + [""]
+        best = {k: v["best_possible"] for k, v in rows.items() if "best_possible" in v}
+        if best:
+            lines += ["The best any controller could do on Case 1: the optimum of w·∫e_m² + (1 − w)·∫e_l² over the "
+                      "whole horizon with the whole reference known in advance (non-causal, nominal plant, "
+                      "`sfjm_sym.consistency.best_possible`). A scheme is beaten on both angles only by a point "
+                      "below and left of it; the gap to these points is what causal feedback leaves:", "",
+                      "| scenario / preset | " + " | ".join(f"w = {w:g}: θ_m / θ_l (max abs u)" for w in BEST_WEIGHTS)
+                      + " |", "|---|" + "---|" * len(BEST_WEIGHTS)]
+            for k, pts in sorted(best.items()):
+                scen, _, pname = k.split("/")
+                lines.append(f"| {scen} / {pname} | " + " | ".join(
+                    f"{b['theta_m_rms']:.3g} / {b['theta_l_rms']:.3g} ({b['u_max']:.3g} V)" for b in pts) + " |")
+            lines.append("")
         div = [k for k, r in rows.items() if r["status"] != "ok"]
         if div:
             lines += ["Diverged runs (stopped with the time and signal named):", ""]
@@ -310,7 +330,8 @@ def reproduce(out: Path, *, schemes: tuple[str, ...] | None = None, compiled: bo
     stages.append(("design", lambda: _design(out)))
     stages.append(("c", lambda: _c(out)))
     stages.append(("fmu", lambda: _fmu(out)))
-    n_sims = len(SCENARIOS) * len(PRESET_ORDER) * len(schemes)
+    n_case1 = sum(s.startswith("case1") for s in SCENARIOS)
+    n_sims = (len(SCENARIOS) * len(schemes) + n_case1) * len(PRESET_ORDER)  # + the best-possible optima
     progress = _Progress(total=len(stages) + n_sims + 1)
     summary: dict[str, Any] = {"stages": {}}
     for name, fn in stages:

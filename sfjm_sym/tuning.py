@@ -7,7 +7,7 @@ documented in docs/tuning.md) and are used by :func:`sfjm_sym.schemes.make_schem
 preset; pass ``tuning=`` (or a TOML file to ``sfjm simulate --tuning``) to change them.
 
 Initial states (also E16): observers start at x̂(0) = y(0) with all unknown-input estimates
-0; ∫s(0) = 0, u_n(0) = 0, k̂_ξ(0) = 0.
+0; ∫s̃(0) = 0, u_n(0) = 0, k̂_ξ(0) = 0; φ(0) = λ·(x̂(0) − x_r(0)) where the surface offset is on (E21).
 """
 
 from __future__ import annotations
@@ -38,7 +38,8 @@ class Tuning:
     observer_decay : float
         Certified decay rate α of the implementable observer.
     controller : ControllerConfig
-        λ (through ω), k_a, η, γ, ρ, switching of (48)-(53), (57); β1..β3 as printed.
+        λ (through ω), k_a, η, γ, ρ, switching of (48)-(53), (57), the surface offset rate (E21);
+        β1..β3 as printed.
     paper_decay : float
         Decay rate of the paper scheme's salvage LMI (docs/observer.md).
     paper_L : 2 floats
@@ -49,8 +50,8 @@ class Tuning:
 
     observer_weights: tuple[float, ...] = (10.0, 10.0, 2.0, 2.0, 1e6, 1e4, 5e5, 1e5)
     observer_decay: float = 0.05
-    controller: ControllerConfig = field(default_factory=lambda: ControllerConfig(omega=12.0, k_a=8.0, eta=1.8,
-                                                                                  eps=0.1))
+    controller: ControllerConfig = field(default_factory=lambda: ControllerConfig(omega=10.0, k_a=8.0, eta=1.8,
+                                                                                  eps=0.1, surface_offset_rate=6.0))
     paper_decay: float = 1.0
     paper_L: tuple[float, float] = (0.0, 300.0)
     f_star: float = 5.5

@@ -61,7 +61,7 @@ def test_scenarios_listed():
 
 def test_simulate_json_and_tuning_file(tmp_path):
     t = tmp_path / "t.toml"
-    t.write_text("[controller]\nomega = 10.0\n")
+    t.write_text("[controller]\nomega = 12.0\n")
     r = sfjm("simulate", "case1-corrected", "--scheme", "implementable", "--tuning", str(t), "--json")
     assert r.returncode == 0, r.stderr
     d = json.loads(r.stdout)

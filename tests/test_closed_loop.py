@@ -27,8 +27,9 @@ def test_implementable_meets_case2_consistent_target(runs):
     assert m["theta_l_rms"] <= 0.12 and m["theta_m_rms"] <= 0.06, m
 
 
-@pytest.mark.parametrize("scen", ["case1-printed", "case2-printed", "case2-consistent"])
+@pytest.mark.parametrize("scen", ["case1-printed", "case1-corrected", "case2-printed", "case2-consistent"])
 def test_implementable_beats_both_baselines(runs, scen):
+    """classic: both angles better than LQR-I and SMC on all four scenarios (Case 1 thanks to E21's offset)."""
     mi = runs[scen, "implementable"][1]
     for base in ("lqr", "smc"):
         mb = runs[scen, base][1]
@@ -36,14 +37,30 @@ def test_implementable_beats_both_baselines(runs, scen):
 
 
 def test_case1_corrected_inconsistent_references_bound(runs):
-    """On case1-corrected no controller can beat LQR on both angles: E17's bound is tight for LQR."""
-    mi, ml = runs["case1-corrected", "implementable"][1], runs["case1-corrected", "lqr"][1]
-    assert mi["theta_l_rms"] < ml["theta_l_rms"] * 1.1  # link angle: on par with LQR or better
+    """E17: every controller obeys the inconsistency bound on case1-corrected (no one tracks both angles)."""
     for scheme in ("implementable", "lqr", "smc"):
         b = inconsistency_bound(runs["case1-corrected", scheme][0], CLASSIC, (10.0, 20.0))
         assert b["lhs"] >= 0.95 * b["rms_delta"], (scheme, b)
-    b = inconsistency_bound(runs["case1-corrected", "lqr"][0], CLASSIC, (10.0, 20.0))
-    assert b["lhs"] <= 1.6 * b["rms_delta"], b  # LQR sits close to the bound: little left to gain on both angles
+        assert runs["case1-corrected", scheme][1]["theta_l_rms"] > 0.03  # neither angle error can vanish
+
+
+def test_surface_offset_removes_the_slow_reaching_phase(runs):
+    """E21: with the printed surface (48) (no offset) the case1-corrected start-up error is larger and
+    LQR-I wins on θ_m; the offset φ = s(0)e^{−ct} removes the reaching phase set by the printed β."""
+    from dataclasses import replace
+
+    from sfjm_sym.tuning import tuning_for
+
+    tn = tuning_for(CLASSIC)
+    off = replace(tn, controller=replace(tn.controller, surface_offset_rate=0.0))
+    tr = simulate(closed_loop(load_scenario("case1-corrected"), CLASSIC,
+                              make_scheme("implementable", CLASSIC, tuning=off)), compiled=True)
+    t, d = tr.t, tr.data
+    on_tr = runs["case1-corrected", "implementable"][0]
+    start = lambda tr_: float(np.sqrt(np.mean((tr_.data["theta_l"] - tr_.data["theta_l_ref"])[tr_.t < 2] ** 2)))  # noqa: E731
+    assert start(on_tr) < 0.85 * start(tr)
+    assert abs(on_tr.data["s"][0]) < 1e-9 < abs(d["s"][0])  # s̃(0) = 0 only with the offset
+    assert metrics(tr)["theta_m_rms"] > runs["case1-corrected", "lqr"][1]["theta_m_rms"]
 
 
 def test_implementable_estimates_sensor_fault(runs):
@@ -69,3 +86,44 @@ def test_printed_preset_vs_baselines(scen):
         assert lost == []
     else:
         assert len(lost) == 1 and lost[0][0] == "lqr", lost
+
+
+def test_best_possible_is_a_lower_bound_and_realizable(runs):
+    """E17: the non-causal optimum is below every scheme's weighted cost, converges in dt, and its input,
+    replayed through scipy's integrator, gives the same errors."""
+    from scipy.integrate import solve_ivp
+
+    from sfjm_sym.consistency import best_possible
+    from sfjm_sym.errors import SfjmError
+    from sfjm_sym.model import default_model
+
+    sc = load_scenario("case1-corrected")
+    for w in (0.25, 0.5, 0.75):
+        b = best_possible(sc, CLASSIC, w)
+        assert b.status == "Solve_Succeeded"
+        for scheme in ("implementable", "lqr", "smc"):
+            m = runs["case1-corrected", scheme][1]
+            assert w * m["theta_m_rms"] ** 2 + (1 - w) * m["theta_l_rms"] ** 2 >= \
+                w * b.theta_m_rms ** 2 + (1 - w) * b.theta_l_rms ** 2, (w, scheme)
+    fine = best_possible(sc, CLASSIC, 0.5, dt=0.005)
+    coarse = best_possible(sc, CLASSIC, 0.5, dt=0.01)
+    assert fine.theta_l_rms == pytest.approx(coarse.theta_l_rms, rel=0.02)
+    assert fine.theta_m_rms == pytest.approx(coarse.theta_m_rms, rel=0.02)
+    # replay the optimal input (held over each interval) through eq (1) with an adaptive integrator
+    model = default_model()
+    f = model.rhs_function
+    x, xs = np.zeros(4), [np.zeros(4)]
+    for k in range(len(coarse.u)):
+        sol = solve_ivp(lambda tt, xx: np.array(f(tt, xx, coarse.u[k], np.zeros(model.nw), CLASSIC.vector()).full()).ravel(),
+                        (coarse.t[k], coarse.t[k + 1]), x, rtol=1e-9, atol=1e-11)
+        x = sol.y[:, -1]
+        xs.append(x)
+    X = np.array(xs)
+    ref = np.asarray(sc.reference_values(coarse.t, CLASSIC, order=1))[0]
+    assert np.sqrt(np.mean((X[:, 1] - ref[:, 1]) ** 2)) == pytest.approx(coarse.theta_l_rms, rel=0.02)
+    assert np.sqrt(np.mean((X[:, 0] - ref[:, 0]) ** 2)) == pytest.approx(coarse.theta_m_rms, rel=0.02)
+    bounded = best_possible(sc, CLASSIC, 0.5, u_max=3.0)
+    assert bounded.u_max <= 3.0 + 1e-6 and bounded.theta_l_rms ** 2 + bounded.theta_m_rms ** 2 >= \
+        coarse.theta_l_rms ** 2 + coarse.theta_m_rms ** 2 - 1e-9
+    with pytest.raises(SfjmError, match="weight=1.5 must lie in"):
+        best_possible(sc, CLASSIC, 1.5)

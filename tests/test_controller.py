@@ -4,7 +4,8 @@ import casadi as cs
 import numpy as np
 import pytest
 
-from sfjm_sym.controller import ControllerConfig, sliding_mode_law, zero_dynamics_check, zero_dynamics_gains
+from sfjm_sym.controller import (ControllerConfig, controller_state0, sliding_mode_law, zero_dynamics_check,
+                                zero_dynamics_gains)
 from sfjm_sym.errors import ParameterError
 from sfjm_sym.params import preset
 
@@ -39,23 +40,42 @@ def test_config_validation():
         ControllerConfig(gamma=-1)
 
 
-@pytest.mark.parametrize("switching", ["sign", "sat", "tanh"])
-def test_sigma_equals_u_n_plus_injection(switching):
-    """(55): with u of (51), σ = u_n + β2 λ·(injection), for any state."""
-    cfg = ControllerConfig(switching=switching)
+@pytest.mark.parametrize("switching,offset", [("sign", 0.0), ("sat", 0.0), ("tanh", 0.0), ("tanh", 6.0)])
+def test_sigma_equals_u_n_plus_injection(switching, offset):
+    """(55): with u of (51), σ = u_n + β2 λ·(injection), for any state; also with the E21 offset φ."""
+    cfg = ControllerConfig(switching=switching, surface_offset_rate=offset)
     lam = zero_dynamics_gains(preset("classic"), 5.0)
-    e, a, b, inj, cst = (cs.SX.sym(n, k) for n, k in (("e", 4), ("a", 4), ("b", 4), ("inj", 4), ("c", 3)))
+    e, a, b, inj, cst = (cs.SX.sym(n, k) for n, k in (("e", 4), ("a", 4), ("b", 4), ("inj", 4), ("c", 4)))
     law = sliding_mode_law(lam, cfg, e=e, edot_model0=a, edot_u=b, injection=inj, cstate=cst)
     f = cs.Function("f", [e, a, b, inj, cst], [law.u, law.sigma, law.s, law.dstate])
     rng = np.random.default_rng(0)
     for _ in range(20):
-        ev, av, injv, cv = rng.normal(size=4), rng.normal(size=4), rng.normal(size=4), rng.normal(size=3)
+        ev, av, injv, cv = rng.normal(size=4), rng.normal(size=4), rng.normal(size=4), rng.normal(size=4)
+        if offset == 0:
+            cv[3] = 0.0  # φ ≡ 0 when the offset is off (φ(0) = 0, dφ/dt = 0)
         bv = np.array([0, 0, 21.6, 0])
         u, sigma, s, ds = (np.array(v.full()).ravel() for v in f(ev, av, bv, injv, cv))
         assert sigma[0] == pytest.approx(cv[1] + cfg.beta2 * lam @ injv, abs=1e-10)
-        assert s[0] == pytest.approx(lam @ ev, abs=1e-12)
+        assert s[0] == pytest.approx(lam @ ev - cv[3], abs=1e-12)  # (48); s̃ = λ·e − φ (E21)
         # (57): adaptive gain frozen inside the deadzone
         assert (ds[2] == 0) == (abs(sigma[0]) <= cfg.rho)
-        # independent evaluation of (51)
-        u_ref = (cv[1] - cfg.beta1 * lam @ ev - cfg.beta3 * cv[0] - cfg.beta2 * lam @ av) / (cfg.beta2 * lam @ bv)
+        assert ds[3] == pytest.approx(-offset * cv[3], abs=1e-14)
+        # independent evaluation of (51) (with dφ/dt = −cφ in ṡ̃)
+        u_ref = (cv[1] - cfg.beta1 * (lam @ ev - cv[3]) - cfg.beta3 * cv[0]
+                 - cfg.beta2 * (lam @ av + offset * cv[3])) / (cfg.beta2 * lam @ bv)
         assert u[0] == pytest.approx(u_ref, rel=1e-12)
+
+
+def test_surface_offset_initial_state():
+    """E21: φ(0) = λ·e(0) makes s̃(0) = 0; with the offset off, φ(0) = 0 (the printed surface (48))."""
+    lam = zero_dynamics_gains(preset("classic"), 10.0)
+    e0 = np.array([0.1, -0.2, -0.785, -0.94])
+    on, off = ControllerConfig(surface_offset_rate=6.0), ControllerConfig()
+    z_on, z_off = controller_state0(lam, on, e0), controller_state0(lam, off, e0)
+    assert lam @ e0 - z_on[3] == pytest.approx(0.0, abs=1e-14) and z_off[3] == 0.0
+    np.testing.assert_array_equal(z_on[:3], [0.0, on.u_n0, on.k_xi0])
+    e = cs.SX.sym("e", 4)
+    sym = cs.Function("z0", [e], [controller_state0(lam, on, e)])
+    np.testing.assert_allclose(np.array(sym(e0).full()).ravel(), z_on, rtol=0, atol=1e-14)
+    with pytest.raises(ParameterError, match="surface_offset_rate=-1"):
+        ControllerConfig(surface_offset_rate=-1)

@@ -29,13 +29,13 @@ REF_NAMES = ("theta_m_ref", "theta_l_ref", "w_m_ref", "w_l_ref",
              "theta_m_ref_dot", "theta_l_ref_dot", "w_m_ref_dot", "w_l_ref_dot")
 REF_UNITS = ("rad", "rad", "rad/s", "rad/s", "rad/s", "rad/s", "rad/s2", "rad/s2")
 Z_NAMES = ("xhat_theta_m", "xhat_theta_l", "xhat_w_m", "xhat_w_l", "vhat", "dhat_l", "uhat_s", "dhat_s",
-           "int_s", "u_n", "k_xi_hat")
-Z_UNITS = ("rad", "rad", "rad/s", "rad/s", "rad/s2", "rad/s2", "1", "1", "rad", "V", "V/s")
+           "int_s", "u_n", "k_xi_hat", "phi")
+Z_UNITS = ("rad", "rad", "rad/s", "rad/s", "rad/s2", "rad/s2", "1", "1", "rad", "V", "V/s", "rad/s")
 Z_DESC = ("observer estimate of theta_m", "observer estimate of theta_l", "observer estimate of w_m",
           "observer estimate of w_l", "estimate of the virtual fault v = d_m + b u_f",
           "estimate of the link disturbance d_l", "estimate of the sensor fault u_s",
           "estimate of the output disturbance d_s", "integral of the sliding variable s",
-          "u_n of (52)", "adaptive gain k_xi of (53)")
+          "u_n of (52)", "adaptive gain k_xi of (53)", "sliding-surface offset phi = s(0) exp(-c t) (erratum E21)")
 EXO_DESC = {"u_f": "actuator fault", "d_m": "motor-side disturbance", "d_l": "link-side disturbance",
             "u_s": "sensor fault", "d_s": "output disturbance", "dk": "stiffness uncertainty Delta k",
             "dJ_m": "motor inertia uncertainty Delta J_m", "dJ_l": "link inertia uncertainty Delta J_l"}
@@ -165,7 +165,7 @@ static Status model_step(ModelInstance *m) {{
 # ------------------------------------------------------------------ sfjm_controller (FMI 2.0 CS)
 def controller_cs(es: EmbeddedSet) -> FmuSpec:
     ctrl, init = es.functions["sfjm_ctrl_step"], es.functions["sfjm_ctrl_init"]
-    z_start = np.array(init(np.zeros(4)).full()).ravel()
+    z_start = np.array(init(np.zeros(4), np.zeros(es.nr)).full()).ravel()
     variables = ([Var(n, "input", "continuous", f"measured output {n} (held over the sample)", u, 0.0)
                   for n, u in zip(OUTPUT_NAMES, STATE_UNITS)]
                  + [Var(n, "input", "continuous", f"reference {n} (r = [x_r; dx_r/dt], held over the sample)", u, 0.0)
@@ -174,7 +174,7 @@ def controller_cs(es: EmbeddedSet) -> FmuSpec:
                         "V")]
                  + [Var(n, "output", "continuous", f"controller state: {d}", u) for n, u, d in zip(Z_NAMES, Z_UNITS, Z_DESC)]
                  + [Var("init_from_y", "parameter", "fixed",
-                        "true: z(0) = sfjm_ctrl_init(y(0)) (x_hat(0) = y(0), the paper's initialisation); "
+                        "true: z(0) = sfjm_ctrl_init(y(0), r(0)) (x_hat(0) = y(0), the paper's initialisation); "
                         "false: z(0) = the *_start parameters", None, True, type="Boolean")]
                  + [Var(n + "_start", "parameter", "fixed", f"start value of {n} if init_from_y = false", u, float(z))
                     for n, u, z in zip(Z_NAMES, Z_UNITS, z_start)])
@@ -188,6 +188,7 @@ static Status model_initialize(ModelInstance *m) {{
     if (m->v[VR_init_from_y] != 0.0) {{
         double z0[{es.nz}];
         m->arg[0] = &m->v[VR_y_theta_m];
+        m->arg[1] = &m->v[VR_theta_m_ref];
         m->res[0] = z0;
         if (callCasadi(m, sfjm_ctrl_init, "sfjm_ctrl_init") != OK) return Error;
         for (i = 0; i < {es.nz}; i++) m->v[VR_xhat_theta_m + i] = z0[i];
@@ -249,7 +250,8 @@ def closed_loop_cs(es: EmbeddedSet, table: SwitchTable) -> FmuSpec:
     step = cs.Function("sfjm_fmu_cl_step", [t, x, z, T], [x_next, z_next], ["t", "x", "z", "T"], ["x_next", "z_next"])
     outs = cs.Function("sfjm_fmu_cl_outputs", [t, x, z, T], [u, y, r[:4], w(t)], ["t", "x", "z", "T"],
                        ["u", "y", "x_ref", "w"])
-    z0 = cs.Function("sfjm_fmu_cl_init", [t, x, T], [init(plant(t, x, 0, w(t), w(t), w(t))[1])], ["t", "x", "T"], ["z0"])
+    z0 = cs.Function("sfjm_fmu_cl_init", [t, x, T], [init(plant(t, x, 0, w(t), w(t), w(t))[1], r)], ["t", "x", "T"],
+                     ["z0"])
     variables = (_states(es.scenario.x0)
                  + [Var("u", "output", "continuous", "motor command u_k applied over [t_k, t_k + dt)", "V")]
                  + _outputs_y()
@@ -259,7 +261,7 @@ def closed_loop_cs(es: EmbeddedSet, table: SwitchTable) -> FmuSpec:
                  + _switch_params(table))
     deps = {v.name: [] for v in variables if v.causality == "output"}  # no inputs
     model_c = _check_switches_c(table, table.params[0].name) + f"""
-/* z(0) = sfjm_ctrl_init(y(0)), y(0) the plant output at the start time and state */
+/* z(0) = sfjm_ctrl_init(y(0), r(0)), y(0) the plant output at the start time and state */
 static Status model_initialize(ModelInstance *m) {{
     if (check_switches(m) != OK) return Error;
     m->arg[0] = &m->time;

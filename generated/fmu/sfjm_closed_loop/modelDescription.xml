@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="sfjm_closed_loop" description="SFJM plant + implementable observer/sliding-mode controller, Case 2 built in (scenario case2-consistent; switch times are parameters), sampled at 0.001 s" generationTool="sfjm-sym codegen.fmu (CasADi 3.8.2)" variableNamingConvention="structured" guid="{1f651d19-c3d1-f7b3-d180-12d2e37ddc81}" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="sfjm_closed_loop" description="SFJM plant + implementable observer/sliding-mode controller, Case 2 built in (scenario case2-consistent; switch times are parameters), sampled at 0.001 s" generationTool="sfjm-sym codegen.fmu (CasADi 3.8.2)" variableNamingConvention="structured" guid="{1dc70c30-fdc0-8dea-a264-7514e598fcd0}" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="sfjm_closed_loop" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false">
     <SourceFiles>
       <File name="sfjm_closed_loop.c"/>
@@ -151,51 +151,55 @@
       <Real unit="V/s"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="switch_u_f_1" valueReference="33" description="switch time 1 of u_f (s), Case 2 value 2.0" causality="parameter" variability="fixed">
-      <Real start="2.0" unit="s"/>
+    <ScalarVariable name="phi" valueReference="33" description="controller state: sliding-surface offset phi = s(0) exp(-c t) (erratum E21)" causality="output" variability="continuous">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="switch_u_f_2" valueReference="34" description="switch time 2 of u_f (s), Case 2 value 3.0" causality="parameter" variability="fixed">
-      <Real start="3.0" unit="s"/>
+    <ScalarVariable name="switch_u_f_1" valueReference="34" description="switch time 1 of u_f (s), Case 2 value 2.0" causality="parameter" variability="fixed">
+      <Real start="2.0" unit="s"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="switch_u_f_3" valueReference="35" description="switch time 3 of u_f (s), Case 2 value 14.0" causality="parameter" variability="fixed">
-      <Real start="14.0" unit="s"/>
+    <ScalarVariable name="switch_u_f_2" valueReference="35" description="switch time 2 of u_f (s), Case 2 value 3.0" causality="parameter" variability="fixed">
+      <Real start="3.0" unit="s"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="switch_d_m_1" valueReference="36" description="switch time 1 of d_m (s), Case 2 value 8.0" causality="parameter" variability="fixed">
-      <Real start="8.0" unit="s"/>
+    <ScalarVariable name="switch_u_f_3" valueReference="36" description="switch time 3 of u_f (s), Case 2 value 14.0" causality="parameter" variability="fixed">
+      <Real start="14.0" unit="s"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="switch_d_m_2" valueReference="37" description="switch time 2 of d_m (s), Case 2 value 10.0" causality="parameter" variability="fixed">
-      <Real start="10.0" unit="s"/>
-    </ScalarVariable>
-    <!-- index 38 -->
-    <ScalarVariable name="switch_d_l_1" valueReference="38" description="switch time 1 of d_l (s), Case 2 value 8.0" causality="parameter" variability="fixed">
+    <ScalarVariable name="switch_d_m_1" valueReference="37" description="switch time 1 of d_m (s), Case 2 value 8.0" causality="parameter" variability="fixed">
       <Real start="8.0" unit="s"/>
     </ScalarVariable>
-    <!-- index 39 -->
-    <ScalarVariable name="switch_d_l_2" valueReference="39" description="switch time 2 of d_l (s), Case 2 value 13.0" causality="parameter" variability="fixed">
-      <Real start="13.0" unit="s"/>
-    </ScalarVariable>
-    <!-- index 40 -->
-    <ScalarVariable name="switch_d_l_3" valueReference="40" description="switch time 3 of d_l (s), Case 2 value 15.0" causality="parameter" variability="fixed">
-      <Real start="15.0" unit="s"/>
-    </ScalarVariable>
-    <!-- index 41 -->
-    <ScalarVariable name="switch_u_s_1" valueReference="41" description="switch time 1 of u_s (s), Case 2 value 4.0" causality="parameter" variability="fixed">
-      <Real start="4.0" unit="s"/>
-    </ScalarVariable>
-    <!-- index 42 -->
-    <ScalarVariable name="switch_u_s_2" valueReference="42" description="switch time 2 of u_s (s), Case 2 value 10.0" causality="parameter" variability="fixed">
+    <!-- index 38 -->
+    <ScalarVariable name="switch_d_m_2" valueReference="38" description="switch time 2 of d_m (s), Case 2 value 10.0" causality="parameter" variability="fixed">
       <Real start="10.0" unit="s"/>
     </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="switch_d_l_1" valueReference="39" description="switch time 1 of d_l (s), Case 2 value 8.0" causality="parameter" variability="fixed">
+      <Real start="8.0" unit="s"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="switch_d_l_2" valueReference="40" description="switch time 2 of d_l (s), Case 2 value 13.0" causality="parameter" variability="fixed">
+      <Real start="13.0" unit="s"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="switch_d_l_3" valueReference="41" description="switch time 3 of d_l (s), Case 2 value 15.0" causality="parameter" variability="fixed">
+      <Real start="15.0" unit="s"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="switch_u_s_1" valueReference="42" description="switch time 1 of u_s (s), Case 2 value 4.0" causality="parameter" variability="fixed">
+      <Real start="4.0" unit="s"/>
+    </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="switch_d_s_1" valueReference="43" description="switch time 1 of d_s (s), Case 2 value 9.0" causality="parameter" variability="fixed">
-      <Real start="9.0" unit="s"/>
+    <ScalarVariable name="switch_u_s_2" valueReference="43" description="switch time 2 of u_s (s), Case 2 value 10.0" causality="parameter" variability="fixed">
+      <Real start="10.0" unit="s"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="switch_d_s_2" valueReference="44" description="switch time 2 of d_s (s), Case 2 value 14.0" causality="parameter" variability="fixed">
+    <ScalarVariable name="switch_d_s_1" valueReference="44" description="switch time 1 of d_s (s), Case 2 value 9.0" causality="parameter" variability="fixed">
+      <Real start="9.0" unit="s"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="switch_d_s_2" valueReference="45" description="switch time 2 of d_s (s), Case 2 value 14.0" causality="parameter" variability="fixed">
       <Real start="14.0" unit="s"/>
     </ScalarVariable>
   </ModelVariables>
@@ -233,6 +237,7 @@
       <Unknown index="30" dependencies=""/>
       <Unknown index="31" dependencies=""/>
       <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="5"/>
@@ -263,6 +268,7 @@
       <Unknown index="30"/>
       <Unknown index="31"/>
       <Unknown index="32"/>
+      <Unknown index="33"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="sfjm_controller" description="Implementable observer + sliding-mode controller (scheme implementable), sampled at 0.001 s; gains compiled in (gains hash 1557130dd4468800)" generationTool="sfjm-sym codegen.fmu (CasADi 3.8.2)" variableNamingConvention="structured" guid="{70318907-65c0-cd47-5190-bac56eddbad2}" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="sfjm_controller" description="Implementable observer + sliding-mode controller (scheme implementable), sampled at 0.001 s; gains compiled in (gains hash 79ad0dab3a2d152c)" generationTool="sfjm-sym codegen.fmu (CasADi 3.8.2)" variableNamingConvention="structured" guid="{5b1ad47e-71b0-4911-c8e4-b334a15c4c58}" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="sfjm_controller" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false">
     <SourceFiles>
       <File name="sfjm_controller.c"/>
@@ -116,52 +116,60 @@
       <Real unit="V/s"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="init_from_y" valueReference="25" description="true: z(0) = sfjm_ctrl_init(y(0)) (x_hat(0) = y(0), the paper's initialisation); false: z(0) = the *_start parameters" causality="parameter" variability="fixed">
-      <Boolean start="true"/>
+    <ScalarVariable name="phi" valueReference="25" description="controller state: sliding-surface offset phi = s(0) exp(-c t) (erratum E21)" causality="output" variability="continuous">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="xhat_theta_m_start" valueReference="26" description="start value of xhat_theta_m if init_from_y = false" causality="parameter" variability="fixed">
-      <Real start="0.0" unit="rad"/>
+    <ScalarVariable name="init_from_y" valueReference="26" description="true: z(0) = sfjm_ctrl_init(y(0), r(0)) (x_hat(0) = y(0), the paper's initialisation); false: z(0) = the *_start parameters" causality="parameter" variability="fixed">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="xhat_theta_l_start" valueReference="27" description="start value of xhat_theta_l if init_from_y = false" causality="parameter" variability="fixed">
+    <ScalarVariable name="xhat_theta_m_start" valueReference="27" description="start value of xhat_theta_m if init_from_y = false" causality="parameter" variability="fixed">
       <Real start="0.0" unit="rad"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="xhat_w_m_start" valueReference="28" description="start value of xhat_w_m if init_from_y = false" causality="parameter" variability="fixed">
-      <Real start="0.0" unit="rad/s"/>
+    <ScalarVariable name="xhat_theta_l_start" valueReference="28" description="start value of xhat_theta_l if init_from_y = false" causality="parameter" variability="fixed">
+      <Real start="0.0" unit="rad"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="xhat_w_l_start" valueReference="29" description="start value of xhat_w_l if init_from_y = false" causality="parameter" variability="fixed">
+    <ScalarVariable name="xhat_w_m_start" valueReference="29" description="start value of xhat_w_m if init_from_y = false" causality="parameter" variability="fixed">
       <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="vhat_start" valueReference="30" description="start value of vhat if init_from_y = false" causality="parameter" variability="fixed">
-      <Real start="0.0" unit="rad/s2"/>
+    <ScalarVariable name="xhat_w_l_start" valueReference="30" description="start value of xhat_w_l if init_from_y = false" causality="parameter" variability="fixed">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="dhat_l_start" valueReference="31" description="start value of dhat_l if init_from_y = false" causality="parameter" variability="fixed">
+    <ScalarVariable name="vhat_start" valueReference="31" description="start value of vhat if init_from_y = false" causality="parameter" variability="fixed">
       <Real start="0.0" unit="rad/s2"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="uhat_s_start" valueReference="32" description="start value of uhat_s if init_from_y = false" causality="parameter" variability="fixed">
-      <Real start="0.0" unit="1"/>
+    <ScalarVariable name="dhat_l_start" valueReference="32" description="start value of dhat_l if init_from_y = false" causality="parameter" variability="fixed">
+      <Real start="0.0" unit="rad/s2"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="dhat_s_start" valueReference="33" description="start value of dhat_s if init_from_y = false" causality="parameter" variability="fixed">
+    <ScalarVariable name="uhat_s_start" valueReference="33" description="start value of uhat_s if init_from_y = false" causality="parameter" variability="fixed">
       <Real start="0.0" unit="1"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="int_s_start" valueReference="34" description="start value of int_s if init_from_y = false" causality="parameter" variability="fixed">
-      <Real start="0.0" unit="rad"/>
+    <ScalarVariable name="dhat_s_start" valueReference="34" description="start value of dhat_s if init_from_y = false" causality="parameter" variability="fixed">
+      <Real start="0.0" unit="1"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="u_n_start" valueReference="35" description="start value of u_n if init_from_y = false" causality="parameter" variability="fixed">
-      <Real start="0.0" unit="V"/>
+    <ScalarVariable name="int_s_start" valueReference="35" description="start value of int_s if init_from_y = false" causality="parameter" variability="fixed">
+      <Real start="0.0" unit="rad"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="k_xi_hat_start" valueReference="36" description="start value of k_xi_hat if init_from_y = false" causality="parameter" variability="fixed">
+    <ScalarVariable name="u_n_start" valueReference="36" description="start value of u_n if init_from_y = false" causality="parameter" variability="fixed">
+      <Real start="0.0" unit="V"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="k_xi_hat_start" valueReference="37" description="start value of k_xi_hat if init_from_y = false" causality="parameter" variability="fixed">
       <Real start="0.0" unit="V/s"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="phi_start" valueReference="38" description="start value of phi if init_from_y = false" causality="parameter" variability="fixed">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -178,6 +186,7 @@
       <Unknown index="22" dependencies=""/>
       <Unknown index="23" dependencies=""/>
       <Unknown index="24" dependencies=""/>
+      <Unknown index="25" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="13"/>
@@ -192,6 +201,7 @@
       <Unknown index="22"/>
       <Unknown index="23"/>
       <Unknown index="24"/>
+      <Unknown index="25"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -17,7 +17,7 @@ static Status check_switches(ModelInstance *m) {
     return OK;
 }
 
-/* z(0) = sfjm_ctrl_init(y(0)), y(0) the plant output at the start time and state */
+/* z(0) = sfjm_ctrl_init(y(0), r(0)), y(0) the plant output at the start time and state */
 static Status model_initialize(ModelInstance *m) {
     if (check_switches(m) != OK) return Error;
     m->arg[0] = &m->time;
@@ -40,7 +40,7 @@ static Status model_update(ModelInstance *m) {
 }
 
 static Status model_step(ModelInstance *m) {
-    double x_next[4], z_next[11];
+    double x_next[4], z_next[12];
     int i;
     m->arg[0] = &m->time;
     m->arg[1] = &m->v[VR_theta_m];
@@ -53,7 +53,7 @@ static Status model_step(ModelInstance *m) {
         if (!isfinite(x_next[i])) { logError(m, "plant state %d is not finite at t = %g", i, m->time); return Error; }
         m->v[VR_theta_m + i] = x_next[i];
     }
-    for (i = 0; i < 11; i++) {
+    for (i = 0; i < 12; i++) {
         if (!isfinite(z_next[i])) { logError(m, "controller state %d is not finite at t = %g", i, m->time); return Error; }
         m->v[VR_xhat_theta_m + i] = z_next[i];
     }

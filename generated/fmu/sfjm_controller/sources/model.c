@@ -3,13 +3,14 @@
 static Status model_initialize(ModelInstance *m) {
     int i;
     if (m->v[VR_init_from_y] != 0.0) {
-        double z0[11];
+        double z0[12];
         m->arg[0] = &m->v[VR_y_theta_m];
+        m->arg[1] = &m->v[VR_theta_m_ref];
         m->res[0] = z0;
         if (callCasadi(m, sfjm_ctrl_init, "sfjm_ctrl_init") != OK) return Error;
-        for (i = 0; i < 11; i++) m->v[VR_xhat_theta_m + i] = z0[i];
+        for (i = 0; i < 12; i++) m->v[VR_xhat_theta_m + i] = z0[i];
     } else {
-        for (i = 0; i < 11; i++) m->v[VR_xhat_theta_m + i] = m->v[VR_xhat_theta_m_start + i];
+        for (i = 0; i < 12; i++) m->v[VR_xhat_theta_m + i] = m->v[VR_xhat_theta_m_start + i];
     }
     return OK;
 }
@@ -27,7 +28,7 @@ static Status model_update(ModelInstance *m) {
 
 /* one sample: (u_k, z_k+1) = sfjm_ctrl_step(t_k, z_k, y_k, r_k) */
 static Status model_step(ModelInstance *m) {
-    double z_next[11];
+    double z_next[12];
     int i;
     m->arg[0] = &m->time;
     m->arg[1] = &m->v[VR_xhat_theta_m];
@@ -36,7 +37,7 @@ static Status model_step(ModelInstance *m) {
     m->res[0] = &m->v[VR_u];
     m->res[1] = z_next;
     if (callCasadi(m, sfjm_ctrl_step, "sfjm_ctrl_step") != OK) return Error;
-    for (i = 0; i < 11; i++) {
+    for (i = 0; i < 12; i++) {
         if (!isfinite(z_next[i])) { logError(m, "controller state %d is not finite at t = %g", i, m->time); return Error; }
         m->v[VR_xhat_theta_m + i] = z_next[i];
     }
