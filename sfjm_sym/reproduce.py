@@ -124,11 +124,12 @@ def _c(out: Path) -> dict[str, Any]:
     if r.returncode != 0:
         raise SfjmError(f"building the C SIL harness failed: {r.stderr.strip().splitlines()[-1:]}")
     c = np.loadtxt(build / "sil.csv", delimiter=",", skiprows=1, ndmin=2)
+    col = {n: i for i, n in enumerate((build / "sil.csv").read_text().split("\n", 1)[0].split(","))}
     ref = _sampled_reference()
     res["sil_max_abs_diff"] = {"angles": float(np.abs(c[:, 1:3] - ref[:, 1:3]).max()),
                                "u": float(np.abs(c[:, 5] - ref[:, 5]).max())}
-    res["sil_rms"] = {"theta_m": float(np.sqrt(np.mean((c[:, 1] - c[:, 17]) ** 2))),
-                      "theta_l": float(np.sqrt(np.mean((c[:, 2] - c[:, 18]) ** 2)))}
+    res["sil_rms"] = {n: float(np.sqrt(np.mean((c[:, col[n]] - c[:, col[n + "_ref"]]) ** 2)))
+                      for n in ("theta_m", "theta_l")}
     return res
 
 

@@ -20,7 +20,8 @@ import casadi as cs
 import numpy as np
 import pytest
 
-from codegen.c_emit import CONTROLLER_FUNCTIONS, LOW_PRECISION_CONTROLLER_FUNCTIONS, SIL_FUNCTIONS
+from codegen.c_emit import (CONTROLLER_FUNCTIONS, LOW_PRECISION_CONTROLLER_FUNCTIONS, SIL_COLUMNS, SIL_FUNCTIONS,
+                            Z_NAMES)
 from codegen.cli import DEFAULT_OUT, check_generated, cmd_codegen
 from codegen.options import FLOAT_FLAGS, FORCED_FLAGS, STRICT_FLAGS, CodegenError, CodegenOptions
 from sfjm_sym.registry import embedded_set
@@ -74,8 +75,10 @@ def sil_errors(c: np.ndarray, ref: np.ndarray) -> dict[str, float]:
     """Max |C - reference| of angles, velocities, u and z over the run."""
     assert c.shape == ref.shape, (c.shape, ref.shape)
     d = np.abs(c - ref)
+    nz = len(Z_NAMES)  # columns: t, x (4), u, z (nz), x_ref (4), as SIL_COLUMNS
+    assert c.shape[1] == len(SIL_COLUMNS) == 6 + nz + 4, c.shape
     return {"t": float(d[:, 0].max()), "angles": float(d[:, 1:3].max()), "velocities": float(d[:, 3:5].max()),
-            "u": float(d[:, 5].max()), "z": float(d[:, 6:17].max()), "x_ref": float(d[:, 17:21].max())}
+            "u": float(d[:, 5].max()), "z": float(d[:, 6:6 + nz].max()), "x_ref": float(d[:, 6 + nz:].max())}
 
 
 # ---------------------------------------------------------------------------------------------
@@ -341,3 +344,35 @@ def test_float_files_are_single_precision_text():
         assert not re.search(r"\b(" + "|".join(_MATH) + r")\(", code), src.name
         assert all(m.group(0).endswith("f") or code[m.end():m.end() + 1] == "f" for m in _LIT_RE.finditer(code)), \
             src.name
+
+
+@pytest.mark.parametrize("doc", ["README.md", "docs/embedded.md"])
+def test_documented_integration_snippet_compiles_and_matches_python(doc, tmp_path):
+    """The integration example of the docs, with stub I/O, is strict C99 and gives the registry's u
+    (init from the first y and r, then two 1-ms samples)."""
+    cc = require("gcc")
+    text = (Path(__file__).resolve().parents[1] / doc).read_text()
+    snippet = re.search(r"```c\n(#include \"sfjm.h\".*?)```", text, re.S).group(1)
+    y0 = [0.01, -0.02, 0.3, -0.4]
+    harness = (
+        "#include <stdio.h>\n#include \"sfjm.h\"\n"
+        "static void read_sensors(double *y);\nstatic void reference_sample(double t, double *r);\n"
+        "static void write_motor_voltage(double u);\n" + snippet
+        + "static void read_sensors(double *y) { static const double v[SFJM_NY] = {"
+        + ", ".join(map(repr, y0)) + "}; int i; for (i = 0; i < SFJM_NY; ++i) y[i] = v[i]; }\n"
+        "static void reference_sample(double t, double *r) { int i; for (i = 0; i < SFJM_NR; ++i) r[i] = 0.1 * (i + 1) * (1 + t); }\n"
+        "static void write_motor_voltage(double v) { printf(\"%.17g\\n\", v); }\n"
+        "int main(void) { control_start(); control_isr(); control_isr(); return 0; }\n")
+    (tmp_path / "snippet.c").write_text(harness)
+    srcs = [str(GEN / f"{n}.c") for n in ("sfjm_ctrl_step", "sfjm_ctrl_init", "sfjm_ctrl")]
+    run([cc, *STRICT_FLAGS, *FORCED_FLAGS, "-I", str(GEN), str(tmp_path / "snippet.c"), *srcs, "-lm",
+         "-o", str(tmp_path / "snippet")])
+    u_c = [float(v) for v in run([str(tmp_path / "snippet")]).stdout.split()]
+    F = embedded_set().functions
+    r = lambda t: np.array([0.1 * (i + 1) * (1 + t) for i in range(8)])  # noqa: E731
+    z = F["sfjm_ctrl_init"](y0, r(0.0))
+    u_py = []
+    for k in range(2):
+        u, z = F["sfjm_ctrl_step"](k * 1e-3, z, y0, r(k * 1e-3))
+        u_py.append(float(u))
+    np.testing.assert_allclose(u_c, u_py, rtol=1e-12, atol=1e-12)

@@ -335,14 +335,14 @@ def test_cosimulation_plant_and_controller_reproduce_sampled_closed_loop(built, 
 
 
 def test_closed_loop_fmu_reproduces_sampled_closed_loop(built, es, reference):
-    names = list(STATE_NAMES) + ["u", "xhat_theta_l", "k_xi_hat"]
+    names = list(STATE_NAMES) + ["u", "xhat_theta_l", "k_xi_hat", "phi"]
     r = simulate_fmu(str(built["sfjm_closed_loop"]), stop_time=T_END, output_interval=es.dt, output=names)
     n = len(reference.t)
     np.testing.assert_allclose(r["time"][:n], reference.t, rtol=0, atol=1e-9)
     X = np.stack([r[s] for s in STATE_NAMES], 1)[:n]
     dx, du = np.max(np.abs(X - reference.x)), np.max(np.abs(r["u"][:n] - reference.u))
-    dz = np.max(np.abs(r["k_xi_hat"][:n] - reference.z[:, 10]))
-    print(f"sfjm_closed_loop vs sampled_closed_loop: max|dx| = {dx:.3e}, max|du| = {du:.3e}, max|dk| = {dz:.3e}")
+    dz = max(np.max(np.abs(r[name][:n] - reference.z[:, i])) for i, name in ((10, "k_xi_hat"), (11, "phi")))
+    print(f"sfjm_closed_loop vs sampled_closed_loop: max|dx| = {dx:.3e}, max|du| = {du:.3e}, max|dk|, |dphi| = {dz:.3e}")
     assert dx <= 1e-9 and du <= 1e-9 and dz <= 1e-9
 
 
