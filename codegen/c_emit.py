@@ -261,19 +261,23 @@ int sfjm_controller_step{suf}(sfjm_controller{suf} *c, {T} t, const {T} y[SFJM_N
 #endif /* SFJM_CTRL{SUF}_H */
 """
 
-_WRAPPER_C = """{banner}#include "sfjm_ctrl{suf}.h"
-#include "sfjm_ctrl_step{suf}.h"
-#include "sfjm_ctrl_init{suf}.h"
-
-int sfjm_controller_init{suf}(sfjm_controller{suf} *c, const {T} y0[SFJM_NY], const {T} r0[SFJM_NR]) {{
+_INIT_C = """int sfjm_controller_init{suf}(sfjm_controller{suf} *c, const {T} y0[SFJM_NY], const {T} r0[SFJM_NR]) {{
   const {T} *arg[sfjm_ctrl_init{suf}_SZ_ARG];
   {T} *res[sfjm_ctrl_init{suf}_SZ_RES];
-  arg[0] = y0;
+{reset}  arg[0] = y0;
   arg[1] = r0;
   res[0] = c->z;
   return sfjm_ctrl_init{suf}(arg, res, 0, 0, 0);
 }}
+"""
+#: what the compensated (Kahan) wrapper's init does before the common part: clear the compensation
+_INIT_RESET_COMP = "  int i;\n  for (i = 0; i < SFJM_NZ; ++i) c->comp[i] = 0;\n"
 
+_WRAPPER_C = """{banner}#include "sfjm_ctrl{suf}.h"
+#include "sfjm_ctrl_step{suf}.h"
+#include "sfjm_ctrl_init{suf}.h"
+
+{init}
 int sfjm_controller_step{suf}(sfjm_controller{suf} *c, {T} t, const {T} y[SFJM_NY], const {T} r[SFJM_NR],
                         {T} *u) {{
   const {T} *arg[sfjm_ctrl_step{suf}_SZ_ARG];
@@ -398,17 +402,7 @@ _WRAPPER_C_COMP = """{banner}#include "sfjm_ctrl{suf}.h"
 #include "sfjm_ctrl_delta{suf}.h"
 #include "sfjm_ctrl_init{suf}.h"
 
-int sfjm_controller_init{suf}(sfjm_controller{suf} *c, const {T} y0[SFJM_NY], const {T} r0[SFJM_NR]) {{
-  const {T} *arg[sfjm_ctrl_init{suf}_SZ_ARG];
-  {T} *res[sfjm_ctrl_init{suf}_SZ_RES];
-  int i;
-  for (i = 0; i < SFJM_NZ; ++i) c->comp[i] = 0;
-  arg[0] = y0;
-  arg[1] = r0;
-  res[0] = c->z;
-  return sfjm_ctrl_init{suf}(arg, res, 0, 0, 0);
-}}
-
+{init}
 int sfjm_controller_step{suf}(sfjm_controller{suf} *c, {T} t, const {T} y[SFJM_NY], const {T} r[SFJM_NR],
                         {T} *u) {{
   const {T} *arg[sfjm_ctrl_delta{suf}_SZ_ARG];
@@ -534,12 +528,12 @@ def render_support(p: Plan, function_headers: list[str]) -> dict[str, str]:
         if v == "double":
             kw.update(scratch="z_next", scratch_doc="z_next: scratch of the step (kept here, off the stack).",
                       extra_member="")
-            files[f"sfjm_ctrl{suf}.c"] = _WRAPPER_C.format(**kw)
+            files[f"sfjm_ctrl{suf}.c"] = _WRAPPER_C.format(init=_INIT_C.format(reset="", **kw), **kw)
         else:
             kw.update(scratch="dz", scratch_doc="dz: increment of the step; comp: running compensation of the\n"
                       " * Kahan summation z += dz (keeps the rounding of z from accumulating; build without -ffast-math).",
                       extra_member=f"\n  {T} comp[SFJM_NZ];")
-            files[f"sfjm_ctrl{suf}.c"] = _WRAPPER_C_COMP.format(**kw)
+            files[f"sfjm_ctrl{suf}.c"] = _WRAPPER_C_COMP.format(init=_INIT_C.format(reset=_INIT_RESET_COMP, **kw), **kw)
         files[f"sfjm_ctrl{suf}.h"] = _WRAPPER_H.format(**kw)
     return files
 

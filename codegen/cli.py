@@ -49,8 +49,13 @@ def cmd_codegen(out: str | None, check: bool) -> int:
     Returns 0 on success; with ``check``, 1 when any file differs (each listed on stderr).
     """
     from .c_emit import generate
+    from .options import CodegenError, output_dir
 
+    if out is not None and not str(out).strip():
+        raise CodegenError("sfjm codegen: --out is empty; give a folder (or leave --out out for generated/c)")
     target = DEFAULT_OUT if out is None else Path(out)
+    if target.exists() and not target.is_dir():
+        raise CodegenError(f"sfjm codegen: --out {str(target)!r} exists and is not a folder")
     if check:
         problems = check_generated(target)
         if problems:
@@ -61,6 +66,6 @@ def cmd_codegen(out: str | None, check: bool) -> int:
             return 1
         print(f"sfjm codegen --check: {target} is up to date")
         return 0
-    files = generate(target)
+    files = generate(output_dir(target, "sfjm codegen"))
     print(f"sfjm codegen: wrote {len(files)} files to {target}")
     return 0

@@ -2,11 +2,14 @@
 
 from __future__ import annotations
 
+import os
 from dataclasses import asdict, dataclass
+from pathlib import Path
 
 from sfjm_sym.errors import SfjmError
 
-__all__ = ["CodegenError", "CodegenOptions", "VARIANTS", "STRICT_FLAGS", "FORCED_FLAGS", "FLOAT_FLAGS"]
+__all__ = ["CodegenError", "CodegenOptions", "VARIANTS", "STRICT_FLAGS", "FORCED_FLAGS", "FLOAT_FLAGS",
+           "output_dir"]
 
 #: precision variants: name -> (C type, function-name suffix)
 VARIANTS: dict[str, tuple[str, str]] = {"double": ("double", ""), "float": ("float", "_f32")}
@@ -24,6 +27,26 @@ _INT_TYPES = ("long long int", "long int", "int")
 
 class CodegenError(SfjmError):
     """An invalid code-generation option, or a registry the emitter cannot emit."""
+
+
+def output_dir(out: str | Path, what: str) -> Path:
+    """``out`` as a usable output folder (created if missing), or a :class:`CodegenError` naming it.
+
+    Rejects an empty string (which would silently mean the current folder or the default), a path
+    that exists and is not a folder, and a folder that cannot be created or written.
+    """
+    if isinstance(out, str) and not out.strip():
+        raise CodegenError(f"{what}: --out is empty; give a folder (or leave --out out for the default)")
+    path = Path(out)
+    if path.exists() and not path.is_dir():
+        raise CodegenError(f"{what}: --out {str(path)!r} exists and is not a folder")
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise CodegenError(f"{what}: cannot create the folder {str(path)!r}: {exc.strerror or exc}") from None
+    if not os.access(path, os.W_OK):
+        raise CodegenError(f"{what}: the folder {str(path)!r} is not writable")
+    return path
 
 
 @dataclass(frozen=True)

@@ -72,7 +72,7 @@ class ConventionalSMC:
     """
 
     params: Params
-    omega: float = 5.0
+    omega: float | None = None  #: None: max(5, 1.5·sqrt(3 c_g)) (5 on printed/classic; the zero dynamics need ω² > 3 c_g)
     K: float = 20.0
     eps: float = 0.05
     name: str = "smc"
@@ -85,7 +85,8 @@ class ConventionalSMC:
     def terms(self, t, z, y, refs, oracle) -> SchemeTerms:
         """Conventional SMC law."""
         model = default_model()
-        lam = cs.DM(zero_dynamics_gains(self.params, self.omega)).T
+        omega = max(5.0, 1.5 * float(np.sqrt(3 * self.params.c_g))) if self.omega is None else self.omega
+        lam = cs.DM(zero_dynamics_gains(self.params, omega)).T
         p = cs.DM(self.params.vector())
         f0 = cs.substitute(model.f_nominal, cs.vertcat(model.x, model.u, model.p), cs.vertcat(y, 0, p))
         Bv = cs.substitute(cs.jacobian(model.f_nominal, model.u), model.p, p)

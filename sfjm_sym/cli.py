@@ -97,6 +97,13 @@ def cmd_scenarios(ns: argparse.Namespace) -> int:
     return 0
 
 
+def _file_part(name: str) -> str:
+    """``name`` usable inside a file name: a params file's stem, other characters than [A-Za-z0-9._-] as '_'."""
+    if "/" in name or "\\" in name or name.endswith((".toml", ".json")):
+        name = Path(name).stem
+    return "".join(c if c.isalnum() or c in "._-" else "_" for c in name) or "unnamed"
+
+
 def run_one(scenario: str, scheme: str, params: Any, out: Path | None, gains: str | None = None,
             compiled: bool = True, figures: bool = True, tuning: str | None = None) -> dict[str, Any]:
     """Simulate one scenario with one scheme; write CSV, metrics JSON and figures into ``out``."""
@@ -110,8 +117,6 @@ def run_one(scenario: str, scheme: str, params: Any, out: Path | None, gains: st
     if tuning is not None:
         from .tuning import load_tuning, tuning_for
 
-        if scheme not in ("implementable", "paper"):
-            raise SfjmError(f"--tuning applies to the schemes 'implementable' and 'paper', not {scheme!r}")
         kw["tuning"] = load_tuning(tuning, base=tuning_for(params))
     sch = make_scheme(scheme, params, **kw)
     tr = simulate(closed_loop(sc, params, sch), compiled=compiled)
@@ -119,7 +124,7 @@ def run_one(scenario: str, scheme: str, params: Any, out: Path | None, gains: st
               "wall_s": time.perf_counter() - t0}
     if out is not None:
         out.mkdir(parents=True, exist_ok=True)
-        stem = f"{sc.name}_{scheme}_{params.name}"
+        stem = "_".join(_file_part(v) for v in (sc.name, scheme, params.name))
         tr.to_csv(out / f"{stem}.csv")
         (out / f"{stem}.json").write_text(json.dumps(result, indent=2))
         if figures:

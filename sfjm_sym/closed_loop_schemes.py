@@ -38,10 +38,9 @@ def _y0(scenario: Scenario) -> np.ndarray:
     return np.array(m.output_function(0.0, scenario.x0, 0.0, w0, np.ones(m.np_)).full()).ravel()
 
 
-def _controller0(params: Params, config: ControllerConfig, scenario: Scenario, x_hat0: np.ndarray) -> np.ndarray:
-    """[∫s̃, u_n, k̂_ξ, φ](0) for the observer's x̂(0) and the reference at t = 0 (E16, E21)."""
-    x_r0 = np.asarray(scenario.reference_values(np.array([0.0]), params, order=1))[0][0]
-    return controller_state0(zero_dynamics_gains(params, config.omega), config, np.asarray(x_hat0) - x_r0)
+def _x_r0(scenario: Scenario, params: Params) -> np.ndarray:
+    """The reference x_r(0) of ``scenario``."""
+    return np.asarray(scenario.reference_values(np.array([0.0]), params, order=1))[0][0]
 
 
 @dataclass
@@ -57,10 +56,19 @@ class ImplementableScheme:
     name: str = "implementable"
     nz: int = 12
 
+    def initial_state(self, y0: Any, x_r0: Any) -> Any:
+        """z(0) from the first measurement y0 and reference x_r0 (numbers, or SX for ``sfjm_ctrl_init``).
+
+        x̂(0) = y(0); v̂, d̂_l, û_s, d̂_s = 0; [∫s̃, u_n, k̂_ξ, φ](0) of :func:`controller_state0` (E16, E21).
+        """
+        c0 = controller_state0(zero_dynamics_gains(self.params, self.config.omega), self.config, y0 - x_r0)
+        if isinstance(y0, (cs.SX, cs.MX)):
+            return cs.vertcat(y0, cs.DM.zeros(4), c0)
+        return np.concatenate([np.asarray(y0, dtype=float), np.zeros(4), c0])
+
     def z0(self, scenario: Scenario, params: Params) -> np.ndarray:
-        """x̂(0) = y(0); v̂, d̂_l, û_s, d̂_s, ∫s̃ = 0; u_n(0), k̂(0) from the config; φ(0) (E21)."""
-        y0 = _y0(scenario)
-        return np.concatenate([y0, np.zeros(4), _controller0(params, self.config, scenario, y0)])
+        """:meth:`initial_state` at y(0) and x_r(0) of ``scenario``."""
+        return self.initial_state(_y0(scenario), _x_r0(scenario, params))
 
     def _parts(self, t: cs.SX, z: cs.SX, y: cs.SX, refs: tuple[cs.SX, ...]):
         from .observer_impl import implementable_observer_function
@@ -113,7 +121,7 @@ def _read_gains(path: str, scheme: str, params: Params) -> dict[str, Any]:
     if list(map(float, data["param_vector"])) != params.vector():
         raise SfjmError(f"gains file {path!r} was designed for params {data['params'].name!r}, not {params.name!r}; "
                         f"pass --params {data['params'].name} or redesign")
-    return {"gains": data["gains"], "certified": data["certified"], **data}
+    return data
 
 
 def _implementable(params: Params, gains: str | None = None, tuning: Any = None) -> ImplementableScheme:
@@ -123,7 +131,7 @@ def _implementable(params: Params, gains: str | None = None, tuning: Any = None)
     tn = tuning or tuning_for(params)
 
     if gains is not None:
-        L = np.asarray(_read_gains(gains, "implementable", params)["L"], dtype=float)
+        L = np.asarray(_read_gains(gains, "implementable", params)["gains"]["L"], dtype=float)
     else:
         L = design_implementable(params, tn.observer_decay, weights=tn.observer_weights).L
     return ImplementableScheme(params, L, tn.controller)
@@ -155,7 +163,8 @@ class PaperScheme:
         y0 = _y0(scenario)
         z = np.array(augmented_system().th.phi.full()) @ y0
         xo = np.concatenate([[z[0], 0.0], [0.0, 0.0], z[1:], np.zeros(3)])
-        return np.concatenate([xo, np.zeros(4), _controller0(params, self.config, scenario, y0)])
+        lam = zero_dynamics_gains(params, self.config.omega)
+        return np.concatenate([xo, np.zeros(4), controller_state0(lam, self.config, y0 - _x_r0(scenario, params))])
 
     def terms(self, t: cs.SX, z: cs.SX, y: cs.SX, refs: tuple[cs.SX, ...], oracle: dict[str, cs.SX]) -> SchemeTerms:
         """Observer (22)-(25), (47) with oracle injections, and the law (51)-(53), (57)."""

@@ -18,9 +18,9 @@ How small both can be made at best is :func:`best_possible`: the optimal-control
     min  w ∫ e_m² dt + (1 − w) ∫ e_l² dt + r ∫ u² dt,   subject to eq (1) from x0, |u| ≤ u_max,
 
 solved over the whole horizon with the whole reference known in advance (non-causal, no
-disturbances).  No controller, causal or not, reaches a point below the curve it traces over
-w: a controller is Pareto-dominated by the optimum of some w, and can be beaten on both angles
-only if its own point lies above that curve.
+disturbances).  For every w, no controller (causal or not) has a smaller
+w·rms(e_m)² + (1 − w)·rms(e_l)² than the optimum: the optima over w bound from below every point
+(rms(e_m), rms(e_l)) a controller can reach on the nominal plant.
 """
 
 from __future__ import annotations
@@ -96,10 +96,20 @@ def best_possible(scenario: Scenario, params: Params, weight: float = 0.5, *, dt
     r : float
         Small input weight (regularisation).
     """
+    def _number(name: str, v: object) -> float:
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not np.isfinite(v):
+            raise SfjmError(f"{name}={v!r} must be a finite number")
+        return float(v)
+
+    weight, dt, r = _number("weight", weight), _number("dt", dt), _number("r", r)
     if not 0.0 < weight < 1.0:
         raise SfjmError(f"weight={weight!r} must lie in (0, 1)")
     if not dt > 0 or scenario.t_end / dt > 20000:
         raise SfjmError(f"dt={dt!r} must be > 0 and give at most 20000 intervals over t_end = {scenario.t_end}")
+    if r < 0:
+        raise SfjmError(f"r={r!r} must be >= 0")
+    if u_max is not None and not _number("u_max", u_max) > 0:
+        raise SfjmError(f"u_max={u_max!r} must be > 0 (or None for no bound)")
     m = model or default_model()
     f = cs.Function("sfjm_nominal", [m.x, m.u, m.p], [m.f_nominal])
     n = int(round(scenario.t_end / dt))

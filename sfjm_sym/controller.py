@@ -219,7 +219,7 @@ def controller_state0(lam_x: np.ndarray, cfg: ControllerConfig, e0: Any) -> Any:
     """
     lam = np.asarray(lam_x, dtype=float)
     if isinstance(e0, (cs.SX, cs.MX)):
-        phi0 = cs.DM(lam).T @ e0 if cfg.surface_offset_rate > 0 else cs.SX(0)
+        phi0 = cs.DM(lam).T @ e0 if cfg.surface_offset_rate > 0 else 0
         return cs.vertcat(0, cfg.u_n0, cfg.k_xi0, phi0)
     phi0 = float(lam @ np.asarray(e0, dtype=float)) if cfg.surface_offset_rate > 0 else 0.0
     return np.array([0.0, cfg.u_n0, cfg.k_xi0, phi0])

@@ -30,11 +30,11 @@ import casadi as cs
 import numpy as np
 
 from .closed_loop_schemes import ImplementableScheme
-from .controller import controller_state0, zero_dynamics_gains
 from .errors import SfjmError
 from .model import STATE_NAMES, default_model
 from .params import Params
 from .scenarios import Scenario
+from .simulate import steps_of
 
 __all__ = ["controller_step_function", "controller_delta_function", "controller_init_function", "plant_step_function",
            "sampled_closed_loop", "SampledRun", "NR", "NZ"]
@@ -93,12 +93,10 @@ def controller_delta_function(scheme: ImplementableScheme, dt: float = 1e-3, met
 
 
 def controller_init_function(scheme: ImplementableScheme) -> cs.Function:
-    """``sfjm_ctrl_init(y0, r0) -> z0`` (the same initial state as :meth:`ImplementableScheme.z0`)."""
+    """``sfjm_ctrl_init(y0, r0) -> z0``: :meth:`ImplementableScheme.initial_state` (as the simulation's z0)."""
     y0 = cs.SX.sym("y0", 4)
     r0 = cs.SX.sym("r0", NR)
-    lam = zero_dynamics_gains(scheme.params, scheme.config.omega)
-    z0 = cs.vertcat(y0, cs.SX.zeros(4), controller_state0(lam, scheme.config, y0 - r0[:4]))
-    return cs.Function("sfjm_ctrl_init", [y0, r0], [z0], ["y0", "r0"], ["z0"])
+    return cs.Function("sfjm_ctrl_init", [y0, r0], [scheme.initial_state(y0, r0[:4])], ["y0", "r0"], ["z0"])
 
 
 def plant_step_function(params: Params, dt: float = 1e-3) -> cs.Function:
@@ -142,7 +140,7 @@ def sampled_closed_loop(scenario: Scenario, params: Params, scheme: Implementabl
     """Plant step + controller step in a loop: the reference of the SIL tests (same functions as the C)."""
     dt = _check_dt(dt)
     t_end = scenario.t_end if t_end is None else t_end
-    n = int(round(t_end / dt))
+    n = steps_of(t_end, dt)
     ctrl = controller_step_function(scheme, dt)
     init = controller_init_function(scheme)
     plant = plant_step_function(params, dt)

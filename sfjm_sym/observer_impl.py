@@ -188,15 +188,27 @@ def design_implementable(params: Params, decay: float | None = None, *, weights:
     for name, val in (("decay", decay), ("margin", margin)):
         if isinstance(val, bool) or not isinstance(val, (int, float)) or not np.isfinite(val) or val <= 0:
             raise SfjmError(f"{name}={val!r} must be a finite number > 0")
-    w = tuple(float(x) for x in weights)
+    try:
+        w = tuple(float(x) for x in weights)
+    except (TypeError, ValueError):
+        w = ()
     if len(w) != 8 or not all(np.isfinite(x) and x > 0 for x in w):
         raise SfjmError(f"weights={weights!r} must be 8 finite numbers > 0 (x (4), v, d_l, u_s, d_s)")
     m = impl_matrices(params)
     # Preconditioning only: X = D X̃ D with D = diag(Σ_ii^(-1/2)) from the ARE of the same weights
     # (the LMIs below are congruent to the ones in the docstring; the result is re-checked in
     # original coordinates in numpy).
-    Sig = sla.solve_continuous_are((m.A + float(decay) * np.eye(8)).T, m.C.T, np.diag(w), np.eye(4))
-    d = 1.0 / np.sqrt(np.diag(Sig))
+    try:
+        Sig = sla.solve_continuous_are((m.A + float(decay) * np.eye(8)).T, m.C.T, np.diag(w), np.eye(4))
+        d = 1.0 / np.sqrt(np.diag(Sig))
+    except (ValueError, np.linalg.LinAlgError) as exc:
+        d, why = np.array([np.nan]), str(exc)
+    else:
+        why = "its Riccati equation has no positive definite solution"
+    if not np.all(np.isfinite(d)):
+        raise InfeasibleDesign(f"implementable design (decay={decay}, weights={w}): {why}; try a smaller decay "
+                               f"(the tuning uses {tuning_for(params).observer_decay})",
+                               {"scheme": "implementable", "decay": decay, "status": "are_failed"})
     D, Di = np.diag(d), np.diag(1.0 / d)
     At, Ct, Gt = D @ m.A @ Di, m.C @ Di, D @ m.G
     Xv = cp.Variable((8, 8), symmetric=True)

@@ -219,7 +219,7 @@ def preset(name: str) -> Params:
     """
     try:
         return PRESETS[name]
-    except KeyError:
+    except (KeyError, TypeError):  # TypeError: not hashable (a list from a file)
         raise ParameterError(
             f"unknown parameter preset {name!r}; valid presets: {', '.join(PRESETS)}"
         ) from None
@@ -247,7 +247,10 @@ def _from_mapping(data: Mapping[str, Any], source: str) -> Params:
         except ParameterError as exc:
             raise ParameterError(f"{source}: {exc}") from None
     base_name = data.get("base")
-    base = preset(base_name) if base_name is not None else None
+    try:
+        base = preset(base_name) if base_name is not None else None
+    except ParameterError as exc:
+        raise ParameterError(f"{source}: key 'base': {exc}") from None
     valid = [f.name for f in fields(Params)] + ["base"]
     unknown = set(data) - set(valid)
     if unknown:

@@ -74,4 +74,4 @@ def embedded_set(preset_name: str = EMBEDDED_PRESET, scenario: str = SIL_SCENARI
         "sfjm_plant_step": plant_step_function(params, dt),
         **_scenario_functions(sc, params),
     }
-    return EmbeddedSet(params, scheme, sc, dt, funs)
+    return EmbeddedSet(params, scheme, sc, float(dt), funs)

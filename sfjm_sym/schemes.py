@@ -13,9 +13,21 @@ from .params import Params
 
 __all__ = ["SCHEMES", "make_scheme", "register"]
 
+def _baseline(name: str, cls: Callable[[Params], Any]) -> Callable[..., Any]:
+    """Factory of a baseline: it has no gains file and no tuning, so either is an error, not ignored."""
+
+    def factory(params: Params, gains: Any = None, tuning: Any = None) -> Any:
+        for opt, val in (("--gains", gains), ("--tuning", tuning)):
+            if val is not None:
+                raise SfjmError(f"{opt} applies to the schemes 'implementable' and 'paper', not the baseline {name!r}")
+        return cls(params)
+
+    return factory
+
+
 _FACTORIES: dict[str, Callable[..., Any]] = {
-    "lqr": lambda params, **kw: LQRIntegral(params),
-    "smc": lambda params, **kw: ConventionalSMC(params),
+    "lqr": _baseline("lqr", LQRIntegral),
+    "smc": _baseline("smc", ConventionalSMC),
 }
 
 

@@ -20,7 +20,7 @@ from .model import EXO_NAMES, STATE_NAMES, SFJMModel, default_model
 from .params import Params
 from .scenarios import Scenario
 
-__all__ = ["Scheme", "SchemeTerms", "ClosedLoop", "Trajectory", "SimulationError", "closed_loop", "simulate",
+__all__ = ["Scheme", "SchemeTerms", "ClosedLoop", "Trajectory", "SimulationError", "closed_loop", "simulate", "steps_of",
            "simulate_reference", "metrics"]
 
 
@@ -149,6 +149,14 @@ def _check(traj: np.ndarray, t: np.ndarray, names: list[str], bound: float) -> N
         raise SimulationError(f"simulation stopped at t = {t[k]:.4f} s: {names[j]} is {what}")
 
 
+def steps_of(t_end: float, dt: float) -> int:
+    """Number of fixed steps of length ``dt`` over [0, t_end]; at least one, else a clear error."""
+    n = int(round(t_end / dt)) if np.isfinite(t_end) else 0
+    if n < 1:
+        raise SfjmError(f"horizon t_end={t_end!r} s is shorter than one step dt={dt!r} s; use t_end >= dt")
+    return n
+
+
 def simulate(cl: ClosedLoop, dt: float = 1e-3, t_end: float | None = None, bound: float = 1e6,
              compiled: bool = False) -> Trajectory:
     """Fixed-step RK4 of the closed loop as one ``mapaccum`` CasADi function.
@@ -164,7 +172,7 @@ def simulate(cl: ClosedLoop, dt: float = 1e-3, t_end: float | None = None, bound
     if not (dt > 0 and np.isfinite(dt)):
         raise SfjmError(f"step dt={dt!r} must be a positive number")
     t_end = cl.scenario.t_end if t_end is None else t_end
-    n = int(round(t_end / dt))
+    n = steps_of(t_end, dt)
     step = _rk4_step(cl, dt)
     sim = step.mapaccum("sfjm_rk4_sim", n)
     if compiled:

@@ -61,17 +61,19 @@ class Tuning:
     alpha_c: float = 1.0
 
     def __post_init__(self) -> None:
-        w = tuple(self.observer_weights)
+        w = tuple(self.observer_weights) if isinstance(self.observer_weights, (list, tuple)) else ()
         if len(w) != 8 or not all(isinstance(v, (int, float)) and np.isfinite(v) and v > 0 for v in w):
-            raise ParameterError(f"observer_weights={w!r} must be 8 finite numbers > 0")
+            raise ParameterError(f"observer_weights={self.observer_weights!r} must be 8 finite numbers > 0")
         object.__setattr__(self, "observer_weights", tuple(float(v) for v in w))
         for name in ("observer_decay", "paper_decay", "f_star", "d_star", "tau", "w_delta", "alpha_c"):
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, (int, float)) or not np.isfinite(v) or v < 0 or (
                     v == 0 and name.endswith("decay")):
                 raise ParameterError(f"tuning {name}={v!r} must be a finite number {'> 0' if name.endswith('decay') else '>= 0'}")
-        if len(self.paper_L) != 2:
-            raise ParameterError(f"paper_L={self.paper_L!r} must have 2 entries (L is 2x1, E10)")
+        L = tuple(self.paper_L) if isinstance(self.paper_L, (list, tuple)) else ()
+        if len(L) != 2 or not all(isinstance(v, (int, float)) and not isinstance(v, bool) and np.isfinite(v) for v in L):
+            raise ParameterError(f"paper_L={self.paper_L!r} must be 2 finite numbers (L is 2x1, E10)")
+        object.__setattr__(self, "paper_L", tuple(float(v) for v in L))
 
     def as_dict(self) -> dict[str, Any]:
         """Plain-data form (the controller config as a dict)."""
@@ -111,16 +113,13 @@ def load_tuning(path: str | Path, base: Tuning | None = None) -> Tuning:
     if unknown:
         raise ParameterError(f"{p}: unknown key(s) {sorted(unknown)}; valid: {sorted(valid)}")
     changes = dict(data)
-    if "controller" in changes:
-        ctl = changes["controller"]
-        cvalid = {f.name for f in fields(ControllerConfig)}
-        if not isinstance(ctl, Mapping) or set(ctl) - cvalid:
-            raise ParameterError(f"{p}: [controller] keys must be among {sorted(cvalid)}")
-        changes["controller"] = replace(base.controller, **ctl)
-    for k in ("observer_weights", "paper_L"):
-        if k in changes:
-            changes[k] = tuple(changes[k])
     try:
+        if "controller" in changes:
+            ctl = changes["controller"]
+            cvalid = {f.name for f in fields(ControllerConfig)}
+            if not isinstance(ctl, Mapping) or set(ctl) - cvalid:
+                raise ParameterError(f"[controller] keys must be among {sorted(cvalid)}")
+            changes["controller"] = replace(base.controller, **ctl)
         return replace(base, **changes)
     except (TypeError, ParameterError) as exc:
         raise ParameterError(f"{p}: {exc}") from None

@@ -5,6 +5,7 @@ import inspect
 import pkgutil
 
 import sfjm_sym
+from ci_policy import in_ci
 
 
 def _public_modules():
@@ -13,8 +14,8 @@ def _public_modules():
             continue
         try:
             yield importlib.import_module(f"sfjm_sym.{info.name}")
-        except ImportError as exc:  # optional extras (cvxpy, fmpy) missing: nothing to check there
-            if "sfjm_sym" in str(exc):
+        except ImportError as exc:  # optional extras (cvxpy, fmpy) missing: nothing to check there, except in CI
+            if "sfjm_sym" in str(exc) or in_ci():
                 raise
 
 

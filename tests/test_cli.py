@@ -76,3 +76,52 @@ def test_simulate_json_and_tuning_file(tmp_path):
     t.write_text("bogus = 1\n")
     r = sfjm("simulate", "case1-corrected", "--tuning", str(t))
     assert r.returncode == 2 and "unknown key(s) ['bogus']" in r.stderr
+
+
+def test_simulate_with_gains_file_and_bad_options(tmp_path):
+    """--gains of the implementable scheme reproduces the default design; baselines reject --gains/--tuning;
+    a params file in a subfolder still gives flat output names; a horizon below one step is a clear error."""
+    g = tmp_path / "gi.json"
+    assert sfjm("design", "--scheme", "implementable", "--params", "classic", "-o", str(g)).returncode == 0
+    r = sfjm("simulate", "case1-corrected", "--gains", str(g), "--json")
+    assert r.returncode == 0, r.stderr
+    r0 = sfjm("simulate", "case1-corrected", "--json")
+    assert json.loads(r.stdout)["metrics"]["theta_l_rms"] == pytest.approx(
+        json.loads(r0.stdout)["metrics"]["theta_l_rms"], rel=1e-6)
+    r = sfjm("simulate", "case1-corrected", "--scheme", "lqr", "--gains", str(g))
+    assert r.returncode == 2 and "--gains applies to the schemes" in r.stderr and "Traceback" not in r.stderr
+    sub = tmp_path / "sub"
+    sub.mkdir()
+    (sub / "p.toml").write_text('base = "classic"\n')
+    out = tmp_path / "o"
+    r = sfjm("simulate", "case1-corrected", "--scheme", "lqr", "--params", str(sub / "p.toml"), "--out", str(out))
+    assert r.returncode == 0, r.stderr
+    assert (out / "case1-corrected_lqr_p.csv").is_file()
+    (sub / "q.toml").write_text('base = ["classic"]\n')
+    r = sfjm("simulate", "case1-corrected", "--params", str(sub / "q.toml"))
+    assert r.returncode == 2 and "key 'base'" in r.stderr and "Traceback" not in r.stderr
+    sc = tmp_path / "tiny.toml"
+    sc.write_text('name = "tiny"\nt_end = 1e-5\nx0 = [0.0, 0.0, 0.0, 0.0]\n[signals]\n[references]\nkind = "explicit"\n'
+                  'theta_mr = []\ntheta_lr = []\nw_mr = []\nw_lr = []\n')
+    r = sfjm("simulate", str(sc), "--scheme", "lqr")
+    assert r.returncode == 2 and "shorter than one step" in r.stderr, r.stderr
+
+
+@pytest.mark.parametrize("text,needle", [("observer_weights = 5\n", "observer_weights=5 must be"),
+                                         ('paper_L = ["a", "b"]\n', "paper_L=['a', 'b'] must be"),
+                                         ("observer_decay = 1e6\n", "try a smaller decay")])
+def test_bad_tuning_files_are_clear(tmp_path, text, needle):
+    t = tmp_path / "t.toml"
+    t.write_text(text)
+    r = sfjm("simulate", "case1-corrected", "--tuning", str(t))
+    assert r.returncode != 0 and needle in r.stderr and "Traceback" not in r.stderr, r.stderr
+
+
+def test_codegen_and_fmu_out_checked(tmp_path):
+    f = tmp_path / "file"
+    f.write_text("x")
+    for cmd in (("codegen", "--out", str(f)), ("codegen", "--out", ""), ("fmu", "--out", str(f / "sub")),
+                ("fmu", "--out", "")):
+        r = sfjm(*cmd)
+        assert r.returncode == 2 and ("--out" in r.stderr or "cannot create" in r.stderr), (cmd, r.stderr)
+        assert "Traceback" not in r.stderr

@@ -127,3 +127,7 @@ def test_best_possible_is_a_lower_bound_and_realizable(runs):
         coarse.theta_l_rms ** 2 + coarse.theta_m_rms ** 2 - 1e-9
     with pytest.raises(SfjmError, match="weight=1.5 must lie in"):
         best_possible(sc, CLASSIC, 1.5)
+    with pytest.raises(SfjmError, match="u_max=-1.0 must be > 0"):
+        best_possible(sc, CLASSIC, 0.5, u_max=-1.0)
+    with pytest.raises(SfjmError, match="dt='x' must be a finite number"):
+        best_possible(sc, CLASSIC, 0.5, dt="x")  # type: ignore[arg-type]

@@ -9,9 +9,7 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
 import re
-import shutil
 import subprocess
 from functools import lru_cache
 from pathlib import Path
@@ -24,21 +22,14 @@ from codegen.c_emit import (CONTROLLER_FUNCTIONS, LOW_PRECISION_CONTROLLER_FUNCT
                             Z_NAMES)
 from codegen.cli import DEFAULT_OUT, check_generated, cmd_codegen
 from codegen.options import FLOAT_FLAGS, FORCED_FLAGS, STRICT_FLAGS, CodegenError, CodegenOptions
+from ci_policy import require_tool
 from sfjm_sym.registry import embedded_set
 
 GEN = DEFAULT_OUT
-INSTALL_HINT = "run scripts/install-toolchains.sh"
 
 
-def require(tool: str) -> str:
-    """Path of ``tool``; missing: fail in CI (``CI=true``), skip with the reason locally."""
-    path = shutil.which(tool)
-    if path:
-        return path
-    msg = f"{tool} not found ({INSTALL_HINT})"
-    if os.environ.get("CI", "").lower() in ("1", "true", "yes"):
-        pytest.fail(msg)
-    pytest.skip(msg)
+#: path of a tool; missing: fail in CI (``CI=true``), skip locally (tests/ci_policy.py); used by test_codegen_arm too
+require = require_tool
 
 
 def run(cmd: list[str], cwd: Path | None = None) -> subprocess.CompletedProcess:
@@ -309,21 +300,13 @@ def test_sil_double_equals_python_closed_loop(sil_x86):
     assert max(e.values()) <= 1e-12, e
 
 
-#: the float band the tests hold: the float controller must track the double one to 1e-5 rad and 1e-3 V
-#: (0.1 % of |u|); the issue's tighter target is checked below, non-strictly, and the measured values printed
-FLOAT_BAND = {"angles": 1e-5, "u": 1e-3}
-#: the issue's float target
+#: the issue's float target: single-precision controller vs the double Python reference (double plant)
 FLOAT_TARGET = {"angles": 1e-6, "u": 1e-5}
-
-
-def test_sil_float_within_float_band(sil_x86):
-    e = sil_errors(sil_x86["float"], python_reference())
-    print(f"\nSIL float vs Python (double): {e}")
-    assert e["angles"] <= FLOAT_BAND["angles"] and e["u"] <= FLOAT_BAND["u"], e
 
 
 def test_sil_float_within_issue_target(sil_x86):
     e = sil_errors(sil_x86["float"], python_reference())
+    print(f"\nSIL float vs Python (double): {e}")
     assert e["angles"] <= FLOAT_TARGET["angles"] and e["u"] <= FLOAT_TARGET["u"], e
 
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 import re
 
 import pytest
-from test_codegen import (FLOAT_BAND, FORCED_FLAGS, GEN, STRICT_FLAGS, make, python_reference, read_csv, require,
+from test_codegen import (FLOAT_TARGET, FORCED_FLAGS, GEN, STRICT_FLAGS, make, python_reference, read_csv, require,
                           run, sil_errors, stack_usage, worst_step_stack)
 
 from codegen.options import FLOAT_FLAGS
@@ -68,21 +68,18 @@ def sil_x86(tmp_path_factory):
 
 
 def test_qemu_arm_sil_double(sil_arm, sil_x86):
-    """Same C, other libm: ARM glibc's sin differs from x86's in the last bit at some arguments, and
-    the sliding-mode loop amplifies that; the angles stay at 1e-15, u and z at ~1e-11."""
+    """Same C, other libm (ARM glibc's sin can differ from x86's in the last bit): the double SIL on
+    ARM stays within 1e-12 of the Python reference and of the x86 SIL, for every column."""
     e_py = sil_errors(sil_arm["double"], python_reference())
     e_x86 = sil_errors(sil_arm["double"], sil_x86["double"])
     print(f"\nARM (qemu) double SIL: vs Python {e_py}; vs x86 {e_x86}")
-    assert e_py["angles"] <= 1e-12 and e_py["velocities"] <= 1e-10 and e_py["u"] <= 1e-9 and e_py["z"] <= 1e-8
-
-
-def test_qemu_arm_sil_double_within_1e_12(sil_arm):
-    assert max(sil_errors(sil_arm["double"], python_reference()).values()) <= 1e-12
+    assert max(e_py.values()) <= 1e-12, e_py
+    assert max(e_x86.values()) <= 1e-12, e_x86
 
 
 def test_qemu_arm_sil_float(sil_arm, sil_x86):
     e_py = sil_errors(sil_arm["float"], python_reference())
     e_x86 = sil_errors(sil_arm["float"], sil_x86["float"])
     print(f"\nARM (qemu) float SIL: vs Python {e_py}; vs x86 float {e_x86}")
-    assert e_py["angles"] <= FLOAT_BAND["angles"] and e_py["u"] <= FLOAT_BAND["u"]
+    assert e_py["angles"] <= FLOAT_TARGET["angles"] and e_py["u"] <= FLOAT_TARGET["u"]
     assert e_x86["angles"] <= 1e-6 and e_x86["u"] <= 1e-5

@@ -48,22 +48,36 @@ def test_sigma_equals_u_n_plus_injection(switching, offset):
     e, a, b, inj, cst = (cs.SX.sym(n, k) for n, k in (("e", 4), ("a", 4), ("b", 4), ("inj", 4), ("c", 4)))
     law = sliding_mode_law(lam, cfg, e=e, edot_model0=a, edot_u=b, injection=inj, cstate=cst)
     f = cs.Function("f", [e, a, b, inj, cst], [law.u, law.sigma, law.s, law.dstate])
+    sw = {"sign": np.sign, "sat": lambda x: np.clip(x / cfg.eps, -1, 1), "tanh": lambda x: np.tanh(x / cfg.eps)}
     rng = np.random.default_rng(0)
-    for _ in range(20):
+    inside = 0
+    for k in range(40):
         ev, av, injv, cv = rng.normal(size=4), rng.normal(size=4), rng.normal(size=4), rng.normal(size=4)
+        cv[2] = abs(cv[2])  # k̂_ξ ≥ 0
         if offset == 0:
             cv[3] = 0.0  # φ ≡ 0 when the offset is off (φ(0) = 0, dφ/dt = 0)
+        if k % 2:  # put σ = u_n + β2 λ·inj inside the deadzone |σ| ≤ ρ: u_n := −β2 λ·inj + small
+            cv[1] = -cfg.beta2 * lam @ injv + 0.5 * cfg.rho * rng.uniform(-1, 1)
         bv = np.array([0, 0, 21.6, 0])
         u, sigma, s, ds = (np.array(v.full()).ravel() for v in f(ev, av, bv, injv, cv))
-        assert sigma[0] == pytest.approx(cv[1] + cfg.beta2 * lam @ injv, abs=1e-10)
+        sig = cv[1] + cfg.beta2 * lam @ injv
+        assert sigma[0] == pytest.approx(sig, abs=1e-10)
         assert s[0] == pytest.approx(lam @ ev - cv[3], abs=1e-12)  # (48); s̃ = λ·e − φ (E21)
-        # (57): adaptive gain frozen inside the deadzone
-        assert (ds[2] == 0) == (abs(sigma[0]) <= cfg.rho)
+        assert ds[0] == pytest.approx(s[0], abs=1e-12)  # d/dt ∫s̃ = s̃
+        # (52) with the chosen switching function, evaluated in numpy
+        assert ds[1] == pytest.approx(-(cv[2] + cfg.eta) * sw[switching](sig) - cfg.k_a * sig, rel=1e-9, abs=1e-9)
+        # (53), (57): k̂ grows as γ|σ| outside the deadzone, frozen inside
+        if abs(sig) <= cfg.rho:
+            inside += 1
+            assert ds[2] == 0.0
+        else:
+            assert ds[2] == pytest.approx(cfg.gamma * abs(sig), rel=1e-12)
         assert ds[3] == pytest.approx(-offset * cv[3], abs=1e-14)
         # independent evaluation of (51) (with dφ/dt = −cφ in ṡ̃)
         u_ref = (cv[1] - cfg.beta1 * (lam @ ev - cv[3]) - cfg.beta3 * cv[0]
                  - cfg.beta2 * (lam @ av + offset * cv[3])) / (cfg.beta2 * lam @ bv)
         assert u[0] == pytest.approx(u_ref, rel=1e-12)
+    assert 10 <= inside <= 30  # both branches of the deadzone were exercised
 
 
 def test_surface_offset_initial_state():

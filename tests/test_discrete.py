@@ -1,6 +1,7 @@
 """Sampled controller and plant steps (the functions emitted as C) vs the continuous closed loop."""
 
 import numpy as np
+import pytest
 
 from sfjm_sym.discrete import plant_step_function, sampled_closed_loop
 from sfjm_sym.params import preset
@@ -47,3 +48,22 @@ def test_registry_functions_and_signatures():
     assert step.name_in() == ["t", "z", "y", "r"] and step.name_out() == ["u", "z_next"]
     assert step.size1_in(1) == es.nz and step.size1_in(3) == es.nr
     assert len(es.gains_hash()) == 64
+
+
+def test_ctrl_init_equals_simulation_initial_state():
+    """sfjm_ctrl_init(y(0), r(0)) is the z(0) of the continuous simulation, incl. φ(0) = λ·(y(0) − x_r(0)) (E21)."""
+    from sfjm_sym.controller import zero_dynamics_gains
+
+    es = embedded_set()
+    sc = load_scenario("case1-corrected")  # starts off the surface: s(0) = λ·e(0) ≈ −20 on classic
+    z_sim = es.scheme.z0(sc, es.params)
+    y0 = np.asarray(sc.x0, dtype=float)  # Case 1: no sensor fault, y(0) = x(0)
+    r0 = np.asarray(sc.reference_values(np.array([0.0]), es.params, order=1))[:, 0, :].ravel()
+    z_c = np.array(es.functions["sfjm_ctrl_init"](y0, r0).full()).ravel()
+    np.testing.assert_array_equal(z_c, z_sim)
+    cfg = es.scheme.config
+    lam = zero_dynamics_gains(es.params, cfg.omega)
+    assert cfg.surface_offset_rate > 0
+    by_hand = np.r_[y0, np.zeros(4), 0.0, cfg.u_n0, cfg.k_xi0, lam @ (y0 - r0[:4])]  # [x̂; v̂..d̂_s; ∫s̃, u_n, k̂, φ]
+    np.testing.assert_allclose(z_c, by_hand, rtol=1e-14, atol=0)
+    assert abs(z_c[11]) > 1.0

@@ -19,7 +19,10 @@ import casadi as cs
 import numpy as np
 import pytest
 
-fmpy = pytest.importorskip("fmpy", reason="fmpy is needed for the FMU tests (extra 'fmu')")
+from ci_policy import missing as _missing  # noqa: E402
+from ci_policy import require_module  # noqa: E402
+
+fmpy = require_module("fmpy", "fmpy is needed for the FMU tests (extra 'fmu')")
 from fmpy import extract, read_model_description, simulate_fmu  # noqa: E402
 from fmpy.fmi1 import FMICallException  # noqa: E402
 from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,  # noqa: E402
@@ -136,13 +139,6 @@ def test_switch_gating_is_bitwise_the_registry_exo(es):
     table = switch_table(es.scenario)
     assert {p.value for p in table.params} == {b for b in es.scenario.breakpoints() if b != 11.0}
     assert check_against_registry(es.scenario, table, es.functions["sfjm_sil_exo"], T_END) == 0.0
-
-
-def _missing(msg: str) -> None:
-    """A tool is missing: fail in CI (``CI=true``, scripts/install-toolchains.sh installs it), skip locally."""
-    if os.environ.get("CI", "").lower() in ("1", "true", "yes"):
-        pytest.fail(msg)
-    pytest.skip(msg)
 
 
 @pytest.mark.parametrize("name", NAMES)
@@ -327,23 +323,27 @@ def _cosim(built, es, t_end: float):
 
 
 def test_cosimulation_plant_and_controller_reproduce_sampled_closed_loop(built, es, reference):
-    """Python master, plant CS + controller CS at 1 ms, Case 2, 20 s: ≤ 1e-9 of sampled_closed_loop."""
+    """Python master, plant CS + controller CS at 1 ms, Case 2, 20 s: ≤ 1e-12 of sampled_closed_loop (measured 0)."""
     X, U = _cosim(built, es, T_END)
     dx, du = np.max(np.abs(X - reference.x)), np.max(np.abs(U - reference.u))
     print(f"co-simulation vs sampled_closed_loop: max|dx| = {dx:.3e}, max|du| = {du:.3e}")
-    assert dx <= 1e-9 and du <= 1e-9
+    assert dx <= 1e-12 and du <= 1e-12  # measured 0
 
 
 def test_closed_loop_fmu_reproduces_sampled_closed_loop(built, es, reference):
-    names = list(STATE_NAMES) + ["u", "xhat_theta_l", "k_xi_hat", "phi"]
+    from codegen.fmu.models import Z_NAMES
+
+    names = list(STATE_NAMES) + ["u", *Z_NAMES]
     r = simulate_fmu(str(built["sfjm_closed_loop"]), stop_time=T_END, output_interval=es.dt, output=names)
     n = len(reference.t)
     np.testing.assert_allclose(r["time"][:n], reference.t, rtol=0, atol=1e-9)
     X = np.stack([r[s] for s in STATE_NAMES], 1)[:n]
+    Z = np.stack([r[s] for s in Z_NAMES], 1)[:n]
+    assert Z.shape[1] == reference.z.shape[1] == es.nz
     dx, du = np.max(np.abs(X - reference.x)), np.max(np.abs(r["u"][:n] - reference.u))
-    dz = max(np.max(np.abs(r[name][:n] - reference.z[:, i])) for i, name in ((10, "k_xi_hat"), (11, "phi")))
-    print(f"sfjm_closed_loop vs sampled_closed_loop: max|dx| = {dx:.3e}, max|du| = {du:.3e}, max|dk|, |dphi| = {dz:.3e}")
-    assert dx <= 1e-9 and du <= 1e-9 and dz <= 1e-9
+    dz = np.max(np.abs(Z - reference.z))
+    print(f"sfjm_closed_loop vs sampled_closed_loop: max|dx| = {dx:.3e}, max|du| = {du:.3e}, max|dz| = {dz:.3e}")
+    assert dx <= 1e-12 and du <= 1e-12 and dz <= 1e-12  # same CasADi C, same operations: measured 0
 
 
 def test_closed_loop_switch_time_parameter_moves_the_fault(built, es):
@@ -433,7 +433,7 @@ def test_me_plant_time_event_follows_switch_parameter(built):
 
 
 def test_fmutool_check_passes(built):
-    pytest.importorskip("fmu_manipulation_toolbox", reason="fmu-manipulation-toolbox not installed")
+    require_module("fmu_manipulation_toolbox", "fmu-manipulation-toolbox not installed (extra 'fmu')")
     exe = shutil.which("fmutool") or str(Path(fmpy.__file__).parents[4] / "bin" / "fmutool")
     for name in NAMES:
         out = subprocess.run([exe, "-input", str(built[name]), "-check"], capture_output=True, text=True)
@@ -446,7 +446,7 @@ def test_fmutool_check_passes(built):
 def test_container_runtime_runs_me_plant_like_fmpy(built, es, reference, tmp_path):
     """fmu-manipulation-toolbox's container (its own C runtime, RK4 at 1 ms, time events) as a second
     importer of the ME plant, against fmpy's CVode."""
-    pytest.importorskip("fmu_manipulation_toolbox", reason="fmu-manipulation-toolbox not installed")
+    require_module("fmu_manipulation_toolbox", "fmu-manipulation-toolbox not installed (extra 'fmu')")
     exe = shutil.which("fmucontainer") or str(Path(fmpy.__file__).parents[4] / "bin" / "fmucontainer")
     shutil.copy(built["sfjm_plant_me"], tmp_path)
     (tmp_path / "c.json").write_text(json.dumps({
@@ -477,7 +477,7 @@ def test_container_runtime_runs_me_plant_like_fmpy(built, es, reference, tmp_pat
 
 
 def test_closed_loop_fmu_matches_c_sil(built, es, tmp_path):
-    """sfjm_closed_loop against the embedded-C SIL (generated/c, `make sil`, double): ≤ 1e-9."""
+    """sfjm_closed_loop against the embedded-C SIL (generated/c, `make sil`, double): ≤ 1e-12 (measured 0)."""
     gen = Path(__file__).resolve().parents[1] / "generated" / "c"
     if not (gen / "Makefile").exists() or shutil.which("make") is None or shutil.which("cc") is None:
         _missing("generated/c (embedded C) or make/cc not available")
@@ -491,4 +491,4 @@ def test_closed_loop_fmu_matches_c_sil(built, es, tmp_path):
     dx, du = np.max(np.abs(X - Xs)), np.max(np.abs(r["u"][:n] - sil["u"]))
     dk = np.max(np.abs(r["k_xi_hat"][:n] - sil["z_k_xi_hat"]))
     print(f"sfjm_closed_loop vs C SIL: max|dx| = {dx:.3e}, max|du| = {du:.3e}, max|dk| = {dk:.3e}")
-    assert dx <= 1e-9 and du <= 1e-9 and dk <= 1e-9
+    assert dx <= 1e-12 and du <= 1e-12 and dk <= 1e-12

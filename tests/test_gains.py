@@ -57,7 +57,11 @@ def test_model_hash_mismatch(files, tmp_path):
     assert any("model_hash" in p for p in problems)
     assert any("param_vector" in p for p in problems)
     assert model_hash("paper", preset("printed")) != model_hash("paper", preset("classic"))
-    assert model_hash("paper", preset("classic")) == model_hash("paper", preset("classic"))
+    from dataclasses import replace
+    rebuilt = replace(preset("classic"), name="classic")  # an equal, separately built Params
+    assert rebuilt is not preset("classic")
+    assert model_hash("paper", rebuilt) == model_hash("paper", preset("classic"))
+    assert model_hash("paper", preset("classic")) != model_hash("implementable", preset("classic"))
 
 
 @pytest.mark.parametrize("edit,field", [

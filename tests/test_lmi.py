@@ -17,8 +17,11 @@ def test_lmi31_certificate_negative(name):
     assert cert.status == "optimal"
     assert cert.t_star < -0.5  # prototype: ≈ -0.86
     assert cert.t_star == pytest.approx(-0.86, abs=0.02)
-    # independent numpy re-evaluation of (31) at the optimizer: max eig = -t*
-    assert cert.lmi_max_eig_at_optimum == pytest.approx(-cert.t_star, rel=1e-3)
+    # independent numpy re-evaluation of (31) at the cvxpy optimizer: max eig = -t*
+    sol = {k: np.asarray(v) for k, v in cert.solution.items()}
+    worst = float(np.linalg.eigvalsh(lmi31_matrix(observer_matrices(preset(name)), **sol)).max())
+    assert worst == pytest.approx(-cert.t_star, rel=1e-5)
+    assert cert.lmi_max_eig_at_optimum == pytest.approx(worst, rel=1e-12)
     # the printed form (no P E_e) is structurally bounded by 0, never < 0
     assert -1e-6 <= cert.t_star_printed_form <= 1e-6
     assert cert.zero_entry_residual == 0.0

@@ -3,12 +3,12 @@
 from __future__ import annotations
 
 import math
-import shutil
 import subprocess
 
 import casadi as cs
 import numpy as np
 import pytest
+from ci_policy import require_tool
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.differentiate import derivative as scipy_derivative
@@ -189,8 +189,8 @@ def test_blend_segment_from_data_is_smooth_and_matches_zero_outside():
 
 
 # ---------------------------------------------------------------------------- C code
-@pytest.mark.skipif(shutil.which("gcc") is None, reason="no C compiler")
 def test_signal_expression_generates_c_that_agrees(tmp_path):
+    require_tool("gcc")
     s = example_signal()
     fun = cs.Function("sig_c", [T], [s.expr(T), s.derivative_expr(T, 1)])
     c_file = tmp_path / "sig_c.c"

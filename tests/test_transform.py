@@ -30,7 +30,7 @@ def structures(draw):
 
 @settings(max_examples=250, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.filter_too_much])
 @given(structures())
-def test_theorem1_random_structures(case):
+def _theorem1_random_structures(case):
     n, q, p, E_l, C, rng, r_s, r_N = case
     try:
         th0 = theorem1(E_l, C)
@@ -60,8 +60,12 @@ def test_theorem1_random_structures(case):
     _counter["n"] += 1
 
 
-def test_property_test_ran_enough_examples():
-    # runs after the property test in file order; hypothesis must have produced >= 200 valid structures
+def test_theorem1_random_structures():
+    """Theorem 1 on hypothesis-drawn (E_l, C) structures, checked in numpy; at least 200 of the 250 valid.
+
+    The property runs here (not as its own test) so that the count does not depend on test order."""
+    _counter["n"] = 0
+    _theorem1_random_structures()
     assert _counter["n"] >= 200, _counter["n"]
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import sys
 import time
 from pathlib import Path
 
@@ -27,17 +28,23 @@ def build_all(sources: str | Path, archives: str | Path) -> list[Path]:
 def cmd_fmu(out: str | None) -> int:
     """Build all FMUs: sources into ``out`` (default ``generated/fmu/``), archives into ``out``
     (default ``build/fmu/``).  Prints what it built; returns the exit status (0: success)."""
+    from sfjm_sym.errors import SfjmError
+
+    from ..options import output_dir
     from .emit import BuildError
 
-    sources = Path(out) if out else DEFAULT_SOURCES
-    archives = Path(out) if out else DEFAULT_ARCHIVES
+    try:
+        from fmpy import read_model_description
+    except ImportError as exc:  # before anything is written
+        raise SfjmError(f"sfjm fmu needs fmpy (the 'fmu' extra): {exc}") from None
+    sources = DEFAULT_SOURCES if out is None else output_dir(out, "sfjm fmu")
+    archives = DEFAULT_ARCHIVES if out is None else sources
     t0 = time.perf_counter()
     try:
         fmus = build_all(sources, archives)
     except BuildError as e:
-        print(f"sfjm fmu: C build failed:\n{e}")
+        print(f"sfjm fmu: C build failed:\n{e}", file=sys.stderr)
         return 1
-    from fmpy import read_model_description
 
     for f in fmus:
         md = read_model_description(str(f))

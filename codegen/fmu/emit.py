@@ -106,7 +106,10 @@ def compile_binary(source_root: Path, spec: FmuSpec, target: Path, cc: str | Non
     out.parent.mkdir(parents=True, exist_ok=True)
     cmd = [cc, *CFLAGS, "-I", str(source_root / "sources"), str(source_root / "sources" / spec.source_file),
            "-o", str(out), "-lm"]
-    proc = subprocess.run(cmd, capture_output=True, text=True)
+    try:
+        proc = subprocess.run(cmd, capture_output=True, text=True)
+    except OSError as exc:  # e.g. CC names a compiler that does not exist
+        raise BuildError(f"cannot run the C compiler {cc!r} (set CC to an installed compiler): {exc}") from None
     if proc.returncode != 0 or proc.stderr.strip():
         raise BuildError(f"{' '.join(cmd)}\n{proc.stdout}{proc.stderr}")
     return out
