@@ -29,7 +29,7 @@ import numpy as np
 from sfjm_sym.model import EXO_NAMES, OUTPUT_NAMES, STATE_NAMES
 from sfjm_sym.registry import EmbeddedSet, embedded_set
 
-from .options import FORCED_FLAGS, STRICT_FLAGS, VARIANTS, CodegenError, CodegenOptions
+from .options import FLOAT_FLAGS, FORCED_FLAGS, STRICT_FLAGS, VARIANTS, CodegenError, CodegenOptions
 
 __all__ = ["Plan", "plan", "emit_function", "render_support", "manifest", "generate", "to_single_precision",
            "CONTROLLER_FUNCTIONS", "LOW_PRECISION_CONTROLLER_FUNCTIONS", "controller_functions", "SIL_FUNCTIONS", "Z_NAMES", "R_NAMES", "SIL_COLUMNS"]
@@ -274,25 +274,34 @@ _INIT_C = """int sfjm_controller_init{suf}(sfjm_controller{suf} *c, const {T} y0
 _INIT_RESET_COMP = "  int i;\n  for (i = 0; i < SFJM_NZ; ++i) c->comp[i] = 0;\n"
 
 _WRAPPER_C = """{banner}#include "sfjm_ctrl{suf}.h"
-#include "sfjm_ctrl_step{suf}.h"
+#include "sfjm_ctrl_{core}{suf}.h"
 #include "sfjm_ctrl_init{suf}.h"
 
 {init}
 int sfjm_controller_step{suf}(sfjm_controller{suf} *c, {T} t, const {T} y[SFJM_NY], const {T} r[SFJM_NR],
                         {T} *u) {{
-  const {T} *arg[sfjm_ctrl_step{suf}_SZ_ARG];
-  {T} *res[sfjm_ctrl_step{suf}_SZ_RES];
+  const {T} *arg[sfjm_ctrl_{core}{suf}_SZ_ARG];
+  {T} *res[sfjm_ctrl_{core}{suf}_SZ_RES];
   int i, rc;
   arg[0] = &t;
   arg[1] = c->z;
   arg[2] = y;
   arg[3] = r;
   res[0] = u;
-  res[1] = c->z_next; /* CasADi outputs must not alias its inputs */
-  rc = sfjm_ctrl_step{suf}(arg, res, 0, 0, 0);
-  for (i = 0; i < SFJM_NZ; ++i) c->z[i] = c->z_next[i];
-  return rc;
+  res[1] = {res1}
+  rc = sfjm_ctrl_{core}{suf}(arg, res, 0, 0, 0);
+{update}  return rc;
 }}
+"""
+#: state update of the double wrapper: z := z_next (CasADi outputs must not alias its inputs)
+_UPDATE_COPY = "  for (i = 0; i < SFJM_NZ; ++i) c->z[i] = c->z_next[i];\n"
+#: state update of the single-precision wrapper: z += dz with compensated (Kahan) summation
+_UPDATE_KAHAN = """  for (i = 0; i < SFJM_NZ; ++i) {{  /* z += dz, compensated (Kahan) */
+    {T} d = c->dz[i] - c->comp[i];
+    {T} s = c->z[i] + d;
+    c->comp[i] = (s - c->z[i]) - d;
+    c->z[i] = s;
+  }}
 """
 
 _MAIN_SIL = r"""{banner}/* Software-in-the-loop: the Case 2 scenario closed loop, controller + plant, written as CSV.
@@ -398,34 +407,6 @@ def render_main_sil(p: Plan) -> str:
     return _MAIN_SIL.format(banner=p.banner(), header=",".join(SIL_COLUMNS))
 
 
-_WRAPPER_C_COMP = """{banner}#include "sfjm_ctrl{suf}.h"
-#include "sfjm_ctrl_delta{suf}.h"
-#include "sfjm_ctrl_init{suf}.h"
-
-{init}
-int sfjm_controller_step{suf}(sfjm_controller{suf} *c, {T} t, const {T} y[SFJM_NY], const {T} r[SFJM_NR],
-                        {T} *u) {{
-  const {T} *arg[sfjm_ctrl_delta{suf}_SZ_ARG];
-  {T} *res[sfjm_ctrl_delta{suf}_SZ_RES];
-  int i, rc;
-  arg[0] = &t;
-  arg[1] = c->z;
-  arg[2] = y;
-  arg[3] = r;
-  res[0] = u;
-  res[1] = c->dz;
-  rc = sfjm_ctrl_delta{suf}(arg, res, 0, 0, 0);
-  for (i = 0; i < SFJM_NZ; ++i) {{  /* z += dz, compensated (Kahan) */
-    {T} d = c->dz[i] - c->comp[i];
-    {T} s = c->z[i] + d;
-    c->comp[i] = (s - c->z[i]) - d;
-    c->z[i] = s;
-  }}
-  return rc;
-}}
-"""
-
-
 def _sources(p: Plan) -> tuple[list[str], list[str], list[str]]:
     lib_double = [f"{n}.c" for n in CONTROLLER_FUNCTIONS] + ["sfjm_ctrl.c"]
     lib_float = ([f"{n}_f32.c" for n in controller_functions("float")] + ["sfjm_ctrl_f32.c"]
@@ -434,7 +415,7 @@ def _sources(p: Plan) -> tuple[list[str], list[str], list[str]]:
     return lib_double, lib_float, sil
 
 
-_MK_F32 = """
+_MK_F32 = f"""
 $(BUILD)/sfjm_sil_f32: main_sil.c $(LIB_OBJ) $(SIL_OBJ)
 \t$(CC) $(CFLAGS) -DSFJM_SIL_F32 $^ -o $@ -lm
 
@@ -442,7 +423,7 @@ sil_f32: $(BUILD)/sfjm_sil_f32
 \t$(BUILD)/sfjm_sil_f32 $(BUILD)/sil_f32.csv
 
 $(BUILD)/m4/%.o: %.c | $(BUILD)/m4
-\t$(M4_CC) $(CFLAGS) -Wdouble-promotion $(M4_FLAGS) -fstack-usage -c $< -o $@
+\t$(M4_CC) $(CFLAGS) {" ".join(FLOAT_FLAGS)} $(M4_FLAGS) -fstack-usage -c $< -o $@
 
 m4: $(M4_OBJ)
 \t$(M4_SIZE) $(M4_OBJ)
@@ -528,12 +509,16 @@ def render_support(p: Plan, function_headers: list[str]) -> dict[str, str]:
         if v == "double":
             kw.update(scratch="z_next", scratch_doc="z_next: scratch of the step (kept here, off the stack).",
                       extra_member="")
-            files[f"sfjm_ctrl{suf}.c"] = _WRAPPER_C.format(init=_INIT_C.format(reset="", **kw), **kw)
+            files[f"sfjm_ctrl{suf}.c"] = _WRAPPER_C.format(
+                init=_INIT_C.format(reset="", **kw), core="step",
+                res1="c->z_next; /* CasADi outputs must not alias its inputs */", update=_UPDATE_COPY, **kw)
         else:
             kw.update(scratch="dz", scratch_doc="dz: increment of the step; comp: running compensation of the\n"
                       " * Kahan summation z += dz (keeps the rounding of z from accumulating; build without -ffast-math).",
                       extra_member=f"\n  {T} comp[SFJM_NZ];")
-            files[f"sfjm_ctrl{suf}.c"] = _WRAPPER_C_COMP.format(init=_INIT_C.format(reset=_INIT_RESET_COMP, **kw), **kw)
+            files[f"sfjm_ctrl{suf}.c"] = _WRAPPER_C.format(
+                init=_INIT_C.format(reset=_INIT_RESET_COMP, **kw), core="delta", res1="c->dz;",
+                update=_UPDATE_KAHAN.format(T=T), **kw)
         files[f"sfjm_ctrl{suf}.h"] = _WRAPPER_H.format(**kw)
     return files
 

@@ -20,6 +20,7 @@ from functools import cached_property
 
 import casadi as cs
 
+from .errors import SfjmError
 from .model import SFJMModel, default_model
 from .transform import Theorem1, theorem1
 
@@ -173,6 +174,7 @@ def augmented_system(model: SFJMModel | None = None) -> AugmentedSystem:
     const = cs.Function("const", [model.p], [mats["E_l"], mats["C"], mats["D_s"], mats["D_N"]])
     # E_l, C, D_s, D_N do not depend on the parameters: evaluate at any p.
     for name, mat in zip(("E_l", "C", "D_s", "D_N"), (mats["E_l"], mats["C"], mats["D_s"], mats["D_N"])):
-        assert not cs.depends_on(mat, model.p), f"{name} depends on p"
+        if cs.depends_on(mat, model.p):
+            raise SfjmError(f"{name} of the model depends on the parameters; Theorem 1 needs it constant")
     El, C, Ds, DN = (np.array(v.full()) for v in const([1.0] * model.np_))
     return AugmentedSystem(model, theorem1(El, C, Ds, DN))

@@ -167,10 +167,8 @@ def cmd_codegen(ns: argparse.Namespace) -> int:
 
 def cmd_fmu(ns: argparse.Namespace) -> int:
     """`sfjm fmu`: build the FMUs (``generated/fmu``)."""
-    try:
-        from codegen.fmu.cli import cmd_fmu as run
-    except ImportError as exc:
-        raise SfjmError(f"sfjm fmu needs the 'fmu' extra: {exc}") from None
+    from codegen.fmu.cli import cmd_fmu as run  # raises SfjmError itself when fmpy is missing
+
     return run(ns.out)
 
 

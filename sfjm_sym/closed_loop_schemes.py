@@ -20,7 +20,7 @@ from typing import Any
 import casadi as cs
 import numpy as np
 
-from .controller import (ControllerConfig, controller_state0, controller_state_derivative, sliding_mode_law,
+from .controller import (NC, ControllerConfig, controller_state0, controller_state_derivative, sliding_mode_law,
                          zero_dynamics_gains)
 from .model import EXO_NAMES, default_model
 from .params import Params
@@ -54,7 +54,7 @@ class ImplementableScheme:
     L: np.ndarray
     config: ControllerConfig = field(default_factory=ControllerConfig)
     name: str = "implementable"
-    nz: int = 12
+    nz: int = 8 + NC  # observer (x̂, 4 unknown inputs) + controller states
 
     def initial_state(self, y0: Any, x_r0: Any) -> Any:
         """z(0) from the first measurement y0 and reference x_r0 (numbers, or SX for ``sfjm_ctrl_init``).
@@ -154,7 +154,7 @@ class PaperScheme:
     gains: Any  # PaperObserverGains
     config: ControllerConfig = field(default_factory=ControllerConfig)
     name: str = "paper"
-    nz: int = 18
+    nz: int = 14 + NC  # observer xo (10), s3, z3 (3) + controller states
 
     def z0(self, scenario: Scenario, params: Params) -> np.ndarray:
         """ẑ(0) = ϕ y(0), s3 = z3 = 0 (so ŝ_p, ŝ_q start exact), g = 0, controller states as implementable's."""

@@ -39,12 +39,16 @@ from .simulate import Trajectory
 __all__ = ["reference_residual", "inconsistency_bound", "BestPossible", "best_possible"]
 
 
-def reference_residual(traj: Trajectory, params: Params) -> np.ndarray:
-    """δ(t) of the module docstring from the logged references (ẇ_lr by central differences)."""
+def reference_residual(traj: Trajectory, params: Params, model: SFJMModel | None = None) -> np.ndarray:
+    """δ(t) of the module docstring from the logged references (ẇ_lr by central differences):
+    ẇ_lr minus the link row of eq (1) evaluated at the reference state (``model.f_nominal``)."""
+    m = model or default_model()
     t = traj.t
     d = traj.data
-    wdot = np.gradient(d["w_l_ref"], t)
-    return wdot - params.a41 * (d["theta_m_ref"] - d["theta_l_ref"]) + params.c_g * np.sin(d["theta_l_ref"])
+    x_r = np.vstack([d[f"{n}_ref"] for n in ("theta_m", "theta_l", "w_m", "w_l")])
+    link = cs.Function("sfjm_link_row", [m.x, m.u, m.p], [m.f_nominal[3]]).map(x_r.shape[1])
+    f_l = np.array(link(x_r, 0.0, params.vector()).full()).ravel()
+    return np.gradient(d["w_l_ref"], t) - f_l
 
 
 def inconsistency_bound(traj: Trajectory, params: Params, window: tuple[float, float]) -> dict[str, float]:

@@ -119,6 +119,11 @@ def cmd_design(scheme: str, params: Params, decay: float | None, out: str | None
     return 0
 
 
+def _confirmed(evidence: bool) -> str:
+    """Status of a check of a printed claim that an erratum says is false: confirmed only by the evidence."""
+    return "erratum-confirmed" if evidence else "fails"
+
+
 def design_checks(params: Params) -> list[Check]:
     """Observer/LMI claims of Sec. III.B-D for ``sfjm verify`` (evidence in ``detail``)."""
     from .lmi import (PRINTED_GAINS, lmi31_certificate, observer_matrices, printed_gains_check,
@@ -133,9 +138,10 @@ def design_checks(params: Params) -> list[Check]:
             f"{b['C_p'].shape[0]}, P_w is {b['E_p'].shape[1]}x{b['E_p'].shape[1]}; C_p is {b['C_p'].shape}, "
             f"M1_bar is {b['M1_bar'].shape} (C_p M1_bar undefined), C_p M2_bar = "
             f"{(b['C_p'] @ b['M2_bar']).ravel().tolist()}")
+    e10 = (b["E_p"].shape[1], b["C_p"].shape[0]) != (1, 1) and b["C_p"].shape[1] != b["M1_bar"].shape[0]
     out.append(Check("E10.dimensions", "(22)-(25), (29), (31)",
                      "L = 1.2 and P_w = 9.5154 are scalars; C_p M1_bar appears in (23), (29), (31)",
-                     "erratum-confirmed", dims, "E10"))
+                     _confirmed(e10), dims, "E10"))
     # E11: zero eigenvalue of -L C_p E_p
     rng = np.random.default_rng(0)
     eigs = []
@@ -145,19 +151,19 @@ def design_checks(params: Params) -> list[Check]:
     cert = lmi31_certificate(params)
     out.append(Check("E11.e_w_zero_eigenvalue", "(29)",
                      "the disturbance-error dynamics -L C_p E_p can be made Hurwitz",
-                     "erratum-confirmed",
+                     _confirmed(max(eigs) < 1e-12 and cert.zero_entry_residual == 0.0),
                      f"C_p E_p = {(b['C_p'] @ b['E_p']).ravel().tolist()}: min |eig(-L C_p E_p)| over 5 random L "
                      f"= {max(eigs):.1e} (exact 0); (31)'s (e_w[d_l], e_w[d_l]) entry identically 0 "
                      f"(residual {cert.zero_entry_residual:.1e})", "E11"))
     # E13: infeasibility of corrected (31), printed gains
     out.append(Check("E13.lmi31_infeasible", "(31), (38)",
-                     "(31) is feasible (the printed gains were obtained by solving it)", "erratum-confirmed",
+                     "(31) is feasible (the printed gains were obtained by solving it)", _confirmed(cert.t_star < 0),
                      f"corrected (31) (P E_e restored, Q = Q1 = Q_e, R = R1 = I from Remark 4): max t s.t. "
                      f"LMI <= -tI, P >= I, P_w >= I gives t* = {cert.t_star:.4f} (as printed without P E_e: "
                      f"{cert.t_star_printed_form:.2e}), numpy max eig at optimum {cert.lmi_max_eig_at_optimum:.4f}; "
                      f"{cert.solver['name']} {cert.status}", "E13"))
     out.append(Check("E13.printed_gains_lmi31", "(31), Sec. IV",
-                     "the printed P_a, P_m, H1, H2, L, P_w satisfy (31)", "erratum-confirmed",
+                     "the printed P_a, P_m, H1, H2, L, P_w satisfy (31)", _confirmed(pg["lmi31_max_eig"] > 0),
                      f"largest eigenvalue of P_a(A_q - H2 C_q) + (.)^T = {pg['Pa_Aq_max_eig']:.2f} (> 0); corrected "
                      f"(31) at the printed values: max eig {pg['lmi31_max_eig']:.2f}; P_a min eig "
                      f"{pg['P_a_min_eig']:.4f}", "E13"))
@@ -184,7 +190,7 @@ def design_checks(params: Params) -> list[Check]:
     tb = tau_bound_theorem3(params, PRINTED_GAINS["P_a"])
     out.append(Check("E14.theorem3_4", "(41)-(46)",
                      "||e_q^T P_a B_f|| >= ||e_q^T P_a|| ||B_f|| and B_f^+ = (B_f^T B_f)^-1 B_f^T exists",
-                     "erratum-confirmed",
+                     _confirmed(tb["rank_B_f"] < 3 and tb["norm_eqT_Pa_Bf"] < tb["norm_eqT_Pa_times_norm_Bf"]),
                      f"rank B_f = {tb['rank_B_f']} of 3 columns, cond(B_f^T B_f) = {tb['cond_BfTBf']}; e_q with "
                      f"||e_q^T P_a B_f|| = {tb['norm_eqT_Pa_Bf']:.1e} but ||e_q^T P_a|| ||B_f|| = "
                      f"{tb['norm_eqT_Pa_times_norm_Bf']:.3g}; Theorem 3's bound with printed P_a, mu = 1: "

@@ -17,7 +17,7 @@ confirmed by the rank drop of the unprojected Rosenbrock matrix.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -42,7 +42,6 @@ class UnknownInputSystem:
     C: np.ndarray
     D: np.ndarray
     inputs: list[str]
-    combos: dict[str, np.ndarray] = field(default_factory=dict)
 
     def transfer(self, s: complex) -> np.ndarray:
         """G(s) = C (sI − A)⁻¹ B + D."""

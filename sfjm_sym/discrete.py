@@ -40,7 +40,7 @@ __all__ = ["controller_step_function", "controller_delta_function", "controller_
            "sampled_closed_loop", "SampledRun", "NR", "NZ"]
 
 NR = 8   #: reference sample size [x_r; ẋ_r]
-NZ = 12  #: controller state size [x̂ (4); v̂, d̂_l, û_s, d̂_s; ∫s̃, u_n, k̂_ξ, φ]
+NZ = ImplementableScheme.nz  #: controller state size [x̂ (4); v̂, d̂_l, û_s, d̂_s; ∫s̃, u_n, k̂_ξ, φ]
 
 
 def _check_dt(dt: float) -> float:

@@ -157,8 +157,12 @@ class SFJMModel:
 
     @cached_property
     def gravity(self) -> cs.SX:
-        """Known nonlinearity of Δf: [0, 0, 0, −c_g sin θ_l] (the only part an observer may use)."""
-        return cs.vertcat(0, 0, 0, -self.par("c_g") * cs.sin(self.x[1]))
+        """Known nonlinearity of Δf: [0, 0, 0, −c_g sin θ_l] (the only part an observer may use).
+
+        Derived from eq (1), which is linear in c_g: c_g · ∂f_nominal/∂c_g (no second copy of the term).
+        """
+        c_g = self.par("c_g")
+        return cs.simplify(c_g * cs.jacobian(self.f_nominal, c_g))
 
     # ------------------------------------------------------------------ Remark 3
     def virtual_fault_expr(self, w: cs.SX, p: cs.SX) -> cs.SX:

@@ -47,7 +47,7 @@ import scipy.linalg as sla
 
 from .diagnose import invariant_zeros, unknown_input_system
 from .errors import SfjmError
-from .model import default_model
+from .model import EXO_NAMES, default_model
 from .params import Params
 
 __all__ = [
@@ -58,7 +58,6 @@ __all__ = [
     "design_implementable",
     "decay_lmi_matrix",
     "decay_lmi_normalized_max_eig",
-    "riccati_lmi_matrix",
     "implementable_observer_function",
     "zero_limit",
     "open_loop_run",
@@ -96,14 +95,6 @@ def impl_matrices(params: Params) -> ImplMatrices:
     rows = [i for i in range(model.nx) if not model.gravity[i].is_zero()]  # where the known nonlinearity enters
     M[rows, 0] = 1.0
     return ImplMatrices(A, B, C, G, M, float(params.c_g))
-
-
-def riccati_lmi_matrix(m: ImplMatrices, X: np.ndarray, weights: tuple[float, ...]) -> np.ndarray:
-    """[[XA + AᵀX − CᵀC, XG], [GᵀX, −W⁻¹]] (16×16), numpy; ≼ 0 is the Riccati inequality."""
-    W = np.diag(np.asarray(weights, dtype=float))
-    top = X @ m.A + m.A.T @ X - m.C.T @ m.C
-    M = np.block([[top, X @ m.G], [m.G.T @ X, -np.linalg.inv(W)]])
-    return 0.5 * (M + M.T)
 
 
 def decay_lmi_matrix(m: ImplMatrices, X: np.ndarray, L: np.ndarray, decay: float, eps: float) -> np.ndarray:
@@ -367,7 +358,7 @@ def open_loop_run(params: Params, L: np.ndarray, *, t_end: float = 20.0, dt: flo
     def sig(t: float) -> np.ndarray:
         w = np.array(exo(t).full()).ravel()
         if not with_dk:
-            w[5] = 0.0
+            w[EXO_NAMES.index("dk")] = 0.0
         return w
 
     n = int(round(t_end / dt))
@@ -384,8 +375,7 @@ def open_loop_run(params: Params, L: np.ndarray, *, t_end: float = 20.0, dt: flo
     Wg = np.array([sig(t) for t in tg])
     Ug = np.array([u_in(t) for t in tg])
     Yg = np.asarray(h(0, Xg.T, 0, Wg.T, pv)).T
-    obs = implementable_observer_function(L).expand()
-    F = obs.map(1)
+    F = implementable_observer_function(L).expand()
     Xh = np.zeros(8)
     out = np.zeros((n + 1, 8))
     rhs = lambda t, X, y, u: np.asarray(F(t, X, y, u, pv)[0]).ravel()  # noqa: E731
@@ -399,7 +389,11 @@ def open_loop_run(params: Params, L: np.ndarray, *, t_end: float = 20.0, dt: flo
         Xh = Xh + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
         out[i + 1] = Xh
     ts = tg[::2]
-    true = np.column_stack([Xg[::2], Wg[::2, 1] + params.b * Wg[::2, 0], Wg[::2, 2], Wg[::2, 3], Wg[::2, 4]])
+    # the estimated unknown inputs [v, d_l, u_s, d_s] from w, with v of Remark 3 from the model (E6)
+    W = Wg[::2].T
+    v = np.array(cs.Function("sfjm_v", [model.w, model.p], [model.virtual_fault_expr(model.w, model.p)])
+                 .map(W.shape[1])(W, pv).full()).ravel()
+    true = np.column_stack([Xg[::2], v] + [Wg[::2, EXO_NAMES.index(n)] for n in ("d_l", "u_s", "d_s")])
     err = out - true
     zl = zero_limit(params, q_grid=())
     w0 = np.array(list(zl["direction_w"].values()))

@@ -187,17 +187,6 @@ class PaperObserver:
             ["xo_dot", "f_q_hat", "d_p_hat", "x_hat", "delta"],
         )
 
-    @cached_property
-    def reconstruction_function(self) -> cs.Function:
-        """``sfjm_paper_fault_reconstruction(xo, s_p, oracle_z_q) -> f_q_hat`` (47), f_q = [d_m; u_f; u_s].
-
-        Only B_f f_q is identifiable (rank B_f = 2, E6/E14): the d_m and u_f components of
-        f̂_q are not separately meaningful; B_f f̂_q (whose third row is v̂ = d̂_m + b û_f) is.
-        """
-        e = self.expressions
-        return cs.Function("sfjm_paper_fault_reconstruction", [self.xo, self.p, self.oracle_z_q],
-                           [e["f_q_hat"]], ["xo", "p", "oracle_z_q"], ["f_q_hat"])
-
 
 def paper_observer(gains: PaperObserverGains) -> PaperObserver:
     """Build the paper-scheme observer for ``gains`` (Sec. IV model)."""

@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import os
 import subprocess
-import sys
 import tempfile
 import zipfile
 from dataclasses import dataclass
@@ -138,9 +137,3 @@ def build_fmu(emitted: Emitted, fmu_dir: str | os.PathLike, cc: str | None = Non
     with tempfile.TemporaryDirectory() as tmp:
         compile_binary(emitted.root, emitted.spec, Path(tmp), cc)
         return zip_fmu(emitted.root, Path(tmp), Path(fmu_dir) / f"{emitted.spec.identifier}.fmu")
-
-
-def _main() -> int:  # pragma: no cover - debugging aid
-    from .cli import cmd_fmu
-
-    return cmd_fmu(sys.argv[1] if len(sys.argv) > 1 else None)

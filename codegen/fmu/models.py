@@ -20,13 +20,13 @@ from sfjm_sym.model import EXO_NAMES, EXO_UNITS, OUTPUT_NAMES, STATE_NAMES, STAT
 from sfjm_sym.params import PARAM_NAMES, PARAM_UNITS
 from sfjm_sym.registry import EmbeddedSet, embedded_set
 
-from .spec import FmuSpec, Var
+from ..c_emit import R_NAMES
+from .spec import FmuSpec, SpecError, Var
 from .switches import SwitchTable, check_against_registry, exo_gated, switch_table
 
 __all__ = ["all_specs", "REF_NAMES", "Z_NAMES"]
 
-REF_NAMES = ("theta_m_ref", "theta_l_ref", "w_m_ref", "w_l_ref",
-             "theta_m_ref_dot", "theta_l_ref_dot", "w_m_ref_dot", "w_l_ref_dot")
+REF_NAMES = R_NAMES  #: the reference sample r = [x_r; ẋ_r], names as the C macros SFJM_R_*
 REF_UNITS = ("rad", "rad", "rad/s", "rad/s", "rad/s", "rad/s", "rad/s2", "rad/s2")
 Z_NAMES = ("xhat_theta_m", "xhat_theta_l", "xhat_w_m", "xhat_w_l", "vhat", "dhat_l", "uhat_s", "dhat_s",
            "int_s", "u_n", "k_xi_hat", "phi")
@@ -406,6 +406,11 @@ static int model_event(ModelInstance *m) {{
 def all_specs(es: EmbeddedSet | None = None) -> list[FmuSpec]:
     """The four FMU specs (checks the switch-time gating against ``sfjm_sil_exo`` first)."""
     es = es or embedded_set()
+    if not isinstance(es, EmbeddedSet):
+        raise SpecError(f"es must be an EmbeddedSet (sfjm_sym.registry.embedded_set()), got {type(es).__name__}")
+    if not len(Z_NAMES) == len(Z_UNITS) == len(Z_DESC) == es.nz or len(REF_NAMES) != es.nr:
+        raise SpecError(f"the FMU variable layout ({len(Z_NAMES)} controller states, {len(REF_NAMES)} references) "
+                        f"does not match the registry ({es.nz}, {es.nr}): update Z_NAMES/Z_UNITS/Z_DESC")
     table = switch_table(es.scenario)
     check_against_registry(es.scenario, table, es.functions["sfjm_sil_exo"], es.scenario.t_end)
     return [plant_cs(es, table), controller_cs(es), closed_loop_cs(es, table), plant_me(es, table)]

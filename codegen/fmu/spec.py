@@ -18,12 +18,14 @@ from xml.sax.saxutils import quoteattr
 
 import casadi as cs
 
+from sfjm_sym.errors import SfjmError
+
 __all__ = ["Var", "FmuSpec", "UNITS", "SpecError"]
 
 FmiKind = Literal["fmi2-cs", "fmi3-me"]
 
 
-class SpecError(ValueError):
+class SpecError(SfjmError, ValueError):
     """An FMU description is inconsistent (raised before anything is written)."""
 
 
@@ -267,10 +269,8 @@ class FmuSpec:
     def _deps(self, names: list[str] | None) -> str:
         if names is None:
             return ""
-        if self.kind == "fmi2-cs":  # FMI 2.0: 1-based indices into ModelVariables
-            idx = [str(self.vr(n)) for n in names]   # vr == index (value references start at 1)
-            return f' dependencies="{" ".join(idx)}"' + (
-                f' dependenciesKind="{" ".join("dependent" for _ in idx)}"' if idx else "")
+        # FMI 2.0 wants 1-based indices into ModelVariables, FMI 3.0 value references: here they are the
+        # same numbers (value references start at 1, in ModelVariables order)
         vrs = [str(self.vr(n)) for n in names]
         return f' dependencies="{" ".join(vrs)}"' + (
             f' dependenciesKind="{" ".join("dependent" for _ in vrs)}"' if vrs else "")

@@ -24,6 +24,7 @@ import numpy as np
 
 from sfjm_sym.model import EXO_NAMES
 from sfjm_sym.scenarios import Scenario
+from .spec import SpecError
 
 __all__ = ["SwitchParam", "SwitchTable", "switch_table", "exo_gated", "check_against_registry"]
 
@@ -90,14 +91,14 @@ def exo_gated(sc: Scenario, table: SwitchTable, t: cs.SX, tg: cs.SX, T: cs.SX) -
     out = [sig.expr(t, gate=tg, boundary=lambda b, name=name: bound(name, b))
            for name, sig in sc.exo_signals().items()]
     if [n for n in sc.exo_signals()] != list(EXO_NAMES):
-        raise AssertionError("scenario signals are not in EXO_NAMES order")
+        raise SpecError("scenario signals are not in EXO_NAMES order")
     return cs.vertcat(*out)
 
 
 def check_against_registry(sc: Scenario, table: SwitchTable, exo: cs.Function, t_end: float) -> float:
     """Max |exo_gated(t, t, T0) − sfjm_sil_exo(t)| on a grid with every switch time and its neighbours.
 
-    Raises AssertionError unless the two are bitwise equal.
+    Raises SpecError unless the two are bitwise equal.
     """
     t = cs.SX.sym("t")
     T = cs.SX.sym("T", table.n)
@@ -109,5 +110,5 @@ def check_against_registry(sc: Scenario, table: SwitchTable, exo: cs.Function, t
     a = np.array(f.map(grid.size)(grid.reshape(1, -1), np.tile(table.defaults().reshape(-1, 1), (1, grid.size))))
     b = np.array(exo.map(grid.size)(grid.reshape(1, -1)))
     if not np.array_equal(a, b):
-        raise AssertionError(f"switch-parameterised exo differs from sfjm_sil_exo by {np.max(np.abs(a - b))}")
+        raise SpecError(f"switch-parameterised exo differs from sfjm_sil_exo by {np.max(np.abs(a - b))}")
     return float(np.max(np.abs(a - b)))
