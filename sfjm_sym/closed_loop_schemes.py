@@ -93,20 +93,26 @@ class ImplementableScheme:
 
     def state_derivative(self, t: cs.SX, z: cs.SX, y: cs.SX, refs: tuple[cs.SX, ...], u: cs.SX) -> cs.SX:
         """dz/dt for a given applied input u (observer rhs; (52), (53)/(57) with σ evaluated at u)."""
-        obs, p, xh, cst, law = self._parts(t, z, y, refs)
+        return self._dz(t, y, self._parts(t, z, y, refs), u)
+
+    def _dz(self, t: cs.SX, y: cs.SX, parts: tuple, u: cs.SX) -> cs.SX:
+        obs, p, xh, cst, law = parts
+        dxh = obs(t, xh, y, u, p)[0]
+        if u is law.u:  # the law's own input: σ and the controller-state derivative as computed by the law
+            return cs.vertcat(dxh, law.dstate)
         lam = cs.DM(zero_dynamics_gains(self.params, self.config.omega)).T
-        # σ at the applied u (equal to law.sigma when u = law.u)
-        sigma = law.sigma + self.config.beta2 * (lam @ (obs(t, xh, y, u, p)[0][:4] - obs(t, xh, y, law.u, p)[0][:4]))
-        dcst = controller_state_derivative(law.s, sigma, cst, self.config)
-        return cs.vertcat(obs(t, xh, y, u, p)[0], dcst)
+        # σ at the applied u (equal to law.sigma when u = law.u, e.g. when an actuator limit clips u)
+        sigma = law.sigma + self.config.beta2 * (lam @ (dxh[:4] - obs(t, xh, y, law.u, p)[0][:4]))
+        return cs.vertcat(dxh, controller_state_derivative(law.s, sigma, cst, self.config))
 
     def terms(self, t: cs.SX, z: cs.SX, y: cs.SX, refs: tuple[cs.SX, ...], oracle: dict[str, cs.SX]) -> SchemeTerms:
         """Observer rhs and the law (51)-(53), (57) on x̂ (continuous time)."""
-        obs, p, xh, cst, law = self._parts(t, z, y, refs)
-        dxh = obs(t, xh, y, law.u, p)[0]
-        names = ("theta_m", "theta_l", "w_m", "w_l", "v", "d_l", "u_s", "d_s")
-        return SchemeTerms(u=law.u, dz=cs.vertcat(dxh, law.dstate),
-                           estimates={n: xh[i] for i, n in enumerate(names)},
+        from .observer_impl import XHAT_NAMES
+
+        parts = self._parts(t, z, y, refs)
+        xh, cst, law = parts[2], parts[3], parts[4]
+        return SchemeTerms(u=law.u, dz=self._dz(t, y, parts, law.u),
+                           estimates={n: xh[i] for i, n in enumerate(XHAT_NAMES)},
                            extras={"sigma": law.sigma, "s": law.s, "k_xi_hat": cst[2], "phi": cst[3]})
 
 

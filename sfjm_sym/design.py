@@ -16,10 +16,9 @@ from .checks import Check
 from .errors import SfjmError
 from .params import Params
 
-__all__ = ["cmd_design", "design_checks", "DEFAULT_DECAY"]
+__all__ = ["cmd_design", "design_checks"]
 
 #: Default decay rates α per scheme (docs/observer.md).
-DEFAULT_DECAY: dict[str, float] = {"paper": 1.0, "implementable": 0.05}
 
 
 def _summary_lines(payload: dict[str, Any]) -> list[str]:
@@ -44,7 +43,7 @@ def cmd_design(scheme: str, params: Params, decay: float | None, out: str | None
     scheme : {"paper", "implementable"}
     params : Params
     decay : float or None
-        Decay rate α (default :data:`DEFAULT_DECAY`).
+        Decay rate α (default: the preset's tuning, ``Tuning.paper_decay`` / ``observer_decay``).
     out : str or None
         Write the gains file there.
     check : str or None
@@ -75,7 +74,10 @@ def cmd_design(scheme: str, params: Params, decay: float | None, out: str | None
         return 0 if not problems else 1
     if scheme not in SCHEMES:
         raise SfjmError(f"unknown scheme {scheme!r}; valid: {', '.join(SCHEMES)}")
-    alpha = DEFAULT_DECAY[scheme] if decay is None else decay
+    from .tuning import tuning_for
+
+    tn = tuning_for(params)
+    alpha = (tn.paper_decay if scheme == "paper" else tn.observer_decay) if decay is None else decay
     if isinstance(alpha, bool) or not isinstance(alpha, (int, float)) or not np.isfinite(alpha) or alpha <= 0:
         raise SfjmError(f"--decay {alpha!r} must be a finite number > 0")
     from .lmi import InfeasibleDesign, lmi31_certificate, salvage_design

@@ -10,7 +10,7 @@ the true signal), Fig 15 the input u; ``fig_v.png`` adds v and v̂.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Sequence
+from typing import Any, Sequence
 
 
 from .model import STATE_NAMES, STATE_UNITS
@@ -46,6 +46,18 @@ def plot_case(trajs: Sequence[Trajectory], out: Path, case: int, prefix: str = "
     out.mkdir(parents=True, exist_ok=True)
     main = trajs[0]
     written: list[Path] = []
+
+    def save(fig: Any, ax: Any, title: str, name: str) -> None:
+        """Common finish of every figure: title, legend, grid, PNG at 110 dpi."""
+        ax.set_xlabel("t [s]")
+        ax.set_title(title, fontsize=9)
+        ax.legend(fontsize=7, loc="best")
+        ax.grid(alpha=0.3)
+        fig.tight_layout()
+        fig.savefig(out / name, dpi=110)
+        plt.close(fig)
+        written.append(out / name)
+
     first = 2 if case == 1 else 6
     for k, n in enumerate(STATE_NAMES):
         fig, ax = plt.subplots(figsize=(7, 3.2))
@@ -54,16 +66,8 @@ def plot_case(trajs: Sequence[Trajectory], out: Path, case: int, prefix: str = "
             ax.plot(tr.t, tr.data[n], lw=1.0, label=tr.scheme)
         if n + "_hat" in main.data:
             ax.plot(main.t, main.data[n + "_hat"], ":", lw=1.0, label=f"{main.scheme} estimate")
-        ax.set_xlabel("t [s]")
         ax.set_ylabel(f"{_LABELS[n]} [{STATE_UNITS[k]}]")
-        ax.set_title(f"Fig. {first + k}: {main.scenario} ({main.params})", fontsize=9)
-        ax.legend(fontsize=7, loc="best")
-        ax.grid(alpha=0.3)
-        fig.tight_layout()
-        p = out / f"{prefix}fig{first + k:02d}_{n}.png"
-        fig.savefig(p, dpi=110)
-        plt.close(fig)
-        written.append(p)
+        save(fig, ax, f"Fig. {first + k}: {main.scenario} ({main.params})", f"{prefix}fig{first + k:02d}_{n}.png")
     if case == 2:
         for j, (true, est, title) in enumerate(_EST_FIGS):
             fig, ax = plt.subplots(figsize=(7, 3.2))
@@ -72,39 +76,16 @@ def plot_case(trajs: Sequence[Trajectory], out: Path, case: int, prefix: str = "
                 ax.plot(main.t, main.data[est], "k--", lw=0.8, label=f"{est} (identifiable)")
             if est + "_hat" in main.data:
                 ax.plot(main.t, main.data[est + "_hat"], lw=1.0, label=f"{est} estimate ({main.scheme})")
-            ax.set_xlabel("t [s]")
-            ax.set_title(title, fontsize=9)
-            ax.legend(fontsize=7)
-            ax.grid(alpha=0.3)
-            fig.tight_layout()
-            p = out / f"{prefix}fig{10 + j:02d}_{true}.png"
-            fig.savefig(p, dpi=110)
-            plt.close(fig)
-            written.append(p)
+            save(fig, ax, title, f"{prefix}fig{10 + j:02d}_{true}.png")
         fig, ax = plt.subplots(figsize=(7, 3.2))
         ax.plot(main.t, main.data["v"], "k", label="v = d_m + b u_f")
         if "v_hat" in main.data:
             ax.plot(main.t, main.data["v_hat"], label=f"v estimate ({main.scheme})")
-        ax.set_xlabel("t [s]")
-        ax.set_title("virtual fault v and its estimate (E6)", fontsize=9)
-        ax.legend(fontsize=7)
-        ax.grid(alpha=0.3)
-        fig.tight_layout()
-        p = out / f"{prefix}fig_v.png"
-        fig.savefig(p, dpi=110)
-        plt.close(fig)
-        written.append(p)
+        save(fig, ax, "virtual fault v and its estimate (E6)", f"{prefix}fig_v.png")
     fig, ax = plt.subplots(figsize=(7, 3.2))
     for tr in trajs:
         ax.plot(tr.t, tr.data["u"], lw=0.8, label=tr.scheme)
-    ax.set_xlabel("t [s]")
     ax.set_ylabel("u [V]")
-    ax.set_title(f"Fig. {15 if case == 2 else 'u'}: control input, {main.scenario} ({main.params})", fontsize=9)
-    ax.legend(fontsize=7)
-    ax.grid(alpha=0.3)
-    fig.tight_layout()
-    p = out / (f"{prefix}fig15_u.png" if case == 2 else f"{prefix}fig_u.png")
-    fig.savefig(p, dpi=110)
-    plt.close(fig)
-    written.append(p)
+    save(fig, ax, f"Fig. {15 if case == 2 else 'u'}: control input, {main.scenario} ({main.params})",
+         f"{prefix}fig15_u.png" if case == 2 else f"{prefix}fig_u.png")
     return written

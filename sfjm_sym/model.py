@@ -51,7 +51,10 @@ PAPER_D_N: tuple[float, ...] = (0.0, 0.0, 0.0, 1.0)
 
 
 def _column(values: Sequence[float], name: str, n: int) -> cs.DM:
-    arr = np.asarray(values, dtype=float)
+    try:
+        arr = np.asarray(values, dtype=float)
+    except (TypeError, ValueError):
+        raise ShapeError(f"{name}={values!r} must be {n} numbers (one per output)") from None
     if arr.shape not in ((n,), (n, 1)):
         raise ShapeError(f"{name} must have {n} entries (one per output), got shape {arr.shape}")
     if not np.all(np.isfinite(arr)):
@@ -263,6 +266,8 @@ class SFJMModel:
         Returns γ with ‖Δg̃‖ ≤ γ‖x̃‖ and the matrices of Remark 4 with R = I:
         ``Δg̃ᵀ R Δg̃ ≤ x̃ᵀ Q x̃`` for ``Q = γ² Σ e_i e_iᵀ`` over the states the Jacobian depends on.
         """
+        if isinstance(samples, bool) or not isinstance(samples, int) or samples < 3:
+            raise ShapeError(f"samples={samples!r} must be an integer >= 3 (a grid of [-pi, pi] with 0 and ±pi)")
         J = cs.jacobian(self.gravity, self.x)
         dep = [i for i in range(self.nx) if cs.depends_on(J, self.x[i])]
         if dep != [1]:

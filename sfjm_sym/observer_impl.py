@@ -345,7 +345,17 @@ def open_loop_run(params: Params, L: np.ndarray, *, t_end: float = 20.0, dt: flo
     """
     from scipy.integrate import solve_ivp
 
+    for name, val in (("t_end", t_end), ("dt", dt)):
+        if isinstance(val, bool) or not isinstance(val, (int, float)) or not np.isfinite(val) or val <= 0:
+            raise SfjmError(f"{name}={val!r} must be a finite number > 0")
+    if not dt <= t_end:
+        raise SfjmError(f"dt={dt!r} must not exceed t_end={t_end!r}")
+    x0 = np.asarray(x0, dtype=float).ravel()
+    if x0.shape != (4,) or not np.all(np.isfinite(x0)):
+        raise SfjmError(f"x0={x0.tolist()!r} must be 4 finite numbers (theta_m, theta_l, w_m, w_l)")
     L = np.asarray(L, dtype=float)
+    if L.shape != (8, 4):
+        raise SfjmError(f"observer gain L has shape {L.shape}; expected (8, 4)")
     model = default_model()
     f = model.rhs_function
     h = model.output_function

@@ -29,6 +29,7 @@ import numpy as np
 
 from .augmented import AugmentedSystem, augmented_system
 from .errors import SfjmError
+from .tuning import Tuning
 
 __all__ = ["PaperObserverGains", "PaperObserver", "paper_observer", "XO_NAMES"]
 
@@ -36,6 +37,9 @@ __all__ = ["PaperObserverGains", "PaperObserver", "paper_observer", "XO_NAMES"]
 XO_NAMES: tuple[str, ...] = ("zp_hat_z1", "zp_hat_s3", "g_dl", "g_ds") + tuple(
     f"zq_hat_{i}" for i in range(6)
 )
+
+
+_DEFAULTS = Tuning()
 
 
 def _mat(value: object, shape: tuple[int, int], name: str) -> np.ndarray:
@@ -76,6 +80,8 @@ class PaperObserverGains:
     alpha_c : float
         Smoothing of (47) (> 0); the same smoothing is applied to (25).  ``0`` gives the
         discontinuous (24)/(25) with the convention 0/0 := 0.
+
+    The constants default to :class:`sfjm_sym.tuning.Tuning`'s (one place for them, E16).
     """
 
     H1: np.ndarray
@@ -83,11 +89,11 @@ class PaperObserverGains:
     L: np.ndarray
     P_a: np.ndarray
     P_w: np.ndarray
-    f_star: float = 15.0
-    d_star: float = 10.0
-    tau: float = 7.0
-    w_delta: float = 1.0
-    alpha_c: float = 0.05
+    f_star: float = _DEFAULTS.f_star
+    d_star: float = _DEFAULTS.d_star
+    tau: float = _DEFAULTS.tau
+    w_delta: float = _DEFAULTS.w_delta
+    alpha_c: float = _DEFAULTS.alpha_c
 
     def __post_init__(self) -> None:
         for name, shape in (("H1", (2, 1)), ("H2", (6, 3)), ("L", (2, 1)), ("P_a", (6, 6)), ("P_w", (2, 2))):

@@ -197,7 +197,16 @@ class Params:
         return Params(**data)
 
 
-_TABLE1 = PhysicalParams(J_m=3.7e-3, J_l=9.3e-3, m=0.21, q=0.31 / 2, k=0.18, G=4.6e-3, k_tau=8e-2)
+def _table1() -> PhysicalParams:
+    """Table 1 as printed (:data:`sfjm_sym.printed.TABLE1_AS_PRINTED`) with its two corrections:
+    G = 4.6e-3 instead of 4.6e-2 (E1) and q = b/2, the link's centre of mass (E3)."""
+    from .printed import TABLE1_AS_PRINTED as t
+
+    return PhysicalParams(J_m=t["J_m"], J_l=t["J_l"], m=t["m"], q=t["b_link"] / 2, k=t["k"], G=t["G"] / 10,
+                          k_tau=t["k_tau"])
+
+
+_TABLE1 = _table1()
 
 PRESETS: dict[str, Params] = {
     "printed": Params(a31=48.6, a33=1.25, b=21.6, a41=1.95, c_g=3.33, name="printed"),

@@ -226,6 +226,8 @@ def theorem1(E_l: object, C: object, D_s: object | None = None, D_N: object | No
     >>> np.array(th.phi).astype(int).tolist()[0]
     [0, 0, 0, 1]
     """
+    if isinstance(tol, bool) or not isinstance(tol, (int, float)) or not (np.isfinite(tol) and 0 < tol < 1):
+        raise ShapeError(f"tol={tol!r} must be a number in (0, 1) (relative rank tolerance)")
     El = _as_matrix(E_l, "E_l")
     Cm = _as_matrix(C, "C")
     n, q = El.shape

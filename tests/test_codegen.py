@@ -278,7 +278,7 @@ def test_float_functions_match_symbolic(name, tmp_path):
             scale = 1.0 + np.abs(a)
             worst = max(worst, float(np.max(np.abs(b - a) / scale)))
     print(f"\n{name}_f32: worst |f32 - f64| / (1 + |f64|) = {worst:.2e}")
-    assert worst < 1e-4
+    assert worst < 1e-5  # a few hundred float32 epsilons (measured 3.2e-7)
 
 
 # ---------------------------------------------------------------------------------------------

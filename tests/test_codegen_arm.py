@@ -10,6 +10,7 @@ from __future__ import annotations
 import re
 
 import pytest
+from test_codegen import sil_x86  # noqa: F401  (the x86 SIL fixture, shared)
 from test_codegen import (FLOAT_TARGET, FORCED_FLAGS, GEN, STRICT_FLAGS, make, python_reference, read_csv, require,
                           run, sil_errors, stack_usage, worst_step_stack)
 
@@ -58,13 +59,6 @@ def sil_arm(tmp_path_factory):
         run([qemu, str(build / exe), str(build / f"{v}.csv")])
         out[v] = read_csv(build / f"{v}.csv")
     return out
-
-
-@pytest.fixture(scope="module")
-def sil_x86(tmp_path_factory):
-    build = tmp_path_factory.mktemp("sil_x86")
-    make(build, "sil", "sil_f32", CC=require("gcc"))
-    return {"double": read_csv(build / "sil.csv"), "float": read_csv(build / "sil_f32.csv")}
 
 
 def test_qemu_arm_sil_double(sil_arm, sil_x86):

@@ -280,9 +280,11 @@ def test_fmi3_bad_value_reference_and_call_order(built):
                       (lambda: fmu.getDirectionalDerivative([vr["der(theta_m)"]], [vr["theta_m"]], [1.0]),
                        "not supported"),
                       (lambda: fmu.getContinuousStates((ctypes.c_double * 3)(), 3), "expected 4 states")]:
-        with pytest.raises(Exception):
+        n0 = len(log.errors())
+        with pytest.raises(FMICallException) as exc:
             call()
-        assert msg in log.errors()[-1], (msg, log.errors()[-1])
+        assert exc.value.status == 3  # fmi3Error, returned by the FMU itself
+        assert len(log.errors()) == n0 + 1 and msg in log.errors()[-1], (msg, log.errors()[n0:])
     assert fmu.getNumberOfEventIndicators() == 0 and fmu.getNumberOfContinuousStates() == 4
     assert fmu.getEventIndicators((ctypes.c_double * 1)(), 0) == 0   # no indicators: fmi3OK, not Fatal
     fmu.enterContinuousTimeMode()

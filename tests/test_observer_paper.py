@@ -13,7 +13,8 @@ from sfjm_sym.params import preset
 
 @pytest.fixture(scope="module")
 def obs():
-    return paper_observer(PaperObserverGains(G["H1"], G["H2"], G["L"], G["P_a"], G["P_w"], alpha_c=0.05))
+    return paper_observer(PaperObserverGains(G["H1"], G["H2"], G["L"], G["P_a"], G["P_w"], f_star=15.0, d_star=10.0,
+                                             alpha_c=0.05))
 
 
 def test_signature_names_oracle(obs):
@@ -89,7 +90,8 @@ def test_error_dynamics_27_29(obs):
 
 
 def test_discontinuous_variant_zero_at_zero():
-    o = paper_observer(PaperObserverGains(G["H1"], G["H2"], G["L"], G["P_a"], G["P_w"], alpha_c=0.0))
+    o = paper_observer(PaperObserverGains(G["H1"], G["H2"], G["L"], G["P_a"], G["P_w"], f_star=15.0, d_star=10.0,
+                                         alpha_c=0.0))
     p = preset("printed").vector()
     xo = np.zeros(10)
     r = o.function(0.0, xo, 0.0, np.zeros(3), 0.0, p, np.zeros(6), np.zeros(2))
