@@ -108,8 +108,8 @@ def run_one(scenario: str, scheme: str, params: Any, out: Path | None, gains: st
             compiled: bool = True, figures: bool = True, tuning: str | None = None) -> dict[str, Any]:
     """Simulate one scenario with one scheme; write CSV, metrics JSON and figures into ``out``."""
     from .scenarios import load_scenario
-    from .schemes import make_scheme
-    from .simulate import closed_loop, metrics, simulate
+    from .schemes import run_scheme
+    from .simulate import metrics
 
     sc = load_scenario(scenario)
     t0 = time.perf_counter()
@@ -118,8 +118,7 @@ def run_one(scenario: str, scheme: str, params: Any, out: Path | None, gains: st
         from .tuning import load_tuning, tuning_for
 
         kw["tuning"] = load_tuning(tuning, base=tuning_for(params))
-    sch = make_scheme(scheme, params, **kw)
-    tr = simulate(closed_loop(sc, params, sch), compiled=compiled)
+    tr = run_scheme(sc, scheme, params, compiled=compiled, **kw)
     result = {"scenario": sc.name, "scheme": scheme, "params": params.name, "metrics": metrics(tr),
               "wall_s": time.perf_counter() - t0}
     if out is not None:
@@ -128,9 +127,9 @@ def run_one(scenario: str, scheme: str, params: Any, out: Path | None, gains: st
         tr.to_csv(out / f"{stem}.csv")
         (out / f"{stem}.json").write_text(json.dumps(result, indent=2))
         if figures:
-            from .figures import plot_case
+            from .figures import case_number, plot_case
 
-            plot_case([tr], out, 1 if sc.name.startswith("case1") else 2, prefix=f"{stem}_")
+            plot_case([tr], out, case_number(sc.name), prefix=f"{stem}_")
     result["trajectory"] = tr
     return result
 

@@ -16,10 +16,7 @@ from .checks import Check
 from .errors import SfjmError
 from .params import Params
 
-__all__ = ["cmd_design", "design_checks"]
-
-#: Default decay rates α per scheme (docs/observer.md).
-
+__all__ = ["cmd_design", "design_checks", "design_payload"]
 
 def _summary_lines(payload: dict[str, Any]) -> list[str]:
     c = payload["certificate"]
@@ -61,7 +58,7 @@ def cmd_design(scheme: str, params: Params, decay: float | None, out: str | None
     SfjmError
         Bad scheme/decay, malformed gains file (the message names the field).
     """
-    from .gains import SCHEMES, check_gains_file, impl_payload, paper_payload, write_gains
+    from .gains import SCHEMES, check_gains_file, write_gains
 
     if check is not None:
         problems = check_gains_file(check)
@@ -80,23 +77,16 @@ def cmd_design(scheme: str, params: Params, decay: float | None, out: str | None
     alpha = (tn.paper_decay if scheme == "paper" else tn.observer_decay) if decay is None else decay
     if isinstance(alpha, bool) or not isinstance(alpha, (int, float)) or not np.isfinite(alpha) or alpha <= 0:
         raise SfjmError(f"--decay {alpha!r} must be a finite number > 0")
-    from .lmi import InfeasibleDesign, lmi31_certificate, salvage_design
+    from .lmi import InfeasibleDesign
 
     extra: dict[str, Any] = {}
     try:
+        _design, payload = design_payload(scheme, params, float(alpha))
         if scheme == "paper":
-            cert = lmi31_certificate(params)
-            extra["lmi31"] = {"feasible": False, "t_star": cert.t_star,
-                              "t_star_printed_form": cert.t_star_printed_form, "forcing_block": cert.forcing_block}
-            design = salvage_design(params, float(alpha))
-            payload = paper_payload(design)
-            payload["certificate"]["lmi31_corrected"] = extra["lmi31"]
-        else:
-            from .observer_impl import design_implementable
-
-            design = design_implementable(params, float(alpha))
-            payload = impl_payload(design)
+            extra["lmi31"] = payload["certificate"]["lmi31_corrected"]
     except InfeasibleDesign as exc:
+        if "lmi31_corrected" in exc.certificate:
+            extra["lmi31"] = exc.certificate["lmi31_corrected"]
         if as_json:
             print(json.dumps({"scheme": scheme, "feasible": False, "message": str(exc),
                               "certificate": exc.certificate, **extra}, default=str))
@@ -119,6 +109,38 @@ def cmd_design(scheme: str, params: Params, decay: float | None, out: str | None
         if out is not None:
             print(f"  wrote {out}")
     return 0
+
+
+def design_payload(scheme: str, params: Params, decay: float) -> tuple[Any, dict[str, Any]]:
+    """Design the observer of ``scheme`` at decay rate ``decay``; return (design, gains-file payload).
+
+    For ``paper``: the certificate of the corrected LMI (31) (infeasible, E11/E13) is computed
+    first and recorded in the payload (``certificate.lmi31_corrected``), then the salvage design.
+
+    Raises
+    ------
+    InfeasibleDesign
+        If the design LMI has no solution (for ``paper`` its certificate carries ``lmi31_corrected``).
+    """
+    from .gains import impl_payload, paper_payload
+    from .lmi import InfeasibleDesign, lmi31_certificate, salvage_design
+
+    if scheme == "paper":
+        cert = lmi31_certificate(params)
+        lmi31 = {"feasible": False, "t_star": cert.t_star, "t_star_printed_form": cert.t_star_printed_form,
+                 "forcing_block": cert.forcing_block}
+        try:
+            design = salvage_design(params, decay)
+        except InfeasibleDesign as exc:
+            exc.certificate["lmi31_corrected"] = lmi31
+            raise
+        payload = paper_payload(design)
+        payload["certificate"]["lmi31_corrected"] = lmi31
+        return design, payload
+    from .observer_impl import design_implementable
+
+    design = design_implementable(params, decay)
+    return design, impl_payload(design)
 
 
 def _confirmed(evidence: bool) -> str:

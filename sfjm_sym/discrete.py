@@ -25,6 +25,7 @@ which is the Python reference of the software-in-the-loop tests.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Callable
 
 import casadi as cs
 import numpy as np
@@ -36,7 +37,7 @@ from .params import Params
 from .scenarios import Scenario
 from .simulate import steps_of
 
-__all__ = ["controller_step_function", "controller_delta_function", "controller_init_function", "plant_step_function",
+__all__ = ["closed_loop_sample", "closed_loop_initial_state", "controller_step_function", "controller_delta_function", "controller_init_function", "plant_step_function",
            "sampled_closed_loop", "SampledRun", "NR", "NZ"]
 
 NR = 8   #: reference sample size [x_r; ẋ_r]
@@ -135,6 +136,26 @@ class SampledRun:
         return {n: float(np.sqrt(np.mean(e[:, i] ** 2))) for i, n in enumerate(STATE_NAMES)}
 
 
+def closed_loop_sample(ctrl: cs.Function, plant: cs.Function, dt: float, t: cs.SX, x: cs.SX, z: cs.SX,
+                       w: Callable[[cs.SX], cs.SX], r: cs.SX) -> tuple[cs.SX, cs.SX, cs.SX, cs.SX]:
+    """One sample of the sampled closed loop, the one definition used by :func:`sampled_closed_loop`
+    and the closed-loop FMU: y_k = output at (x_k, w(t_k)); (u_k, z_{k+1}) = ``ctrl(t_k, z_k, y_k, r_k)``;
+    x_{k+1} = ``plant`` (RK4 over [t_k, t_k + dt] with w at t_k, t_k + dt/2, t_k + dt, u_k held).
+
+    Returns ``(x_next, z_next, u, y)``.
+    """
+    y = plant(t, x, 0, w(t), w(t), w(t))[1]
+    u, z_next = ctrl(t, z, y, r)
+    x_next = plant(t, x, u, w(t), w(t + dt / 2), w(t + dt))[0]
+    return x_next, z_next, u, y
+
+
+def closed_loop_initial_state(init: cs.Function, plant: cs.Function, t: cs.SX, x: cs.SX,
+                              w: Callable[[cs.SX], cs.SX], r: cs.SX) -> cs.SX:
+    """z(t_0) = ``init(y(t_0), r(t_0))`` with y the plant output at (x(t_0), w(t_0)) (as the C SIL starts)."""
+    return init(plant(t, x, 0, w(t), w(t), w(t))[1], r)
+
+
 def sampled_closed_loop(scenario: Scenario, params: Params, scheme: ImplementableScheme, dt: float = 1e-3,
                         t_end: float | None = None) -> SampledRun:
     """Plant step + controller step in a loop: the reference of the SIL tests (same functions as the C)."""
@@ -147,19 +168,15 @@ def sampled_closed_loop(scenario: Scenario, params: Params, scheme: Implementabl
     T = cs.SX.sym("T")
     x = cs.SX.sym("x", 4)
     z = cs.SX.sym("z", scheme.nz)
-    w = scenario.exo_expr
     refs = scenario.reference_expr(T, params, order=1)
-    y = plant(T, x, 0, w(T), w(T), w(T))[1]
-    u, z_next = ctrl(T, z, y, cs.vertcat(refs[0], refs[1]))
-    x_next = plant(T, x, u, w(T), w(T + dt / 2), w(T + dt))[0]
+    r = cs.vertcat(refs[0], refs[1])
+    x_next, z_next, u, _y = closed_loop_sample(ctrl, plant, dt, T, x, z, scenario.exo_expr, r)
     S = cs.vertcat(T, x, z)
     step = cs.Function("sfjm_sampled_step", [S], [cs.vertcat(T + dt, x_next, z_next), cs.vertcat(u, refs[0])])
     sim = step.mapaccum("sfjm_sampled_sim", n)
     x0 = np.asarray(scenario.x0, dtype=float)
-    w00 = np.array(cs.Function("w0", [T], [w(T)])(0.0).full()).ravel()
-    y0 = np.array(default_model().output_function(0.0, x0, 0.0, w00, params.vector()).full()).ravel()
-    r00 = np.array(cs.Function("r0", [T], [cs.vertcat(refs[0], refs[1])])(0.0).full()).ravel()
-    z0 = np.array(init(y0, r00).full()).ravel()
+    z0f = cs.Function("sfjm_sampled_z0", [T, x], [closed_loop_initial_state(init, plant, T, x, scenario.exo_expr, r)])
+    z0 = np.array(z0f(0.0, x0).full()).ravel()
     S0 = np.concatenate([[0.0], x0, z0])
     states, outs = sim(S0)
     states = np.array(states.full()).T

@@ -16,7 +16,7 @@ from typing import Any, Sequence
 from .model import STATE_NAMES, STATE_UNITS
 from .simulate import Trajectory
 
-__all__ = ["plot_case"]
+__all__ = ["plot_case", "case_number"]
 
 _LABELS = {"theta_m": r"$x_1 = \theta_m$", "theta_l": r"$x_2 = \theta_l$", "w_m": r"$x_3 = w_m$",
            "w_l": r"$x_4 = w_l$"}
@@ -25,6 +25,11 @@ _EST_FIGS = [("u_f", "v", "Fig. 10: actuator fault $u_f$ (= $f_a$) and the virtu
              ("d_l", "d_l", "Fig. 12: disturbance $d_l$ and its estimate"),
              ("d_s", "d_s", "Fig. 13: disturbance $d_s$ and its estimate"),
              ("d_m", "v", "Fig. 14: disturbance $d_m$ and the virtual-fault estimate")]
+
+
+def case_number(scenario_name: str) -> int:
+    """The paper's case a scenario belongs to (figure numbering): 1 for ``case1-*``, else 2."""
+    return 1 if scenario_name.startswith("case1") else 2
 
 
 def _plt():

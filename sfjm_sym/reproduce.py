@@ -64,26 +64,22 @@ def _diagnose(out: Path) -> dict[str, Any]:
 
 def _design(out: Path) -> dict[str, Any]:
     """LMI (31) certificate, salvage and implementable designs per preset; gains files written."""
-    from .gains import impl_payload, paper_payload, write_gains
-    from .lmi import lmi31_certificate, salvage_design
-    from .observer_impl import design_implementable, zero_limit
+    from .design import design_payload
+    from .gains import write_gains
+    from .observer_impl import zero_limit
     from .tuning import tuning_for
 
     rows: dict[str, Any] = {}
     for name in PRESET_ORDER:
         params = preset(name)
         tn = tuning_for(params)
-        cert = lmi31_certificate(params)
-        sal = salvage_design(params, tn.paper_decay)
-        imp = design_implementable(params)
-        pp, ip = paper_payload(sal), impl_payload(imp)
-        pp["certificate"]["lmi31_corrected"] = {"feasible": False, "t_star": cert.t_star,
-                                                "forcing_block": cert.forcing_block}
+        sal, pp = design_payload("paper", params, tn.paper_decay)
+        imp, ip = design_payload("implementable", params, tn.observer_decay)
         write_gains(pp, out / f"gains-paper-{name}.json")
         write_gains(ip, out / f"gains-implementable-{name}.json")
         zl = zero_limit(params)
         rows[name] = {
-            "lmi31_t_star": cert.t_star,
+            "lmi31_t_star": pp["certificate"]["lmi31_corrected"]["t_star"],
             "paper_salvage": {"H1_norm": float(np.linalg.norm(sal.H1, 2)), "H2_norm": float(np.linalg.norm(sal.H2, 2)),
                               "A_e_max_re": float(np.max(np.linalg.eigvals(sal.A_e()).real)), "decay": sal.decay},
             "implementable": {"L_norm": float(np.linalg.norm(imp.L, 2)),
@@ -158,10 +154,10 @@ def _fmu(out: Path) -> dict[str, Any]:
 
 
 def _simulate(out: Path, progress: _Progress, schemes: tuple[str, ...], compiled: bool) -> dict[str, Any]:
-    from .figures import plot_case
+    from .figures import case_number, plot_case
     from .scenarios import load_scenario
-    from .schemes import make_scheme
-    from .simulate import closed_loop, metrics, simulate
+    from .schemes import run_scheme
+    from .simulate import metrics
 
     sim_dir = out / "simulations"
     fig_dir = out / "figures"
@@ -176,29 +172,28 @@ def _simulate(out: Path, progress: _Progress, schemes: tuple[str, ...], compiled
                 key = f"{scen}/{sname}/{pname}"
                 t0 = time.perf_counter()
                 try:
-                    tr = simulate(closed_loop(sc, params, make_scheme(sname, params)), compiled=compiled)
+                    tr = run_scheme(sc, sname, params, compiled=compiled)
                 except SfjmError as exc:  # divergence is a result, reported as such
                     rows[key] = {"status": "diverged", "error": str(exc), "wall_s": time.perf_counter() - t0}
                     progress.step(f"simulate {key}: diverged")
                     continue
                 m = metrics(tr)
                 rows[key] = {"status": "ok", "metrics": m, "wall_s": time.perf_counter() - t0}
-                if scen.startswith("case1"):
+                if case_number(scen) == 1:
                     from .consistency import inconsistency_bound
 
                     rows[key]["e17_bound_10_20s"] = inconsistency_bound(tr, params, (10.0, 20.0))
                 tr.to_csv(sim_dir / f"{scen}_{sname}_{pname}.csv")
                 trajs.append(tr)
                 progress.step(f"simulate {key}: theta_l RMS {m['theta_l_rms']:.3g} rad")
-            if scen.startswith("case1"):
+            if case_number(scen) == 1:
                 from .consistency import best_possible
 
                 rows[f"{scen}/best-possible/{pname}"] = {
                     "status": "ok", "best_possible": [best_possible(sc, params, w).summary() for w in BEST_WEIGHTS]}
                 progress.step(f"best possible {scen}/{pname} (non-causal optimum, E17)")
             if trajs:
-                case = 1 if scen.startswith("case1") else 2
-                plot_case(trajs, fig_dir / f"{scen}_{pname}", case)
+                plot_case(trajs, fig_dir / f"{scen}_{pname}", case_number(scen))
     (out / "metrics.json").write_text(json.dumps(to_jsonable(rows), indent=2))
     return rows
 

@@ -11,7 +11,7 @@ from .baselines import ConventionalSMC, LQRIntegral
 from .errors import SfjmError
 from .params import Params
 
-__all__ = ["SCHEMES", "make_scheme", "register"]
+__all__ = ["SCHEMES", "make_scheme", "register", "run_scheme"]
 
 def _baseline(name: str, cls: Callable[[Params], Any]) -> Callable[..., Any]:
     """Factory of a baseline: it has no gains file and no tuning, so either is an error, not ignored."""
@@ -58,3 +58,11 @@ def make_scheme(name: str, params: Params, **kw: Any) -> Any:
     except KeyError:
         raise SfjmError(f"unknown scheme {name!r}; valid: {', '.join(_FACTORIES)}") from None
     return factory(params, **kw)
+
+
+def run_scheme(scenario: Any, name: str, params: Params, *, compiled: bool = True, **kw: Any) -> Any:
+    """Simulate ``scenario`` (a :class:`~sfjm_sym.scenarios.Scenario`) with scheme ``name`` on ``params``:
+    the :class:`~sfjm_sym.simulate.Trajectory` of the compiled fixed-step closed loop (``kw``: gains, tuning)."""
+    from .simulate import closed_loop, simulate
+
+    return simulate(closed_loop(scenario, params, make_scheme(name, params, **kw)), compiled=compiled)

@@ -18,6 +18,7 @@ import numpy as np
 
 from sfjm_sym.model import EXO_NAMES, EXO_UNITS, OUTPUT_NAMES, STATE_NAMES, STATE_UNITS, default_model
 from sfjm_sym.params import PARAM_NAMES, PARAM_UNITS
+from sfjm_sym.discrete import closed_loop_initial_state, closed_loop_sample
 from sfjm_sym.registry import EmbeddedSet, embedded_set
 
 from ..c_emit import R_NAMES
@@ -242,16 +243,13 @@ def closed_loop_cs(es: EmbeddedSet, table: SwitchTable) -> FmuSpec:
     dt = es.dt
     t, x, z, T = cs.SX.sym("t"), cs.SX.sym("x", 4), cs.SX.sym("z", es.nz), cs.SX.sym("T", table.n)
     w = lambda tt: exo_gated(es.scenario, table, tt, tt, T)  # noqa: E731
-    # one sample of sampled_closed_loop, written with the same calls in the same order
-    y = plant(t, x, 0, w(t), w(t), w(t))[1]
     r = ref(t)
-    u, z_next = ctrl(t, z, y, r)
-    x_next = plant(t, x, u, w(t), w(t + dt / 2), w(t + dt))[0]
+    x_next, z_next, u, y = closed_loop_sample(ctrl, plant, dt, t, x, z, w, r)  # as sampled_closed_loop
     step = cs.Function("sfjm_fmu_cl_step", [t, x, z, T], [x_next, z_next], ["t", "x", "z", "T"], ["x_next", "z_next"])
     outs = cs.Function("sfjm_fmu_cl_outputs", [t, x, z, T], [u, y, r[:4], w(t)], ["t", "x", "z", "T"],
                        ["u", "y", "x_ref", "w"])
-    z0 = cs.Function("sfjm_fmu_cl_init", [t, x, T], [init(plant(t, x, 0, w(t), w(t), w(t))[1], r)], ["t", "x", "T"],
-                     ["z0"])
+    z0 = cs.Function("sfjm_fmu_cl_init", [t, x, T], [closed_loop_initial_state(init, plant, t, x, w, r)],
+                     ["t", "x", "T"], ["z0"])
     variables = (_states(es.scenario.x0)
                  + [Var("u", "output", "continuous", "motor command u_k applied over [t_k, t_k + dt)", "V")]
                  + _outputs_y()
