@@ -164,6 +164,15 @@ class AugmentedSystem:
         fun = cs.Function("sfjm_augmented_matrices", [self.model.p], [jac[k] for k in names])
         return {k: np.array(v.full()) for k, v in zip(names, fun(pvec))}
 
+    def numeric_pair(self, pvec: list[float]) -> tuple["object", "object"]:
+        """(A_ξ, C_ξ) of the coupled subsystems (20)-(21), ξ = [z_p; z_q], at ``pvec`` (numpy):
+        A_ξ = [[A_p, A_2p], [A_1q, A_q]], C_ξ = blkdiag(C_p, C_q)."""
+        import numpy as np
+        import scipy.linalg as sla
+
+        b = self.numeric(pvec)
+        return (np.block([[b["A_p"], b["A_2p"]], [b["A_1q"], b["A_q"]]]), sla.block_diag(b["C_p"], b["C_q"]))
+
 
 def augmented_system(model: SFJMModel | None = None) -> AugmentedSystem:
     """Augmented systems of ``model`` (default: Sec. IV) with its Theorem 1 transformation."""

@@ -43,6 +43,13 @@ class UnknownInputSystem:
     D: np.ndarray
     inputs: list[str]
 
+    def extended(self) -> tuple[np.ndarray, np.ndarray]:
+        """(A_ext, C_ext) of the state augmented by the unknown inputs as constants (ẇ = 0):
+        [[A, B], [0, 0]] and [C, D] (what an unknown-input observer estimates)."""
+        n_w = self.B.shape[1]
+        A_ext = np.block([[self.A, self.B], [np.zeros((n_w, self.A.shape[0] + n_w))]])
+        return A_ext, np.hstack([self.C, self.D])
+
     def transfer(self, s: complex) -> np.ndarray:
         """G(s) = C (sI − A)⁻¹ B + D."""
         n = self.A.shape[0]
@@ -203,11 +210,8 @@ def diagnose(params: Params, model: SFJMModel | None = None) -> dict[str, Any]:
     aug = augmented_system(model)
     mats = aug.numeric(params.vector())
     lf = model.linear_form(params)
-    A_xi = np.block([[mats["A_p"], mats["A_2p"]], [mats["A_1q"], mats["A_q"]]])
-    C_xi = sla.block_diag(mats["C_p"], mats["C_q"])
-    n_v = virt.B.shape[1]
-    A_ext = np.block([[virt.A, virt.B], [np.zeros((n_v, virt.A.shape[0] + n_v))]])
-    C_ext = np.hstack([virt.C, virt.D])
+    A_xi, C_xi = aug.numeric_pair(params.vector())
+    A_ext, C_ext = virt.extended()
     ndp, nfq = mats["E_p"].shape[1], mats["B_f"].shape[1]
     A_pd = np.block([[mats["A_p"], mats["E_p"]], [np.zeros((ndp, mats["A_p"].shape[0] + ndp))]])
     C_pd = np.hstack([mats["C_p"], np.zeros((mats["C_p"].shape[0], ndp))])

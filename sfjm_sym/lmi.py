@@ -142,7 +142,10 @@ class ObserverMatrices:
 
 
 def _gain(value: Any, shape: tuple[int, int], name: str) -> np.ndarray:
-    arr = np.asarray(value, dtype=float)
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise SfjmError(f"{name}={value!r} must be a numeric matrix of shape {shape}") from None
     if arr.shape != shape:
         raise SfjmError(f"{name} has shape {arr.shape}; expected {shape}")
     if not np.all(np.isfinite(arr)):
@@ -160,8 +163,7 @@ def observer_matrices(params: Params) -> ObserverMatrices:
         return _CACHE[key]
     aug = augmented_system()
     b = aug.numeric(params.vector())
-    A_aug = np.block([[b["A_p"], b["A_2p"]], [b["A_1q"], b["A_q"]]])
-    C_aug = np.block([[b["C_p"], np.zeros((1, 6))], [np.zeros((3, 2)), b["C_q"]]])
+    A_aug, C_aug = aug.numeric_pair(params.vector())
     E_e = np.vstack([b["E_p"], np.zeros((6, 2))])
     B_e = np.vstack([np.zeros((2, 3)), b["B_f"]])
     M_e = np.vstack([b["M2_bar"], b["M1_bar"]])
@@ -568,6 +570,12 @@ def tau_bound_theorem3(params: Params, P_a: np.ndarray, *, mu: float = 1.0,
     P_a = _gain(P_a, (6, 6), "P_a")
     Q_a = mats.Q_e[2:, 2:] if Q_a is None else _gain(Q_a, (6, 6), "Q_a")
     R_a = mats.R if R_a is None else _gain(R_a, (4, 4), "R_a")
+    if isinstance(mu, bool) or not isinstance(mu, (int, float)) or not np.isfinite(mu) or mu <= 0:
+        raise SfjmError(f"mu={mu!r} must be a finite number > 0")
+    for name, M in (("P_a", P_a), ("R_a", R_a)):
+        if np.min(np.linalg.eigvalsh(0.5 * (M + M.T))) <= 0:
+            raise SfjmError(f"{name} must be symmetric positive definite (Theorem 3); its smallest eigenvalue is "
+                            f"{np.min(np.linalg.eigvalsh(0.5 * (M + M.T))):.3g}")
     nB = np.linalg.norm(b["B_f"], 2)
     t1 = np.linalg.norm(b["A_1q"], 2)
     t2 = 0.5 * np.linalg.norm(np.linalg.solve(P_a, Q_a), 2) * mu

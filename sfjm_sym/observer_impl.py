@@ -86,8 +86,7 @@ def impl_matrices(params: Params) -> ImplMatrices:
     """Matrices of the augmented model above, from the Jacobian-derived unknown-input system."""
     sys = unknown_input_system(params, virtual=True)
     lf = default_model().linear_form(params)
-    A = np.block([[sys.A, sys.B], [np.zeros((4, 8))]])
-    C = np.hstack([sys.C, sys.D])
+    A, C = sys.extended()
     B = np.vstack([lf.B, np.zeros((4, 1))])
     G = np.eye(8)
     M = np.zeros((8, 1))
@@ -191,7 +190,8 @@ def design_implementable(params: Params, decay: float | None = None, *, weights:
     # original coordinates in numpy).
     try:
         Sig = sla.solve_continuous_are((m.A + float(decay) * np.eye(8)).T, m.C.T, np.diag(w), np.eye(4))
-        d = 1.0 / np.sqrt(np.diag(Sig))
+        with np.errstate(invalid="ignore", divide="ignore"):  # a non-positive diagonal is reported below
+            d = 1.0 / np.sqrt(np.diag(Sig))
     except (ValueError, np.linalg.LinAlgError) as exc:
         d, why = np.array([np.nan]), str(exc)
     else:

@@ -43,7 +43,10 @@ _DEFAULTS = Tuning()
 
 
 def _mat(value: object, shape: tuple[int, int], name: str) -> np.ndarray:
-    arr = np.asarray(value, dtype=float)
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise SfjmError(f"paper observer gain {name}={value!r} must be a numeric matrix of shape {shape}") from None
     if arr.shape != shape:
         raise SfjmError(f"paper observer gain {name} has shape {arr.shape}; expected {shape} (E10)")
     if not np.all(np.isfinite(arr)):

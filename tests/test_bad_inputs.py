@@ -1,0 +1,40 @@
+"""Bad input to public functions: a clear sfjm error naming the value, never a numpy/casadi/cvxpy traceback."""
+
+import numpy as np
+import pytest
+
+from sfjm_sym.errors import SfjmError
+from sfjm_sym.params import preset
+
+P = preset("classic")
+
+
+def _cases():
+    from sfjm_sym.lmi import PRINTED_GAINS, observer_matrices, tau_bound_theorem3
+    from sfjm_sym.model import SFJMModel, default_model
+    from sfjm_sym.observer_impl import design_implementable, open_loop_run
+    from sfjm_sym.transform import theorem1
+
+    L = np.zeros((8, 4))
+    return [
+        (lambda: SFJMModel(D_s="abcd"), "D_s='abcd' must be 4 numbers"),
+        (lambda: default_model().lipschitz_gravity(P, samples=0), "samples=0 must be an integer >= 3"),
+        (lambda: theorem1(np.eye(4)[:, [3]], np.eye(4), tol="x"), "tol='x' must be a number in (0, 1)"),
+        (lambda: observer_matrices(P).A_e("ab", [[1.0]]), "H1='ab' must be a numeric matrix"),
+        (lambda: tau_bound_theorem3(P, PRINTED_GAINS["P_a"], mu=-1.0), "mu=-1.0 must be a finite number > 0"),
+        (lambda: tau_bound_theorem3(P, -np.eye(6)), "P_a must be symmetric positive definite"),
+        (lambda: open_loop_run(P, L, dt=0.0), "dt=0.0 must be a finite number > 0"),
+        (lambda: open_loop_run(P, L, x0=(0.0, 0.0, 0.0)), "x0=[0.0, 0.0, 0.0] must be 4 finite numbers"),
+        (lambda: open_loop_run(P, np.zeros((4, 4))), "observer gain L has shape (4, 4)"),
+        (lambda: design_implementable(P, 1e6), "try a smaller decay"),
+        (lambda: design_implementable(P, weights="abcdefgh"), "weights='abcdefgh' must be 8 finite numbers"),
+        (lambda: preset(["classic"]), "unknown parameter preset ['classic']"),
+    ]
+
+
+@pytest.mark.parametrize("k", range(12))
+def test_bad_input_is_a_clear_error(k):
+    call, needle = _cases()[k]
+    with pytest.raises(SfjmError) as exc:
+        call()
+    assert needle in str(exc.value), str(exc.value)
