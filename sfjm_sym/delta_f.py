@@ -12,6 +12,8 @@ from dataclasses import dataclass
 
 import casadi as cs
 
+from .params import normalize
+
 __all__ = ["PhysicalSymbols", "physical_symbols", "delta_f_printed", "delta_f_corrected", "param_vector"]
 
 
@@ -40,8 +42,7 @@ def physical_symbols() -> PhysicalSymbols:
 
 def param_vector(s: PhysicalSymbols) -> cs.SX:
     """The normalized parameter vector p (PARAM_NAMES order) of physical parameters."""
-    return cs.vertcat(s.k / s.J_m, s.G / s.J_m, s.k_tau / s.J_m, s.k / s.J_l,
-                      s.m * s.g * s.q / s.J_l, s.k, s.J_m, s.J_l)
+    return cs.vertcat(*normalize(s.J_m, s.J_l, s.m, s.q, s.k, s.G, s.k_tau, s.g))
 
 
 def _parts(x: cs.SX, w: cs.SX, s: PhysicalSymbols):

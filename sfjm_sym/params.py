@@ -43,6 +43,7 @@ __all__ = [
     "PARAM_NAMES",
     "PARAM_UNITS",
     "preset",
+    "normalize",
     "load_params",
 ]
 
@@ -118,18 +119,15 @@ class PhysicalParams:
             object.__setattr__(self, name, _check_number(name, getattr(self, name), strict=False))
 
     def normalized(self, name: str = "physical") -> "Params":
-        """Map to the normalized coefficients of eq (3): a31 = k/J_m, ..., c_g = mgq/J_l."""
-        return Params(
-            a31=self.k / self.J_m,
-            a33=self.G / self.J_m,
-            b=self.k_tau / self.J_m,
-            a41=self.k / self.J_l,
-            c_g=self.m * self.g * self.q / self.J_l,
-            k=self.k,
-            J_m=self.J_m,
-            J_l=self.J_l,
-            name=name,
-        )
+        """Map to the normalized coefficients of eq (3) (:func:`normalize`)."""
+        return Params(**dict(zip(PARAM_NAMES, normalize(self.J_m, self.J_l, self.m, self.q, self.k, self.G,
+                                                       self.k_tau, self.g))), name=name)
+
+
+def normalize(J_m: Any, J_l: Any, m: Any, q: Any, k: Any, G: Any, k_tau: Any, g: Any) -> tuple[Any, ...]:
+    """Physical → normalized parameters of eq (3), in :data:`PARAM_NAMES` order (numbers or CasADi SX):
+    a31 = k/J_m, a33 = G/J_m, b = k_τ/J_m, a41 = k/J_l, c_g = m g q/J_l, k, J_m, J_l."""
+    return (k / J_m, G / J_m, k_tau / J_m, k / J_l, m * g * q / J_l, k, J_m, J_l)
 
 
 @dataclass(frozen=True)

@@ -16,7 +16,7 @@ import numpy as np
 from .augmented import BLOCK_NAMES, augmented_system
 from .checks import Check
 from .delta_f import delta_f_corrected, delta_f_printed, param_vector, physical_symbols
-from .diagnose import invariant_zeros, unknown_input_system
+from .diagnose import UnknownInputSystem, invariant_zeros, unknown_input_system
 from .model import SFJMModel, default_model
 from .params import TABLE1_PHYSICAL, Params, preset
 from .printed import PRINTED, TABLE1_AS_PRINTED
@@ -195,7 +195,10 @@ def _parameter_checks(model: SFJMModel, params: Params) -> Iterable[Check]:
                 "erratum-confirmed" if not c_pr.equal and c_cor.equal else "fails",
                 f"printed form: {c_pr.detail}; it has an extra 1/(J_m+dJ_m), misses -dJ'_m (k+dk)(x2-x1), "
                 "has +k_tau for -k_tau and + for - in Delta f_l", erratum="E4")
-    dk0 = 0.25 / TABLE1_PHYSICAL.k
+    from .model import EXO_NAMES
+    from .scenarios import load_scenario
+
+    dk0 = float(load_scenario("case2-printed").exo_values(np.array([0.0]))[0][EXO_NAMES.index("dk")]) / TABLE1_PHYSICAL.k
     yield Check("E5.delta_k", "Case 2", "Delta k(t) = 0.25 e^-t is a small fluctuation of k",
                 "erratum-confirmed" if dk0 > 1 else "fails", f"Delta k(0)/k = {dk0:.3f} (+{100 * dk0:.0f} %)",
                 erratum="E5")
@@ -208,10 +211,9 @@ def _parameter_checks(model: SFJMModel, params: Params) -> Iterable[Check]:
 
 def _zero_checks(model: SFJMModel, params: Params) -> Iterable[Check]:
     lf = model.linear_form(params)
-    ranks = []
-    for lam in (0.1, 0.5, 1.0, 10.0):
-        R = np.block([[lam * np.eye(4) - lf.A, lf.B], [lf.C, np.zeros((4, 1))]])
-        ranks.append(int(np.linalg.matrix_rank(R)))
+    plant = UnknownInputSystem(lf.A, lf.B, lf.C, np.zeros((lf.C.shape[0], lf.B.shape[1])), ["u"])  # (A, B, C, 0)
+    # rank [λI − A, B; C, 0] = rank R(λ) of the Rosenbrock matrix [[A − λI, B], [C, 0]]
+    ranks = [int(np.linalg.matrix_rank(plant.rosenbrock(lam))) for lam in (0.1, 0.5, 1.0, 10.0)]
     rb = int(np.linalg.matrix_rank(lf.B))
     yield Check("R9.rank26", "(26)", "rank [lambda I - A, B; C, 0] = rank(B) + 4 for lambda > 0",
                 "holds" if all(r == rb + 4 for r in ranks) else "fails",

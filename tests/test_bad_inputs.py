@@ -38,3 +38,13 @@ def test_bad_input_is_a_clear_error(k):
     with pytest.raises(SfjmError) as exc:
         call()
     assert needle in str(exc.value), str(exc.value)
+
+
+def test_fmu_specs_reject_bad_registry():
+    from codegen.fmu.models import all_specs
+    from sfjm_sym.registry import embedded_set
+
+    with pytest.raises(SfjmError, match="es must be an EmbeddedSet"):
+        all_specs("classic")  # type: ignore[arg-type]
+    with pytest.raises(SfjmError, match="'case1-corrected' has no signal switch times"):
+        all_specs(embedded_set(scenario="case1-corrected"))

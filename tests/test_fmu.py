@@ -428,10 +428,12 @@ def test_me_plant_cvode_matches_casadi_reference(built, es, reference):
 def test_me_plant_time_event_follows_switch_parameter(built):
     r = simulate_fmu(str(built["sfjm_plant_me"]), fmi_type="ModelExchange", stop_time=3.0, output_interval=0.1,
                      record_events=True, start_values={"switch_u_f_1": 2.345}, output=["theta_m"])
-    assert r["time"].tolist().count(2.345) >= 2
+    times = r["time"].tolist()
+    assert times.count(2.345) >= 2          # the event moved to the new switch time ...
+    assert times.count(2.0) == 1            # ... and left the default one (2.0 is only an output point)
     r = simulate_fmu(str(built["sfjm_plant_me"]), fmi_type="ModelExchange", stop_time=3.0, output_interval=0.1,
                      record_events=True, start_values={"scenario": False}, output=["theta_m"])
-    assert r["time"].tolist().count(2.0) == 1   # scenario off: no time events
+    assert np.all(np.diff(r["time"]) > 0)   # scenario off: no time events anywhere (no repeated time stamps)
 
 
 def test_fmutool_check_passes(built):

@@ -295,17 +295,13 @@ def test_good_file_loads(tmp_path):
     assert s.source.endswith("bad.toml")
 
 
+# The full table of malformed signal data is tests/test_signals.py::test_malformed_signal_data_names_the_key;
+# here: what reaches the file layer (the file path in the message, nested keys through a file, top-level keys).
 @pytest.mark.parametrize(
     "old, new, key, hint",
     [
         ('kind = "sin"', 'kind = "sinus"', "signals.d_m[1].terms[0].kind", "valid kinds: constant, sin, cos, exp, polynomial"),
-        ("amplitude = 1.0, ", "", "signals.d_m[1].terms[0].amplitude", "missing"),
-        ("omega = 2.0", 'omega = "fast"', "signals.d_m[1].terms[0].omega", "expected a number"),
-        ("amplitude = 1.0", "amplitude = nan", "signals.d_m[1].terms[0].amplitude", "finite"),
         ("t0 = 1.0", "t0 = 0.5", "signals.d_m[1].t0", "overlaps"),
-        ("t1 = 5.0", "t1 = 1.0", "signals.d_m[1].t1", "must be > t0"),
-        ("t1 = 5.0", "t1 = nan", "signals.d_m[1].t1", "or inf"),
-        ("t1 = 1.0\n", "\n", "signals.d_m[0].t1", "missing"),
         ("t_end = 10.0", "t_end = nan", "t_end", "finite number > 0"),
         ("t_end = 10.0", "", "t_end", "missing"),
         ("t_end = 10.0", 't_end = "20 s"', "t_end", "finite number > 0"),

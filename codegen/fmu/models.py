@@ -410,5 +410,8 @@ def all_specs(es: EmbeddedSet | None = None) -> list[FmuSpec]:
         raise SpecError(f"the FMU variable layout ({len(Z_NAMES)} controller states, {len(REF_NAMES)} references) "
                         f"does not match the registry ({es.nz}, {es.nr}): update Z_NAMES/Z_UNITS/Z_DESC")
     table = switch_table(es.scenario)
+    if table.n == 0:
+        raise SpecError(f"scenario {es.scenario.name!r} has no signal switch times; the FMUs parameterise the "
+                        "switch times of a scenario with switching signals (the registry uses case2-consistent)")
     check_against_registry(es.scenario, table, es.functions["sfjm_sil_exo"], es.scenario.t_end)
     return [plant_cs(es, table), controller_cs(es), closed_loop_cs(es, table), plant_me(es, table)]
