@@ -48,3 +48,18 @@ def test_fmu_specs_reject_bad_registry():
         all_specs("classic")  # type: ignore[arg-type]
     with pytest.raises(SfjmError, match="'case1-corrected' has no signal switch times"):
         all_specs(embedded_set(scenario="case1-corrected"))
+
+
+def test_fmu_value_reference_blocks_checked():
+    """The model C indexes blocks from their first value reference: a reordered variable list is refused."""
+    from dataclasses import replace
+
+    from codegen.fmu.models import Z_NAMES, _check_contiguous, all_specs
+
+    ctrl = all_specs()[1]
+    _check_contiguous(ctrl, [Z_NAMES])  # as built: consecutive
+    v = list(ctrl.variables)
+    i, j = (next(k for k, x in enumerate(v) if x.name == n) for n in (Z_NAMES[0], Z_NAMES[1]))
+    v[i], v[j] = v[j], v[i]
+    with pytest.raises(SfjmError, match="must be consecutive value references in this order"):
+        _check_contiguous(replace(ctrl, variables=v), [Z_NAMES])

@@ -414,4 +414,23 @@ def all_specs(es: EmbeddedSet | None = None) -> list[FmuSpec]:
         raise SpecError(f"scenario {es.scenario.name!r} has no signal switch times; the FMUs parameterise the "
                         "switch times of a scenario with switching signals (the registry uses case2-consistent)")
     check_against_registry(es.scenario, table, es.functions["sfjm_sil_exo"], es.scenario.t_end)
-    return [plant_cs(es, table), controller_cs(es), closed_loop_cs(es, table), plant_me(es, table)]
+    specs = [plant_cs(es, table), controller_cs(es), closed_loop_cs(es, table), plant_me(es, table)]
+    blocks = [STATE_NAMES, OUTPUT_NAMES, REF_NAMES, EXO_NAMES, Z_NAMES, tuple(n + "_start" for n in Z_NAMES),
+              tuple(f"der({n})" for n in STATE_NAMES), tuple(q.name for q in table.params)]
+    for spec in specs:
+        _check_contiguous(spec, blocks)
+    return specs
+
+
+def _check_contiguous(spec: FmuSpec, blocks: list[tuple[str, ...]]) -> None:
+    """The hand-written model C addresses each block as ``&m->v[VR_first]`` + offset: check that every
+    block the spec has is a leading run of consecutive value references, in order."""
+    have = {v.name for v in spec.variables}
+    for names in blocks:
+        present = [n for n in names if n in have]
+        if not present:
+            continue
+        vrs = [spec.vr(n) for n in present]
+        if present != list(names[:len(present)]) or vrs != list(range(vrs[0], vrs[0] + len(vrs))):
+            raise SpecError(f"{spec.identifier}: variables {present} must be consecutive value references in this "
+                            f"order (the model C indexes them from {present[0]!r}); got {vrs}")
