@@ -21,7 +21,7 @@ import casadi as cs
 import numpy as np
 
 from .controller import (NC, ControllerConfig, controller_state0, controller_state_derivative, sliding_mode_law,
-                         zero_dynamics_gains)
+                         surface_weights)
 from .model import EXO_NAMES, default_model
 from .params import Params
 from .scenarios import Scenario
@@ -61,7 +61,7 @@ class ImplementableScheme:
 
         x̂(0) = y(0); v̂, d̂_l, û_s, d̂_s = 0; [∫s̃, u_n, k̂_ξ, φ](0) of :func:`controller_state0` (E16, E21).
         """
-        c0 = controller_state0(zero_dynamics_gains(self.params, self.config.omega), self.config, y0 - x_r0)
+        c0 = controller_state0(surface_weights(self.params, self.config), self.config, y0 - x_r0)
         if isinstance(y0, (cs.SX, cs.MX)):
             return cs.vertcat(y0, cs.DM.zeros(4), c0)
         return np.concatenate([np.asarray(y0, dtype=float), np.zeros(4), c0])
@@ -82,7 +82,7 @@ class ImplementableScheme:
         a0 = obs(t, xh, yhat, 0, p)[0][:4]
         b = obs(t, xh, yhat, 1, p)[0][:4] - a0
         inj = obs(t, xh, y, 0, p)[0][:4] - a0
-        lam = zero_dynamics_gains(self.params, self.config.omega)
+        lam = surface_weights(self.params, self.config)
         law = sliding_mode_law(lam, self.config, e=xh[:4] - refs[0], edot_model0=a0 - refs[1], edot_u=b,
                                injection=inj, cstate=cst)
         return obs, p, xh, cst, law
@@ -100,7 +100,7 @@ class ImplementableScheme:
         dxh = obs(t, xh, y, u, p)[0]
         if u is law.u:  # the law's own input: σ and the controller-state derivative as computed by the law
             return cs.vertcat(dxh, law.dstate)
-        lam = cs.DM(zero_dynamics_gains(self.params, self.config.omega)).T
+        lam = cs.DM(surface_weights(self.params, self.config)).T
         # σ at the applied u (equal to law.sigma when u = law.u, e.g. when an actuator limit clips u)
         sigma = law.sigma + self.config.beta2 * (lam @ (dxh[:4] - obs(t, xh, y, law.u, p)[0][:4]))
         return cs.vertcat(dxh, controller_state_derivative(law.s, sigma, cst, self.config))
@@ -169,7 +169,7 @@ class PaperScheme:
         y0 = _y0(scenario)
         z = np.array(augmented_system().th.phi.full()) @ y0
         xo = np.concatenate([[z[0], 0.0], [0.0, 0.0], z[1:], np.zeros(3)])
-        lam = zero_dynamics_gains(params, self.config.omega)
+        lam = surface_weights(params, self.config)
         return np.concatenate([xo, np.zeros(4), controller_state0(lam, self.config, y0 - _x_r0(scenario, params))])
 
     def terms(self, t: cs.SX, z: cs.SX, y: cs.SX, refs: tuple[cs.SX, ...], oracle: dict[str, cs.SX]) -> SchemeTerms:
@@ -196,7 +196,7 @@ class PaperScheme:
         a0 = to_x(rhs(0)) - inj
         b = to_x(rhs(1)) - to_x(rhs(0))
         x_hat = obs(t, xo, s3, z3, 0, p, oracle_z_q, oracle_d_p)[3]
-        lam = zero_dynamics_gains(self.params, self.config.omega)
+        lam = surface_weights(self.params, self.config)
         law = sliding_mode_law(lam, self.config, e=x_hat - refs[0], edot_model0=a0 - refs[1], edot_u=b,
                                injection=inj, cstate=cst)
         out = obs(t, xo, s3, z3, law.u, p, oracle_z_q, oracle_d_p)

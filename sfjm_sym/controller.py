@@ -9,8 +9,10 @@ Reading used (errata E9, E15, E16):
 * the surface weights are zero on the output integrals s3, z3 (their references
   are never defined, E9), so s = λ1 e1 + λ2 e2 only weighs
   e = x̂ − x_r through z = ϕx: s = λ11 e_wl + λ21 e_θm + λ22 e_θl + λ23 e_wm;
-* λ are chosen so that the zero dynamics of s = 0 are (s + ω)³ at cos θ_l = 0 and
-  stay Hurwitz for all cos θ_l ∈ [−1, 1] (needs ω² > 3 c_g, :func:`zero_dynamics_gains`);
+* λ are chosen so that the zero dynamics of s = 0 have a chosen characteristic polynomial
+  s³ + a2 s² + a1 s + a0 at cos θ_l = 0, by default (s + ω)³, and stay Hurwitz for all
+  cos θ_l ∈ [−1, 1] (needs a0 > a2 c_g and a1 a2 > a0; for (s + ω)³: ω² > 3 c_g,
+  :func:`zero_dynamics_gains`);
 * σ = β1 s + β2 ṡ + β3 ∫s (49) without the −β2λ2B_f f̂_q term (E15); ṡ is taken
   from the observer's right-hand side (never numerical differentiation);
 * u of (51) cancels the *model* part of ṡ (observer rhs with zero output
@@ -27,7 +29,7 @@ Reading used (errata E9, E15, E16):
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass, fields
-from typing import Any, Literal
+from typing import Any, Literal, Sequence
 
 import casadi as cs
 import numpy as np
@@ -35,10 +37,12 @@ import numpy as np
 from .errors import ParameterError
 from .params import Params
 
-__all__ = ["ControllerConfig", "zero_dynamics_gains", "zero_dynamics_check", "SlidingModeLaw", "sliding_mode_law",
-           "controller_state_derivative", "controller_state0", "NC"]
+__all__ = ["ControllerConfig", "zero_dynamics_gains", "zero_dynamics_coefficients", "surface_weights",
+           "zero_dynamics_check", "SlidingModeLaw", "sliding_mode_law",
+           "controller_state_derivative", "controller_state0", "NC", "DEFAULT_OMEGA"]
 
 NC = 4  #: controller states [∫s̃, u_n, k̂_ξ, φ]
+DEFAULT_OMEGA = 5.0  #: ω of (s + ω)³ when a :class:`ControllerConfig` gives neither ω nor zero_dynamics
 
 Switching = Literal["sign", "sat", "tanh"]
 
@@ -51,8 +55,13 @@ class ControllerConfig:
     ----------
     beta1, beta2, beta3 : float
         As printed in Sec. IV (0.5, 0.45, 0.5).
-    omega : float
+    omega : float or None
         Zero dynamics of s = 0 placed at (s + ω)³ (E16; must satisfy ω² > 3 c_g).
+    zero_dynamics : 3 floats or None
+        Coefficients (a2, a1, a0) of the nominal (cos θ_l = 0) zero-dynamics polynomial
+        s³ + a2 s² + a1 s + a0 of s = 0, instead of (s + ω)³ (E16; Hurwitz for all
+        cos θ_l ∈ [−1, 1] iff a0 > a2 c_g and a1 a2 > a0, :func:`zero_dynamics_gains`).
+        Give ``omega`` or ``zero_dynamics``, not both; neither means (s + 5)³ (:data:`DEFAULT_OMEGA`).
     k_a, eta, gamma, rho : float
         Gains of (52), (53) and the deadzone of (57) (not given by the paper, E16).
     switching : {"sign", "sat", "tanh"}
@@ -68,7 +77,7 @@ class ControllerConfig:
     beta1: float = 0.5
     beta2: float = 0.45
     beta3: float = 0.5
-    omega: float = 5.0
+    omega: float | None = None
     k_a: float = 5.0
     eta: float = 0.5
     gamma: float = 1.0
@@ -79,6 +88,7 @@ class ControllerConfig:
     k_xi0: float = 0.0
     u_n0: float = 0.0
     surface_offset_rate: float = 0.0
+    zero_dynamics: tuple[float, float, float] | None = None
 
     def __post_init__(self) -> None:
         for f in fields(self):
@@ -87,7 +97,11 @@ class ControllerConfig:
                 if v not in ("sign", "sat", "tanh"):
                     raise ParameterError(f"switching={v!r}; valid: 'sign', 'sat', 'tanh'")
                 continue
-            if f.name == "u_max" and v is None:
+            if f.name == "zero_dynamics":
+                if v is not None:
+                    object.__setattr__(self, f.name, _coefficients(v))
+                continue
+            if f.name in ("u_max", "omega") and v is None:
                 continue
             if isinstance(v, bool) or not isinstance(v, (int, float)) or not np.isfinite(v):
                 raise ParameterError(f"controller parameter {f.name}={v!r} must be a finite number")
@@ -96,12 +110,36 @@ class ControllerConfig:
             if f.name in ("k_a", "eta", "gamma", "rho", "k_xi0", "surface_offset_rate") and v < 0:
                 raise ParameterError(f"controller parameter {f.name}={v!r} must be >= 0")
 
+        if self.omega is not None and self.zero_dynamics is not None:
+            raise ParameterError(f"give omega={self.omega!r} ((s + omega)^3) or zero_dynamics={list(self.zero_dynamics)!r} "
+                                 "(s^3 + a2 s^2 + a1 s + a0), not both")
+
     def as_dict(self) -> dict[str, Any]:
         """All fields as a dict."""
         return asdict(self)
 
 
-def zero_dynamics_gains(params: Params, omega: float) -> np.ndarray:
+def _coefficients(v: Any) -> tuple[float, float, float]:
+    """(a2, a1, a0) as three finite floats > 0, or a clear error."""
+    if isinstance(v, (str, bytes)) or not isinstance(v, Sequence) or len(v) != 3:
+        raise ParameterError(f"zero_dynamics={v!r} must be 3 numbers (a2, a1, a0) of s^3 + a2 s^2 + a1 s + a0")
+    if any(isinstance(c, bool) or not isinstance(c, (int, float)) or not np.isfinite(c) or c <= 0 for c in v):
+        raise ParameterError(f"zero_dynamics={list(v)!r}: a2, a1, a0 must be finite numbers > 0 "
+                             "(a Hurwitz cubic has positive coefficients)")
+    return (float(v[0]), float(v[1]), float(v[2]))
+
+
+def zero_dynamics_coefficients(design: float | Sequence[float]) -> tuple[float, float, float]:
+    """(a2, a1, a0) of s³ + a2 s² + a1 s + a0: of (s + ω)³ for a number ω, else the given triple."""
+    if isinstance(design, (int, float)) and not isinstance(design, bool):
+        if not design > 0:
+            raise ParameterError(f"omega={design!r} must be > 0")
+        w = float(design)
+        return (3 * w, 3 * w**2, w**3)
+    return _coefficients(design)
+
+
+def zero_dynamics_gains(params: Params, design: float | Sequence[float]) -> np.ndarray:
     """Surface weights λ_x on e = x̂ − x_r (state order θ_m, θ_l, w_m, w_l), λ on w_m = 1.
 
     With s = λ_θm e_θm + λ_θl e_θl + e_wm + λ_wl e_wl = 0 and the link equation
@@ -110,25 +148,45 @@ def zero_dynamics_gains(params: Params, omega: float) -> np.ndarray:
 
         s³ + λ_θm s² + (a41 (1 + λ_wl) + κ) s + λ_θm (a41 + κ) + λ_θl a41,   κ = c_g cos θ_l,
 
-    set equal to (s + ω)³ at κ = 0.
+    set equal to s³ + a2 s² + a1 s + a0 at κ = 0: λ_θm = a2, λ_wl = (a1 − a41)/a41,
+    λ_θl = (a0 − a2 a41)/a41.  At any κ the polynomial is s³ + a2 s² + (a1 + κ) s + a0 + a2 κ,
+    which by Routh-Hurwitz is stable for every κ ∈ [−c_g, c_g] iff a2 > 0, a0 > a2 c_g and
+    a1 a2 > a0.
+
+    Parameters
+    ----------
+    params : Params
+        Plant parameters (a41, c_g).
+    design : float or 3 floats
+        ω of (s + ω)³ (then the conditions read ω² > 3 c_g), or (a2, a1, a0).
 
     Raises
     ------
     ParameterError
-        If ω² ≤ 3 c_g: then some cos θ_l ∈ [−1, 1] makes the zero dynamics unstable.
+        If some cos θ_l ∈ [−1, 1] makes the zero dynamics unstable.
     """
-    if not omega > 0:
-        raise ParameterError(f"omega={omega!r} must be > 0")
-    if omega**2 <= 3 * params.c_g:
+    a2, a1, a0 = zero_dynamics_coefficients(design)
+    cg3 = 3 * params.c_g
+    if isinstance(design, (int, float)) and design**2 <= cg3:
         raise ParameterError(
-            f"omega={omega:g}: the zero dynamics are unstable for some cos(theta_l) in [-1, 1] unless "
-            f"omega^2 > 3 c_g = {3 * params.c_g:.4g}, i.e. omega > {np.sqrt(3 * params.c_g):.4g}"
+            f"omega={design:g}: the zero dynamics are unstable for some cos(theta_l) in [-1, 1] unless "
+            f"omega^2 > 3 c_g = {cg3:.4g}, i.e. omega > {np.sqrt(cg3):.4g}"
+        )
+    if not (a0 > a2 * params.c_g and a1 * a2 > a0):
+        raise ParameterError(
+            f"zero_dynamics=({a2:g}, {a1:g}, {a0:g}): s^3 + a2 s^2 + (a1 + k) s + a0 + a2 k is unstable for some "
+            f"k = c_g cos(theta_l) in [-{params.c_g:g}, {params.c_g:g}] unless a0 > a2 c_g = {a2 * params.c_g:.4g} "
+            f"and a1 a2 = {a1 * a2:.4g} > a0"
         )
     a41 = params.a41
-    lam_thm = 3 * omega
-    lam_wl = (3 * omega**2 - a41) / a41
-    lam_thl = (omega**3 - lam_thm * a41) / a41
-    return np.array([lam_thm, lam_thl, 1.0, lam_wl])
+    return np.array([a2, (a0 - a2 * a41) / a41, 1.0, (a1 - a41) / a41])
+
+
+def surface_weights(params: Params, cfg: ControllerConfig) -> np.ndarray:
+    """λ of (48) for ``cfg``: :func:`zero_dynamics_gains` of ``cfg.zero_dynamics``, else of (s + ω)³."""
+    if cfg.zero_dynamics is not None:
+        return zero_dynamics_gains(params, cfg.zero_dynamics)
+    return zero_dynamics_gains(params, DEFAULT_OMEGA if cfg.omega is None else cfg.omega)
 
 
 def zero_dynamics_check(params: Params, lam_x: np.ndarray, n: int = 201) -> dict[str, float]:

@@ -50,8 +50,9 @@ class Tuning:
 
     observer_weights: tuple[float, ...] = (10.0, 10.0, 2.0, 2.0, 1e6, 1e4, 5e5, 1e5)
     observer_decay: float = 0.05
-    controller: ControllerConfig = field(default_factory=lambda: ControllerConfig(omega=10.0, k_a=8.0, eta=1.8,
-                                                                                  eps=0.1, surface_offset_rate=6.0))
+    # zero dynamics (s + 45)(s² + 7.2 s + 39): poles −45, −3.6 ± 5.1j (docs/tuning.md)
+    controller: ControllerConfig = field(default_factory=lambda: ControllerConfig(
+        zero_dynamics=(52.2, 363.0, 1755.0), k_a=8.0, eta=1.8, eps=0.1, surface_offset_rate=6.0))
     paper_decay: float = 1.0
     paper_L: tuple[float, float] = (0.0, 300.0)
     f_star: float = 5.5
@@ -85,11 +86,14 @@ class Tuning:
 #: Per-preset tunings (unknown presets and parameter files use ``classic``'s).
 TUNINGS: dict[str, Tuning] = {
     "classic": Tuning(),
-    "table1": Tuning(),
+    # table1 (c_g = 34.3): classic's zero dynamics would need a0 > a2 c_g; (s + 12)³ is robust (144 > 3 c_g = 103)
+    "table1": Tuning(controller=ControllerConfig(omega=12.0, k_a=8.0, eta=1.8, eps=0.1, surface_offset_rate=6.0)),
     # soft spring (a41 = 1.95): large surface weights λ ~ ω³/a41 amplify the w_l estimation error,
-    # so a slower surface and an observer that trusts the states less (docs/tuning.md)
+    # so an observer that trusts the states less, and zero dynamics (s + 18)(s² + 3.6 s + 9.25)
+    # (poles −18, −1.8 ± 2.45j) instead of (s + ω)³: with (s + 5)³ LQR-I kept one angle on each
+    # Case 1 scenario (docs/tuning.md)
     "printed": Tuning(observer_weights=(0.02, 0.02, 2.8, 2.8, 8e5, 320.0, 3.7e4, 430.0),
-                      controller=ControllerConfig(omega=5.0, k_a=2.3, eta=0.58, eps=0.09)),
+                      controller=ControllerConfig(zero_dynamics=(21.6, 74.05, 166.5), k_a=2.3, eta=0.58, eps=0.09)),
 }
 
 
@@ -119,6 +123,11 @@ def load_tuning(path: str | Path, base: Tuning | None = None) -> Tuning:
             cvalid = {f.name for f in fields(ControllerConfig)}
             if not isinstance(ctl, Mapping) or set(ctl) - cvalid:
                 raise ParameterError(f"[controller] keys must be among {sorted(cvalid)}")
+            ctl = dict(ctl)
+            # ω and zero_dynamics are two ways to give the same surface: the file's choice replaces the base's
+            for key, other in (("omega", "zero_dynamics"), ("zero_dynamics", "omega")):
+                if key in ctl and other not in ctl:
+                    ctl[other] = None
             changes["controller"] = replace(base.controller, **ctl)
         return replace(base, **changes)
     except (TypeError, ParameterError) as exc:

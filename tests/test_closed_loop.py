@@ -46,7 +46,7 @@ def test_case1_corrected_inconsistent_references_bound(runs):
 
 def test_surface_offset_removes_the_slow_reaching_phase(runs):
     """E21: with the printed surface (48) (no offset) the case1-corrected start-up error is larger and
-    LQR-I wins on θ_m; the offset φ = s(0)e^{−ct} removes the reaching phase set by the printed β."""
+    LQR-I wins on θ_l (0.057 vs 0.048); the offset φ = s(0)e^{−ct} removes the reaching phase set by the printed β."""
     from dataclasses import replace
 
     from sfjm_sym.tuning import tuning_for
@@ -60,7 +60,7 @@ def test_surface_offset_removes_the_slow_reaching_phase(runs):
     start = lambda tr_: float(np.sqrt(np.mean((tr_.data["theta_l"] - tr_.data["theta_l_ref"])[tr_.t < 2] ** 2)))  # noqa: E731
     assert start(on_tr) < 0.85 * start(tr)
     assert abs(on_tr.data["s"][0]) < 1e-9 < abs(d["s"][0])  # s̃(0) = 0 only with the offset
-    assert metrics(tr)["theta_m_rms"] > runs["case1-corrected", "lqr"][1]["theta_m_rms"]
+    assert metrics(tr)["theta_l_rms"] > runs["case1-corrected", "lqr"][1]["theta_l_rms"]
 
 
 def test_implementable_estimates_sensor_fault(runs):
@@ -75,17 +75,32 @@ def test_paper_scheme_runs_with_oracle_and_tracks():
     assert np.isfinite(m["theta_l_rms"]) and m["theta_l_rms"] < 0.151  # prototype: 0.097 / 0.151
 
 
+def _printed_lost(scen, tuning=None):
+    """(baseline, angle) pairs in which the implementable scheme does not beat a baseline on printed."""
+    p = preset("printed")
+    m = {s: metrics(simulate(closed_loop(load_scenario(scen), p, make_scheme(s, p, **kw)), compiled=True))
+         for s, kw in (("implementable", {"tuning": tuning}), ("lqr", {}), ("smc", {}))}
+    return [(b, a) for b in ("lqr", "smc") for a in ("theta_m_rms", "theta_l_rms") if m["implementable"][a] >= m[b][a]]
+
+
 @pytest.mark.parametrize("scen", ["case1-printed", "case1-corrected", "case2-printed", "case2-consistent"])
 def test_printed_preset_vs_baselines(scen):
-    """printed (a41 = 1.95): beats SMC everywhere, LQR-I on Case 2; on Case 1 LQR-I keeps one angle (E17)."""
-    p = preset("printed")
-    m = {s: metrics(simulate(closed_loop(load_scenario(scen), p, make_scheme(s, p)), compiled=True))
-         for s in ("implementable", "lqr", "smc")}
-    lost = [(b, a) for b in ("lqr", "smc") for a in ("theta_m_rms", "theta_l_rms") if m["implementable"][a] >= m[b][a]]
-    if scen.startswith("case2"):
-        assert lost == []
-    else:
-        assert len(lost) == 1 and lost[0][0] == "lqr", lost
+    """printed (a41 = 1.95): both angles better than LQR-I and SMC on all four scenarios."""
+    assert _printed_lost(scen) == []
+
+
+@pytest.mark.parametrize("scen,angle", [("case1-printed", "theta_m_rms"), ("case1-corrected", "theta_l_rms")])
+def test_printed_cubic_surface_is_what_beats_lqr_on_case1(scen, angle):
+    """printed: with the (s + ω)³ surface at the old ω = 5, LQR-I keeps one angle on each Case 1 scenario;
+    the complex-pole zero dynamics (s + 18)(s² + 3.6 s + 9.25) of the printed tuning is what removes it."""
+    from dataclasses import replace
+
+    from sfjm_sym.tuning import tuning_for
+
+    tn = tuning_for(preset("printed"))
+    assert np.iscomplex(np.roots([1.0, *tn.controller.zero_dynamics])).sum() == 2
+    triple = replace(tn, controller=replace(tn.controller, zero_dynamics=None, omega=5.0))
+    assert _printed_lost(scen, triple) == [("lqr", angle)]
 
 
 def test_best_possible_is_a_lower_bound_and_realizable(runs):

@@ -4,8 +4,8 @@ import casadi as cs
 import numpy as np
 import pytest
 
-from sfjm_sym.controller import (ControllerConfig, controller_state0, sliding_mode_law, zero_dynamics_check,
-                                zero_dynamics_gains)
+from sfjm_sym.controller import (ControllerConfig, controller_state0, sliding_mode_law, surface_weights,
+                                zero_dynamics_check, zero_dynamics_gains)
 from sfjm_sym.errors import ParameterError
 from sfjm_sym.params import preset
 
@@ -29,6 +29,66 @@ def test_unstable_zero_dynamics_rejected():
     # and the reason is real: a slightly detuned surface at omega = 2 has an unstable zero dynamics
     lam = np.array([6.0, (8 - 6 * p.a41) / p.a41, 1.0, (12 - p.a41) / p.a41])
     assert zero_dynamics_check(p, lam)["max_real"] > 0
+
+
+@pytest.mark.parametrize("name", ["printed", "classic", "table1"])
+def test_general_zero_dynamics_placed_and_robust_iff_routh(name):
+    """A general cubic s³ + a2 s² + a1 s + a0 (complex poles too) is placed at cos θ_l = 0, and the closed-form
+    robustness condition (a0 > a2 c_g, a1 a2 > a0) agrees with an eigenvalue scan over cos θ_l on both sides."""
+    p = preset(name)
+    poles = [-20.0, -1.0 + 2.5j, -1.0 - 2.5j] if name != "table1" else [-40.0, -6.0 + 8j, -6.0 - 8j]
+    coeffs = tuple(float(c) for c in np.poly(poles).real[1:])
+    lam = zero_dynamics_gains(p, coeffs)
+    M = np.array([[-lam[0], -lam[1], -lam[3]], [0, 0, 1], [p.a41, -p.a41, 0]])
+    np.testing.assert_allclose(np.sort_complex(np.linalg.eigvals(M)), np.sort_complex(np.array(poles)), rtol=1e-9)
+    assert zero_dynamics_check(p, lam)["max_real"] < 0
+    np.testing.assert_array_equal(surface_weights(p, ControllerConfig(zero_dynamics=coeffs)), lam)
+    np.testing.assert_array_equal(surface_weights(p, ControllerConfig(omega=12.0)), zero_dynamics_gains(p, 12.0))
+    a2, a1, _ = coeffs
+    a41 = p.a41
+    for a0, a1_ in ((0.98 * a2 * p.c_g, a1), (1.02 * a1 * a2, a1)):  # each condition violated by 2 %
+        with pytest.raises(ParameterError, match=r"zero_dynamics=.*unstable for some k = c_g cos\(theta_l\)"):
+            zero_dynamics_gains(p, (a2, a1_, a0))
+        # the rejection is real: the same weights, built by hand, are unstable somewhere on [-1, 1]
+        bad = np.array([a2, (a0 - a2 * a41) / a41, 1.0, (a1_ - a41) / a41])
+        assert zero_dynamics_check(p, bad)["max_real"] > 0
+
+
+@pytest.mark.parametrize("bad,msg", [("abc", "must be 3 numbers"), ([1.0, 2.0], "must be 3 numbers"),
+                                     ([1.0, -2.0, 3.0], "finite numbers > 0"), ([1.0, float("nan"), 3.0], "finite")])
+def test_zero_dynamics_validation(bad, msg):
+    with pytest.raises(ParameterError, match=msg):
+        ControllerConfig(zero_dynamics=bad)
+
+
+def test_omega_and_zero_dynamics_are_exclusive_and_tuning_files_switch_between_them(tmp_path):
+    """ω ((s + ω)³) and zero_dynamics give the same surface two ways: both at once is an error, and a tuning
+    file that sets one replaces the base tuning's other (so ``omega = 12`` is never silently ignored)."""
+    from dataclasses import replace
+
+    from sfjm_sym.tuning import load_tuning, tuning_for
+
+    with pytest.raises(ParameterError, match=r"give omega=12.0 .* or zero_dynamics=\[21.6, 74.05, 166.5\].*not both"):
+        ControllerConfig(omega=12.0, zero_dynamics=(21.6, 74.05, 166.5))
+    base = tuning_for(preset("printed"))
+    assert base.controller.zero_dynamics is not None and base.controller.omega is None
+    with pytest.raises(ParameterError, match="not both"):
+        replace(base.controller, omega=12.0)
+    f = tmp_path / "t.toml"
+    f.write_text("[controller]\nomega = 12.0\n")
+    t = load_tuning(f, base)
+    assert t.controller.omega == 12.0 and t.controller.zero_dynamics is None
+    np.testing.assert_array_equal(surface_weights(preset("printed"), t.controller), zero_dynamics_gains(preset("printed"), 12.0))
+    f.write_text("[controller]\nzero_dynamics = [30, 300, 1000]\n")
+    t = load_tuning(f, t)
+    assert t.controller.zero_dynamics == (30.0, 300.0, 1000.0) and t.controller.omega is None
+    np.testing.assert_allclose(surface_weights(preset("classic"), t.controller), zero_dynamics_gains(preset("classic"), 10.0),
+                               rtol=1e-14)  # (s + 10)³ given as coefficients
+    f.write_text("[controller]\nzero_dynamics = [1, 2]\n")
+    with pytest.raises(ParameterError, match=r"t.toml: zero_dynamics=\[1, 2\] must be 3 numbers"):
+        load_tuning(f, base)
+    assert surface_weights(preset("classic"), ControllerConfig()) @ np.ones(4) == pytest.approx(
+        zero_dynamics_gains(preset("classic"), 5.0) @ np.ones(4), rel=1e-15)  # neither: (s + 5)³
 
 
 def test_config_validation():

@@ -97,7 +97,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a15=2.1600000000000001e+01;
   a16=arg[2]? arg[2][9] : 0;
   a17=5.0000000000000000e-01;
-  a18=30.;
+  a18=5.2200000000000003e+01;
   a19=arg[2]? arg[2][0] : 0;
   a20=(a06<=a07);
   a21=8.;
@@ -217,7 +217,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a30=(a20+a30);
   a34=(a19-a30);
   a34=(a18*a34);
-  a35=2.1282051282051281e+01;
+  a35=3.7799999999999997e+01;
   a36=arg[2]? arg[2][1] : 0;
   a37=(a36-a20);
   a37=(a35*a37);
@@ -323,7 +323,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a40=(a38+a40);
   a41=(a37-a40);
   a34=(a34+a41);
-  a41=1.4384615384615385e+01;
+  a41=1.7615384615384617e+01;
   a28=arg[2]? arg[2][3] : 0;
   a32=(a28-a38);
   a32=(a41*a32);
@@ -1183,7 +1183,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   casadi_real a24, a25, a26, a27, a28, a29, a30;
   a00=arg[2]? arg[2][9] : 0;
   a01=5.0000000000000000e-01;
-  a02=30.;
+  a02=5.2200000000000003e+01;
   a03=arg[2]? arg[2][0] : 0;
   a04=0.;
   a05=arg[0]? arg[0][0] : 0;
@@ -1305,7 +1305,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a16=(a06+a16);
   a20=(a03-a16);
   a20=(a02*a20);
-  a21=2.1282051282051281e+01;
+  a21=3.7799999999999997e+01;
   a22=arg[2]? arg[2][1] : 0;
   a23=(a22-a06);
   a23=(a21*a23);
@@ -1411,7 +1411,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a26=(a24+a26);
   a27=(a23-a26);
   a20=(a20+a27);
-  a27=1.4384615384615385e+01;
+  a27=1.7615384615384617e+01;
   a14=arg[2]? arg[2][3] : 0;
   a18=(a14-a24);
   a18=(a27*a18);
@@ -1809,7 +1809,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][8]=a01;
   if (res[0]!=0) res[0][9]=a01;
   if (res[0]!=0) res[0][10]=a01;
-  a08=30.;
+  a08=5.2200000000000003e+01;
   a10=(a01<=a02);
   a05=8.;
   a09=(a02<a05);
@@ -1927,7 +1927,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a11=(a10+a11);
   a00=(a00-a11);
   a08=(a08*a00);
-  a00=2.1282051282051281e+01;
+  a00=3.7799999999999997e+01;
   a03=(a03-a10);
   a00=(a00*a03);
   a08=(a08+a00);
@@ -2031,7 +2031,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a09=(a00+a09);
   a06=(a06-a09);
   a08=(a08+a06);
-  a06=1.4384615384615385e+01;
+  a06=1.7615384615384617e+01;
   a07=(a07-a00);
   a06=(a06*a07);
   a08=(a08+a06);

@@ -71,12 +71,12 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   casadi_real a72, a73, a74, a75, a76, a77, a78, a79, a80, a81, a82;
   a00=arg[1]? arg[1][9] : 0;
   a01=5.0000000000000000e-01;
-  a02=30.;
+  a02=5.2200000000000003e+01;
   a03=arg[1]? arg[1][0] : 0;
   a04=arg[3]? arg[3][0] : 0;
   a05=(a03-a04);
   a05=(a02*a05);
-  a06=2.1282051282051281e+01;
+  a06=3.7799999999999997e+01;
   a07=arg[1]? arg[1][1] : 0;
   a08=arg[3]? arg[3][1] : 0;
   a09=(a07-a08);
@@ -86,7 +86,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a10=arg[3]? arg[3][2] : 0;
   a11=(a09-a10);
   a05=(a05+a11);
-  a11=1.4384615384615385e+01;
+  a11=1.7615384615384617e+01;
   a12=arg[1]? arg[1][3] : 0;
   a13=arg[3]? arg[3][3] : 0;
   a14=(a12-a13);
@@ -597,11 +597,11 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][8]=a4;
   if (res[0]!=0) res[0][9]=a4;
   if (res[0]!=0) res[0][10]=a4;
-  a4=30.;
+  a4=5.2200000000000003e+01;
   a5=arg[1]? arg[1][0] : 0;
   a0=(a0-a5);
   a4=(a4*a0);
-  a0=2.1282051282051281e+01;
+  a0=3.7799999999999997e+01;
   a5=arg[1]? arg[1][1] : 0;
   a1=(a1-a5);
   a0=(a0*a1);
@@ -609,7 +609,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a0=arg[1]? arg[1][2] : 0;
   a2=(a2-a0);
   a4=(a4+a2);
-  a2=1.4384615384615385e+01;
+  a2=1.7615384615384617e+01;
   a0=arg[1]? arg[1][3] : 0;
   a3=(a3-a0);
   a2=(a2*a3);
