@@ -8,8 +8,8 @@
 
   Why RK2: the fastest error pole of the implementable observer is −1620 rad/s (classic), so
   λ·dt = −1.62 at 1 kHz, inside the midpoint rule's stability region (|R| = 0.69); on Case 2 the
-  closed loop's RMS errors equal RK4's to 2e-5 rad (θ_m 0.03894 vs 0.03894, θ_l 0.11082 vs
-  0.11080) at half the operations (421 vs 835 after CSE), which is what the embedded step costs.
+  closed loop's RMS errors equal RK4's to 3e-5 rad (θ_m 0.038958 vs 0.038969, θ_l 0.104826 vs
+  0.104804) at half the operations (427 vs 841 after CSE), which is what the embedded step costs.
 * ``sfjm_ctrl_delta(t, z, y, r) -> (u, dz)``: the same sample as an increment (z_next = z + dz),
   for compensated summation in single precision.
 * ``sfjm_ctrl_init(y0, r0) -> z0``: x̂(0) = y(0), estimates and ∫s̃ zero, u_n(0), k̂(0) from the
