@@ -117,7 +117,7 @@ def run_one(scenario: str, scheme: str, params: Any, out: Path | None, gains: st
     if tuning is not None:
         from .tuning import load_tuning, tuning_for
 
-        kw["tuning"] = load_tuning(tuning, base=tuning_for(params))
+        kw["tuning"] = load_tuning(tuning, base=tuning_for(params), params=params)
     tr = run_scheme(sc, scheme, params, compiled=compiled, **kw)
     result = {"scenario": sc.name, "scheme": scheme, "params": params.name, "metrics": metrics(tr),
               "wall_s": time.perf_counter() - t0}

@@ -28,6 +28,7 @@ Reading used (errata E9, E15, E16):
 
 from __future__ import annotations
 
+import numbers
 from dataclasses import asdict, dataclass, fields
 from typing import Any, Literal, Sequence
 
@@ -119,19 +120,24 @@ class ControllerConfig:
         return asdict(self)
 
 
+def _is_number(c: Any) -> bool:
+    return isinstance(c, (numbers.Real, np.floating, np.integer)) and not isinstance(c, (bool, np.bool_))
+
+
 def _coefficients(v: Any) -> tuple[float, float, float]:
-    """(a2, a1, a0) as three finite floats > 0, or a clear error."""
-    if isinstance(v, (str, bytes)) or not isinstance(v, Sequence) or len(v) != 3:
+    """(a2, a1, a0) as three finite floats > 0 (from any sequence or 1-D array), or a clear error."""
+    items = list(v.ravel()) if isinstance(v, np.ndarray) else v
+    if isinstance(items, (str, bytes)) or not isinstance(items, Sequence) or len(items) != 3:
         raise ParameterError(f"zero_dynamics={v!r} must be 3 numbers (a2, a1, a0) of s^3 + a2 s^2 + a1 s + a0")
-    if any(isinstance(c, bool) or not isinstance(c, (int, float)) or not np.isfinite(c) or c <= 0 for c in v):
-        raise ParameterError(f"zero_dynamics={list(v)!r}: a2, a1, a0 must be finite numbers > 0 "
+    if any(not _is_number(c) or not np.isfinite(c) or c <= 0 for c in items):
+        raise ParameterError(f"zero_dynamics={list(items)!r}: a2, a1, a0 must be finite numbers > 0 "
                              "(a Hurwitz cubic has positive coefficients)")
-    return (float(v[0]), float(v[1]), float(v[2]))
+    return (float(items[0]), float(items[1]), float(items[2]))
 
 
 def zero_dynamics_coefficients(design: float | Sequence[float]) -> tuple[float, float, float]:
     """(a2, a1, a0) of s³ + a2 s² + a1 s + a0: of (s + ω)³ for a number ω, else the given triple."""
-    if isinstance(design, (int, float)) and not isinstance(design, bool):
+    if _is_number(design):
         if not design > 0:
             raise ParameterError(f"omega={design!r} must be > 0")
         w = float(design)
@@ -151,7 +157,8 @@ def zero_dynamics_gains(params: Params, design: float | Sequence[float]) -> np.n
     set equal to s³ + a2 s² + a1 s + a0 at κ = 0: λ_θm = a2, λ_wl = (a1 − a41)/a41,
     λ_θl = (a0 − a2 a41)/a41.  At any κ the polynomial is s³ + a2 s² + (a1 + κ) s + a0 + a2 κ,
     which by Routh-Hurwitz is stable for every κ ∈ [−c_g, c_g] iff a2 > 0, a0 > a2 c_g and
-    a1 a2 > a0.
+    a1 a2 > a0.  This is stability for every frozen κ of the linearization; it does not by itself
+    prove stability of the time-varying, nonlinear zero dynamics (θ_l moves).
 
     Parameters
     ----------
@@ -167,16 +174,18 @@ def zero_dynamics_gains(params: Params, design: float | Sequence[float]) -> np.n
     """
     a2, a1, a0 = zero_dynamics_coefficients(design)
     cg3 = 3 * params.c_g
-    if isinstance(design, (int, float)) and design**2 <= cg3:
+    if _is_number(design) and design**2 <= cg3:
         raise ParameterError(
             f"omega={design:g}: the zero dynamics are unstable for some cos(theta_l) in [-1, 1] unless "
             f"omega^2 > 3 c_g = {cg3:.4g}, i.e. omega > {np.sqrt(cg3):.4g}"
         )
-    if not (a0 > a2 * params.c_g and a1 * a2 > a0):
+    failed = [msg for ok, msg in ((a0 > a2 * params.c_g, f"a0 = {a0:.6g} <= a2 c_g = {a2 * params.c_g:.6g}"),
+                                  (a1 * a2 > a0, f"a1 a2 = {a1 * a2:.6g} <= a0 = {a0:.6g}")) if not ok]
+    if failed:
         raise ParameterError(
             f"zero_dynamics=({a2:g}, {a1:g}, {a0:g}): s^3 + a2 s^2 + (a1 + k) s + a0 + a2 k is unstable for some "
-            f"k = c_g cos(theta_l) in [-{params.c_g:g}, {params.c_g:g}] unless a0 > a2 c_g = {a2 * params.c_g:.4g} "
-            f"and a1 a2 = {a1 * a2:.4g} > a0"
+            f"k = c_g cos(theta_l) in [-{params.c_g:g}, {params.c_g:g}] ({'; '.join(failed)}); "
+            "it needs a0 > a2 c_g and a1 a2 > a0"
         )
     a41 = params.a41
     return np.array([a2, (a0 - a2 * a41) / a41, 1.0, (a1 - a41) / a41])

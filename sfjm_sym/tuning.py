@@ -19,7 +19,7 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from .controller import ControllerConfig
+from .controller import ControllerConfig, surface_weights
 from .errors import ParameterError
 from .params import Params
 
@@ -38,7 +38,8 @@ class Tuning:
     observer_decay : float
         Certified decay rate α of the implementable observer.
     controller : ControllerConfig
-        λ (through ω), k_a, η, γ, ρ, switching of (48)-(53), (57), the surface offset rate (E21);
+        λ (through ω or the zero-dynamics cubic), k_a, η, γ, ρ, switching of (48)-(53), (57), the
+        surface offset rate (E21);
         β1..β3 as printed.
     paper_decay : float
         Decay rate of the paper scheme's salvage LMI (docs/observer.md).
@@ -102,8 +103,13 @@ def tuning_for(params: Params) -> Tuning:
     return TUNINGS.get(params.name, TUNINGS["classic"])
 
 
-def load_tuning(path: str | Path, base: Tuning | None = None) -> Tuning:
-    """Read a TOML tuning file (data only): top-level keys of :class:`Tuning`, ``[controller]`` table."""
+def load_tuning(path: str | Path, base: Tuning | None = None, params: Params | None = None) -> Tuning:
+    """Read a TOML tuning file (data only): top-level keys of :class:`Tuning`, ``[controller]`` table.
+
+    With ``params``, the file's sliding surface is also checked against that plant (zero dynamics
+    robust for all cos θ_l, :func:`sfjm_sym.controller.surface_weights`), so that an unstable
+    choice is reported with the file's name before any design work.
+    """
     p = Path(path)
     if not p.is_file():
         raise ParameterError(f"tuning file {str(p)!r} does not exist")
@@ -129,6 +135,9 @@ def load_tuning(path: str | Path, base: Tuning | None = None) -> Tuning:
                 if key in ctl and other not in ctl:
                     ctl[other] = None
             changes["controller"] = replace(base.controller, **ctl)
-        return replace(base, **changes)
+        tuning = replace(base, **changes)
+        if params is not None:
+            surface_weights(params, tuning.controller)
+        return tuning
     except (TypeError, ParameterError) as exc:
         raise ParameterError(f"{p}: {exc}") from None

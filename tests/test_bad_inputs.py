@@ -10,6 +10,7 @@ P = preset("classic")
 
 
 def _cases():
+    from sfjm_sym.controller import zero_dynamics_gains
     from sfjm_sym.lmi import PRINTED_GAINS, observer_matrices, tau_bound_theorem3
     from sfjm_sym.model import SFJMModel, default_model
     from sfjm_sym.observer_impl import design_implementable, open_loop_run
@@ -29,10 +30,12 @@ def _cases():
         (lambda: design_implementable(P, 1e6), "try a smaller decay"),
         (lambda: design_implementable(P, weights="abcdefgh"), "weights='abcdefgh' must be 8 finite numbers"),
         (lambda: preset(["classic"]), "unknown parameter preset ['classic']"),
+        (lambda: zero_dynamics_gains(P, (1.0, 1.0, 10.0)), "(a1 a2 = 1 <= a0 = 10)"),
+        (lambda: zero_dynamics_gains(P, np.array([1.0, 2.0])), "must be 3 numbers"),
     ]
 
 
-@pytest.mark.parametrize("k", range(12))
+@pytest.mark.parametrize("k", range(14))
 def test_bad_input_is_a_clear_error(k):
     call, needle = _cases()[k]
     with pytest.raises(SfjmError) as exc:

@@ -146,3 +146,21 @@ def test_best_possible_is_a_lower_bound_and_realizable(runs):
         best_possible(sc, CLASSIC, 0.5, u_max=-1.0)
     with pytest.raises(SfjmError, match="dt='x' must be a finite number"):
         best_possible(sc, CLASSIC, 0.5, dt="x")  # type: ignore[arg-type]
+
+
+def test_table1_default_tuning_runs_and_beats_baselines_on_case2():
+    """table1 (c_g = 34.3) has its own (s + 12)³ surface: classic's zero dynamics would be rejected there
+    (a0 = 1755 < a2 c_g = 1792), so the default tuning used to stop with an error instead of running."""
+    from sfjm_sym.controller import zero_dynamics_gains
+    from sfjm_sym.errors import ParameterError
+    from sfjm_sym.tuning import TUNINGS
+
+    p = preset("table1")
+    with pytest.raises(ParameterError, match=r"a0 = 1755 <= a2 c_g = 1792.29"):
+        zero_dynamics_gains(p, TUNINGS["classic"].controller.zero_dynamics)
+    m = {s: metrics(simulate(closed_loop(load_scenario("case2-consistent"), p, make_scheme(s, p)), compiled=True))
+         for s in ("implementable", "lqr", "smc")}
+    for base in ("lqr", "smc"):
+        for a in ("theta_m_rms", "theta_l_rms"):
+            assert m["implementable"][a] < m[base][a], (base, a, m["implementable"][a], m[base][a])
+    assert m["implementable"]["theta_l_rms"] < 0.1  # measured 0.058 (LQR-I 5.8)

@@ -44,14 +44,19 @@ def test_general_zero_dynamics_placed_and_robust_iff_routh(name):
     assert zero_dynamics_check(p, lam)["max_real"] < 0
     np.testing.assert_array_equal(surface_weights(p, ControllerConfig(zero_dynamics=coeffs)), lam)
     np.testing.assert_array_equal(surface_weights(p, ControllerConfig(omega=12.0)), zero_dynamics_gains(p, 12.0))
+    np.testing.assert_array_equal(zero_dynamics_gains(p, np.poly(poles).real[1:]), lam)  # numpy input accepted
     a2, a1, _ = coeffs
     a41 = p.a41
-    for a0, a1_ in ((0.98 * a2 * p.c_g, a1), (1.02 * a1 * a2, a1)):  # each condition violated by 2 %
-        with pytest.raises(ParameterError, match=r"zero_dynamics=.*unstable for some k = c_g cos\(theta_l\)"):
-            zero_dynamics_gains(p, (a2, a1_, a0))
-        # the rejection is real: the same weights, built by hand, are unstable somewhere on [-1, 1]
-        bad = np.array([a2, (a0 - a2 * a41) / a41, 1.0, (a1_ - a41) / a41])
+    # each condition 2 % on either side of its boundary: rejected outside (and really unstable there, by an
+    # eigenvalue scan of weights built by hand), accepted inside (and really stable there)
+    for a0, which in ((0.98 * a2 * p.c_g, "a0 = .* <= a2 c_g"), (1.02 * a1 * a2, "a1 a2 = .* <= a0")):
+        with pytest.raises(ParameterError, match=r"unstable for some k = c_g cos\(theta_l\).*\(" + which):
+            zero_dynamics_gains(p, (a2, a1, a0))
+        bad = np.array([a2, (a0 - a2 * a41) / a41, 1.0, (a1 - a41) / a41])
         assert zero_dynamics_check(p, bad)["max_real"] > 0
+    for a0 in (1.02 * a2 * p.c_g, 0.98 * a1 * a2):
+        lam_in = zero_dynamics_gains(p, (a2, a1, a0))
+        assert zero_dynamics_check(p, lam_in, n=2001)["max_real"] < 0
 
 
 @pytest.mark.parametrize("bad,msg", [("abc", "must be 3 numbers"), ([1.0, 2.0], "must be 3 numbers"),
@@ -84,6 +89,9 @@ def test_omega_and_zero_dynamics_are_exclusive_and_tuning_files_switch_between_t
     assert t.controller.zero_dynamics == (30.0, 300.0, 1000.0) and t.controller.omega is None
     np.testing.assert_allclose(surface_weights(preset("classic"), t.controller), zero_dynamics_gains(preset("classic"), 10.0),
                                rtol=1e-14)  # (s + 10)³ given as coefficients
+    f.write_text("[controller]\nzero_dynamics = [1, 1, 10]\n")  # a1 a2 < a0: reported with the file's name
+    with pytest.raises(ParameterError, match=r"t.toml: zero_dynamics=\(1, 1, 10\).*\(a1 a2 = 1 <= a0 = 10\)"):
+        load_tuning(f, base, params=preset("classic"))
     f.write_text("[controller]\nzero_dynamics = [1, 2]\n")
     with pytest.raises(ParameterError, match=r"t.toml: zero_dynamics=\[1, 2\] must be 3 numbers"):
         load_tuning(f, base)

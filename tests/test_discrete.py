@@ -52,8 +52,6 @@ def test_registry_functions_and_signatures():
 
 def test_ctrl_init_equals_simulation_initial_state():
     """sfjm_ctrl_init(y(0), r(0)) is the z(0) of the continuous simulation, incl. φ(0) = λ·(y(0) − x_r(0)) (E21)."""
-    from sfjm_sym.controller import surface_weights
-
     es = embedded_set()
     sc = load_scenario("case1-corrected")  # starts off the surface: s(0) = λ·e(0) ≈ −20 on classic
     z_sim = es.scheme.z0(sc, es.params)
@@ -62,7 +60,9 @@ def test_ctrl_init_equals_simulation_initial_state():
     z_c = np.array(es.functions["sfjm_ctrl_init"](y0, r0).full()).ravel()
     np.testing.assert_array_equal(z_c, z_sim)
     cfg = es.scheme.config
-    lam = surface_weights(es.params, cfg)
+    a2, a1, a0 = cfg.zero_dynamics  # λ from the coefficients by hand (docs/tuning.md), λ on w_m = 1
+    a41 = es.params.a41
+    lam = np.array([a2, (a0 - a2 * a41) / a41, 1.0, (a1 - a41) / a41])
     assert cfg.surface_offset_rate > 0
     by_hand = np.r_[y0, np.zeros(4), 0.0, cfg.u_n0, cfg.k_xi0, lam @ (y0 - r0[:4])]  # [x̂; v̂..d̂_s; ∫s̃, u_n, k̂, φ]
     np.testing.assert_allclose(z_c, by_hand, rtol=1e-14, atol=0)
