@@ -161,3 +161,19 @@ def test_surface_offset_initial_state():
     np.testing.assert_allclose(np.array(sym(e0).full()).ravel(), z_on, rtol=0, atol=1e-14)
     with pytest.raises(ParameterError, match="surface_offset_rate=-1"):
         ControllerConfig(surface_offset_rate=-1)
+
+
+def test_documented_tuning_file_loads(tmp_path):
+    """The TOML example of docs/tuning.md is a valid tuning file; it restates classic's tuning, so it changes nothing."""
+    import re
+    from pathlib import Path
+
+    from sfjm_sym.tuning import load_tuning, tuning_for
+
+    text = (Path(__file__).resolve().parents[1] / "docs" / "tuning.md").read_text()
+    blocks = re.findall(r"```toml\n(.*?)```", text, flags=re.S)
+    assert len(blocks) == 1
+    f = tmp_path / "my.toml"
+    f.write_text(blocks[0])
+    base = tuning_for(preset("classic"))
+    assert load_tuning(f, base, params=preset("classic")) == base

@@ -27,6 +27,8 @@ from .switches import SwitchTable, check_against_registry, exo_gated, switch_tab
 
 __all__ = ["all_specs", "REF_NAMES", "Z_NAMES"]
 
+NX = len(STATE_NAMES)  #: plant states (θ_m, θ_l, w_m, w_l); also the number of outputs y
+NW = len(EXO_NAMES)  #: exogenous signals w of the model
 REF_NAMES = R_NAMES  #: the reference sample r = [x_r; ẋ_r], names as the C macros SFJM_R_*
 REF_UNITS = ("rad", "rad", "rad/s", "rad/s", "rad/s", "rad/s", "rad/s2", "rad/s2")
 Z_NAMES = ("xhat_theta_m", "xhat_theta_l", "xhat_w_m", "xhat_w_l", "vhat", "dhat_l", "uhat_s", "dhat_s",
@@ -97,7 +99,7 @@ def _check_switches_c(table: SwitchTable, first_vr_name: str) -> str:
 def _exo_function(es: EmbeddedSet, table: SwitchTable):
     """(t, tg, T, on, w_in) -> w = (on ? exo_gated(t, tg, T) : 0) + w_in as a callable on SX."""
     def w(t, tg, T, on, w_in):
-        return cs.if_else(on, exo_gated(es.scenario, table, t, tg, T), cs.SX.zeros(8)) + w_in
+        return cs.if_else(on, exo_gated(es.scenario, table, t, tg, T), cs.SX.zeros(NW)) + w_in
     return w
 
 
@@ -107,8 +109,8 @@ def plant_cs(es: EmbeddedSet, table: SwitchTable) -> FmuSpec:
     dt = es.dt
     W = _exo_function(es, table)
     t, on = cs.SX.sym("t"), cs.SX.sym("on")
-    x, u = cs.SX.sym("x", 4), cs.SX.sym("u")
-    w_in, T = cs.SX.sym("w_in", 8), cs.SX.sym("T", table.n)
+    x, u = cs.SX.sym("x", NX), cs.SX.sym("u")
+    w_in, T = cs.SX.sym("w_in", NW), cs.SX.sym("T", table.n)
     w0 = W(t, t, T, on, w_in)
     x_next = plant(t, x, u, w0, W(t + dt / 2, t + dt / 2, T, on, w_in), W(t + dt, t + dt, T, on, w_in))[0]
     y = plant(t, x, 0, w0, w0, w0)[1]
@@ -138,7 +140,7 @@ static Status model_update(ModelInstance *m) {{
 
 /* x <- RK4 step of sfjm_plant_step over FIXED_SOLVER_STEP from m->time, u and w_in held */
 static Status model_step(ModelInstance *m) {{
-    double x_next[4];
+    double x_next[{NX}];
     int i;
     m->arg[0] = &m->time;
     m->arg[1] = &m->v[VR_theta_m];
@@ -148,7 +150,7 @@ static Status model_step(ModelInstance *m) {{
     m->arg[5] = &m->v[VR_scenario];
     m->res[0] = x_next;
     if (callCasadi(m, sfjm_fmu_plant_step, "sfjm_fmu_plant_step") != OK) return Error;
-    for (i = 0; i < 4; i++) {{
+    for (i = 0; i < {NX}; i++) {{
         if (!isfinite(x_next[i])) {{ logError(m, "plant state %d is not finite at t = %g", i, m->time); return Error; }}
         m->v[VR_theta_m + i] = x_next[i];
     }}
@@ -166,7 +168,7 @@ static Status model_step(ModelInstance *m) {{
 # ------------------------------------------------------------------ sfjm_controller (FMI 2.0 CS)
 def controller_cs(es: EmbeddedSet) -> FmuSpec:
     ctrl, init = es.functions["sfjm_ctrl_step"], es.functions["sfjm_ctrl_init"]
-    z_start = np.array(init(np.zeros(4), np.zeros(es.nr)).full()).ravel()
+    z_start = np.array(init(np.zeros(NX), np.zeros(es.nr)).full()).ravel()
     variables = ([Var(n, "input", "continuous", f"measured output {n} (held over the sample)", u, 0.0)
                   for n, u in zip(OUTPUT_NAMES, STATE_UNITS)]
                  + [Var(n, "input", "continuous", f"reference {n} (r = [x_r; dx_r/dt], held over the sample)", u, 0.0)
@@ -179,7 +181,7 @@ def controller_cs(es: EmbeddedSet) -> FmuSpec:
                         "false: z(0) = the *_start parameters", None, True, type="Boolean")]
                  + [Var(n + "_start", "parameter", "fixed", f"start value of {n} if init_from_y = false", u, float(z))
                     for n, u, z in zip(Z_NAMES, Z_UNITS, z_start)])
-    t, z, y, r = (cs.SX.sym("t"), cs.SX.sym("z", es.nz), cs.SX.sym("y", 4), cs.SX.sym("r", es.nr))
+    t, z, y, r = (cs.SX.sym("t"), cs.SX.sym("z", es.nz), cs.SX.sym("y", NX), cs.SX.sym("r", es.nr))
     u = ctrl(t, z, y, r)[0]
     deps = {"u": _deps(u, {**_scalars(OUTPUT_NAMES, y), **_scalars(REF_NAMES, r)})}
     deps.update({n: [] for n in Z_NAMES})
@@ -241,19 +243,19 @@ def closed_loop_cs(es: EmbeddedSet, table: SwitchTable) -> FmuSpec:
     plant, ctrl, init = (es.functions[k] for k in ("sfjm_plant_step", "sfjm_ctrl_step", "sfjm_ctrl_init"))
     ref = es.functions["sfjm_sil_ref"]
     dt = es.dt
-    t, x, z, T = cs.SX.sym("t"), cs.SX.sym("x", 4), cs.SX.sym("z", es.nz), cs.SX.sym("T", table.n)
+    t, x, z, T = cs.SX.sym("t"), cs.SX.sym("x", NX), cs.SX.sym("z", es.nz), cs.SX.sym("T", table.n)
     w = lambda tt: exo_gated(es.scenario, table, tt, tt, T)  # noqa: E731
     r = ref(t)
     x_next, z_next, u, y = closed_loop_sample(ctrl, plant, dt, t, x, z, w, r)  # as sampled_closed_loop
     step = cs.Function("sfjm_fmu_cl_step", [t, x, z, T], [x_next, z_next], ["t", "x", "z", "T"], ["x_next", "z_next"])
-    outs = cs.Function("sfjm_fmu_cl_outputs", [t, x, z, T], [u, y, r[:4], w(t)], ["t", "x", "z", "T"],
+    outs = cs.Function("sfjm_fmu_cl_outputs", [t, x, z, T], [u, y, r[:NX], w(t)], ["t", "x", "z", "T"],
                        ["u", "y", "x_ref", "w"])
     z0 = cs.Function("sfjm_fmu_cl_init", [t, x, T], [closed_loop_initial_state(init, plant, t, x, w, r)],
                      ["t", "x", "T"], ["z0"])
     variables = (_states(es.scenario.x0)
                  + [Var("u", "output", "continuous", "motor command u_k applied over [t_k, t_k + dt)", "V")]
                  + _outputs_y()
-                 + [Var(n, "output", "continuous", f"reference {n}", un) for n, un in zip(REF_NAMES[:4], REF_UNITS[:4])]
+                 + [Var(n, "output", "continuous", f"reference {n}", un) for n, un in zip(REF_NAMES[:NX], REF_UNITS[:NX])]
                  + [Var(n, "output", "continuous", f"Case 2 {EXO_DESC[n]} {n}(t)", un) for n, un in zip(EXO_NAMES, EXO_UNITS)]
                  + [Var(n, "output", "continuous", f"controller state: {d}", un) for n, un, d in zip(Z_NAMES, Z_UNITS, Z_DESC)]
                  + _switch_params(table))
@@ -282,7 +284,7 @@ static Status model_update(ModelInstance *m) {{
 }}
 
 static Status model_step(ModelInstance *m) {{
-    double x_next[4], z_next[{es.nz}];
+    double x_next[{NX}], z_next[{es.nz}];
     int i;
     m->arg[0] = &m->time;
     m->arg[1] = &m->v[VR_theta_m];
@@ -291,7 +293,7 @@ static Status model_step(ModelInstance *m) {{
     m->res[0] = x_next;
     m->res[1] = z_next;
     if (callCasadi(m, sfjm_fmu_cl_step, "sfjm_fmu_cl_step") != OK) return Error;
-    for (i = 0; i < 4; i++) {{
+    for (i = 0; i < {NX}; i++) {{
         if (!isfinite(x_next[i])) {{ logError(m, "plant state %d is not finite at t = %g", i, m->time); return Error; }}
         m->v[VR_theta_m + i] = x_next[i];
     }}
@@ -317,8 +319,8 @@ def plant_me(es: EmbeddedSet, table: SwitchTable) -> FmuSpec:
     model = default_model()
     W = _exo_function(es, table)
     t, tg, on = cs.SX.sym("t"), cs.SX.sym("tg"), cs.SX.sym("on")
-    x, u = cs.SX.sym("x", 4), cs.SX.sym("u")
-    w_in, p, T = cs.SX.sym("w_in", 8), cs.SX.sym("p", len(PARAM_NAMES)), cs.SX.sym("T", table.n)
+    x, u = cs.SX.sym("x", NX), cs.SX.sym("u")
+    w_in, p, T = cs.SX.sym("w_in", NW), cs.SX.sym("p", len(PARAM_NAMES)), cs.SX.sym("T", table.n)
     w = W(t, tg, T, on, w_in)
     xdot = model.rhs_function(t, x, u, w, p)
     y = model.output_function(t, x, u, w, p)
