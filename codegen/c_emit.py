@@ -71,9 +71,15 @@ class Plan:
     nz: int
     nr: int
 
+    @property
+    def label(self) -> str:
+        """The parameter set's name as it may appear in C comments, strings and the Makefile
+        ([A-Za-z0-9._-]; anything else, e.g. from a parameter file's path, becomes '_')."""
+        return "".join(c if c.isascii() and (c.isalnum() or c in "._-") else "_" for c in self.es.params.name) or "unnamed"
+
     def banner(self) -> str:
         """The comment heading every file sfjm writes (CasADi's files keep their own after it)."""
-        return _BANNER.format(preset=self.es.params.name, gains=self.es.gains_hash()[:16])
+        return _BANNER.format(preset=self.label, gains=self.es.gains_hash()[:16])
 
     def emitted(self) -> list[tuple[str, str]]:
         """``(registry name, variant)`` of every Function emitted, in file order."""
@@ -222,7 +228,7 @@ def render_config(p: Plan) -> str:
           f"#define SFJM_SIL_T_END {_c_double(es.scenario.t_end)}",
           f"#define SFJM_SIL_X0 {{{x0}}}", "",
           "/* provenance */",
-          f"#define SFJM_PARAM_PRESET \"{es.params.name}\"",
+          f"#define SFJM_PARAM_PRESET \"{p.label}\"",
           f"#define SFJM_GAINS_HASH \"{es.gains_hash()}\"",
           f"#define SFJM_CASADI_VERSION \"{cs.__version__}\"", "",
           "#endif /* SFJM_CONFIG_H */", ""]
@@ -480,7 +486,7 @@ def render_makefile(p: Plan) -> str:
     lib_d, lib_f, sil = _sources(p)
     f32 = bool(lib_f)
     return _MK.format(
-        preset=p.es.params.name, gains=p.es.gains_hash()[:16], flags=" ".join(STRICT_FLAGS + FORCED_FLAGS),
+        preset=p.label, gains=p.es.gains_hash()[:16], flags=" ".join(STRICT_FLAGS + FORCED_FLAGS),
         lib=" ".join(lib_d + lib_f), sil=" ".join(sil), f32=" ".join(lib_f),
         targets="$(BUILD)/sfjm_sil" + (" $(BUILD)/sfjm_sil_f32" if f32 else ""),
         f32_help=("\n#   make sil_f32         run the float-controller SIL: $(BUILD)/sil_f32.csv"

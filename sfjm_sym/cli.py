@@ -161,14 +161,21 @@ def cmd_codegen(ns: argparse.Namespace) -> int:
     """`sfjm codegen`: emit the embedded C (``generated/c``) or check that it is up to date."""
     from codegen.cli import cmd_codegen as run
 
-    return run(ns.out, ns.check)
+    return run(ns.out, ns.check, ns.params, ns.tuning)
 
 
 def cmd_fmu(ns: argparse.Namespace) -> int:
     """`sfjm fmu`: build the FMUs (``generated/fmu``)."""
     from codegen.fmu.cli import cmd_fmu as run  # raises SfjmError itself when fmpy is missing
 
-    return run(ns.out)
+    return run(ns.out, ns.params, ns.tuning)
+
+
+def _add_build_options(p: argparse.ArgumentParser, params_help: str) -> None:
+    """--params / --tuning of `sfjm codegen` and `sfjm fmu` (a non-default build needs --out)."""
+    p.add_argument("--params", default=None,
+                   help=params_help.replace("(default: printed)", "(default: the registry's, classic); needs --out"))
+    p.add_argument("--tuning", default=None, help="TOML file overriding sfjm_sym.tuning (docs/tuning.md); needs --out")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -214,10 +221,12 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("codegen", help="emit the embedded C of the implementable controller and the plant")
     p.add_argument("--out", default=None, help="output folder (default: generated/c)")
     p.add_argument("--check", action="store_true", help="regenerate into a temporary folder and list differences")
+    _add_build_options(p, params_help)
     p.set_defaults(func=cmd_codegen)
 
     p = sub.add_parser("fmu", help="build the FMUs (plant, controller, closed loop)")
     p.add_argument("--out", default=None, help="output folder (default: generated/fmu)")
+    _add_build_options(p, params_help)
     p.set_defaults(func=cmd_fmu)
 
     p = sub.add_parser("reproduce", help="the main job: reproduce the paper end to end")

@@ -20,8 +20,9 @@ import numpy as np
 from .closed_loop_schemes import ImplementableScheme
 from .discrete import (NR, NZ, controller_delta_function, controller_init_function, controller_step_function,
                        plant_step_function)
-from .params import Params, preset
+from .params import Params, load_params
 from .scenarios import Scenario, load_scenario
+from .tuning import Tuning
 
 __all__ = ["EMBEDDED_PRESET", "SIL_SCENARIO", "SAMPLE_PERIOD", "EmbeddedSet", "embedded_set"]
 
@@ -58,14 +59,31 @@ def _scenario_functions(sc: Scenario, params: Params) -> dict[str, cs.Function]:
     }
 
 
-@lru_cache(maxsize=4)
-def embedded_set(preset_name: str = EMBEDDED_PRESET, scenario: str = SIL_SCENARIO, dt: float = SAMPLE_PERIOD) -> EmbeddedSet:
+def embedded_set(params: str | Params = EMBEDDED_PRESET, scenario: str = SIL_SCENARIO, dt: float = SAMPLE_PERIOD,
+                 tuning: Tuning | None = None) -> EmbeddedSet:
     """Build the registry (cached): ``sfjm_ctrl_step``, ``sfjm_ctrl_delta``, ``sfjm_ctrl_init``, ``sfjm_plant_step``,
-    ``sfjm_sil_exo`` (scenario signals w(t)) and ``sfjm_sil_ref`` (references [x_r; ẋ_r](t))."""
+    ``sfjm_sil_exo`` (scenario signals w(t)) and ``sfjm_sil_ref`` (references [x_r; ẋ_r](t)).
+
+    Parameters
+    ----------
+    params : str or Params
+        A preset name or a :class:`~sfjm_sym.params.Params` (e.g. from a parameter file); the
+        committed ``generated/`` sources are the default, preset :data:`EMBEDDED_PRESET`.
+    scenario : str
+        The software-in-the-loop scenario (built-in name).
+    dt : float
+        Sample period [s].
+    tuning : Tuning or None
+        The implementable scheme's tuning (None: :func:`sfjm_sym.tuning.tuning_for` the parameters).
+    """
+    return _embedded_set(load_params(params), scenario, float(dt), tuning)
+
+
+@lru_cache(maxsize=4)
+def _embedded_set(params: Params, scenario: str, dt: float, tuning: Tuning | None) -> EmbeddedSet:
     from .schemes import make_scheme
 
-    params = preset(preset_name)
-    scheme = make_scheme("implementable", params)
+    scheme = make_scheme("implementable", params, tuning=tuning)
     sc = load_scenario(scenario)
     funs = {
         "sfjm_ctrl_step": controller_step_function(scheme, dt),
@@ -74,4 +92,4 @@ def embedded_set(preset_name: str = EMBEDDED_PRESET, scenario: str = SIL_SCENARI
         "sfjm_plant_step": plant_step_function(params, dt),
         **_scenario_functions(sc, params),
     }
-    return EmbeddedSet(params, scheme, sc, float(dt), funs)
+    return EmbeddedSet(params, scheme, sc, dt, funs)

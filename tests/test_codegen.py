@@ -359,3 +359,45 @@ def test_documented_integration_snippet_compiles_and_matches_python(doc, tmp_pat
         u, z = F["sfjm_ctrl_step"](k * 1e-3, z, y0, r(k * 1e-3))
         u_py.append(float(u))
     np.testing.assert_allclose(u_c, u_py, rtol=1e-12, atol=1e-12)
+
+
+def test_codegen_for_another_plant_and_tuning(tmp_path):
+    """`sfjm codegen --params printed --tuning T --out DIR`: the C of that design (compiled, equal to the
+    symbolic step of the same scheme), labelled in the config header; `--check` against the same options
+    passes and the default registry's check fails; without --out it is refused (generated/ is the default)."""
+    from codegen.cli import cmd_codegen
+    from codegen.options import CodegenError
+    from sfjm_sym.discrete import controller_step_function
+    from sfjm_sym.params import preset
+    from sfjm_sym.schemes import make_scheme
+    from sfjm_sym.tuning import load_tuning, tuning_for
+
+    t = tmp_path / "t.toml"
+    t.write_text("[controller]\nk_a = 3.0\n")
+    out = tmp_path / "c"
+    assert cmd_codegen(str(out), False, "printed", str(t)) == 0
+    assert '#define SFJM_PARAM_PRESET "printed"' in (out / "sfjm_config.h").read_text()
+    assert (out / "sfjm_ctrl_step.c").read_bytes() != (GEN / "sfjm_ctrl_step.c").read_bytes()
+    p = preset("printed")
+    f = controller_step_function(make_scheme("implementable", p, tuning=load_tuning(t, tuning_for(p))))
+    ext = cs.external("sfjm_ctrl_step", str(_shared(out / "sfjm_ctrl_step.c", tmp_path, [*STRICT_FLAGS, *FORCED_FLAGS])))
+    rng = np.random.default_rng(7)
+    for _ in range(10):
+        args = _random_inputs(f, rng)
+        for a, b in zip(f.call(args), ext.call(args)):
+            np.testing.assert_allclose(np.asarray(b).ravel(), np.asarray(a).ravel(), rtol=1e-13, atol=1e-13)
+    assert cmd_codegen(str(out), True, "printed", str(t)) == 0
+    assert cmd_codegen(str(out), True) == 1
+    with pytest.raises(CodegenError, match="--params/--tuning need --out"):
+        cmd_codegen(None, False, "printed")
+
+
+def test_parameter_file_name_is_sanitized_in_c(tmp_path):
+    """A parameter file's name (here with a quote and a comment terminator) cannot break the C it labels."""
+    from codegen.c_emit import plan, render_config
+    from sfjm_sym.params import preset
+    from sfjm_sym.registry import embedded_set
+
+    es = embedded_set(preset("classic").replace(name='my "arm" */ v2'))
+    text = render_config(plan(es))
+    assert '#define SFJM_PARAM_PRESET "my__arm_____v2"' in text and "*/ v2" not in text

@@ -496,3 +496,24 @@ def test_closed_loop_fmu_matches_c_sil(built, es, tmp_path):
     dk = np.max(np.abs(r["k_xi_hat"][:n] - sil["z_k_xi_hat"]))
     print(f"sfjm_closed_loop vs C SIL: max|dx| = {dx:.3e}, max|du| = {du:.3e}, max|dk| = {dk:.3e}")
     assert dx <= 1e-12 and du <= 1e-12 and dk <= 1e-12
+
+
+def test_fmus_for_another_plant_reproduce_its_sampled_closed_loop(tmp_path, capsys):
+    """`sfjm fmu --params printed --out DIR`: the closed-loop FMU of the printed design reproduces that design's
+    sampled closed loop (over 2 s), and its model description names the preset; without --out it is refused."""
+    from codegen.fmu.cli import cmd_fmu
+    from codegen.options import CodegenError
+
+    assert cmd_fmu(str(tmp_path), "printed") == 0
+    es_p = embedded_set("printed")
+    ref = sampled_closed_loop(es_p.scenario, es_p.params, es_p.scheme, es_p.dt, 2.0)
+    fmu = tmp_path / "sfjm_closed_loop.fmu"
+    assert "preset printed" in read_model_description(str(tmp_path / "sfjm_plant.fmu")).description
+    r = simulate_fmu(str(fmu), stop_time=2.0, output_interval=es_p.dt, output=[*STATE_NAMES, "u"])
+    n = len(ref.t)
+    X = np.stack([r[s] for s in STATE_NAMES], 1)[:n]
+    assert np.max(np.abs(X - ref.x)) <= 1e-12 and np.max(np.abs(r["u"][:n] - ref.u)) <= 1e-12
+    default = sampled_closed_loop(embedded_set().scenario, embedded_set().params, embedded_set().scheme, 1e-3, 2.0)
+    assert np.max(np.abs(default.u - ref.u)) > 1e-3  # it is another design, not the default one
+    with pytest.raises(CodegenError, match="--params/--tuning need --out"):
+        cmd_fmu(None, "printed")

@@ -1,10 +1,11 @@
-"""``sfjm fmu [--out DIR]``: emit the sources of every FMU and build the archives."""
+"""``sfjm fmu [--params P] [--tuning T] [--out DIR]``: emit the sources of every FMU and build the archives."""
 
 from __future__ import annotations
 
 import sys
 import time
 from pathlib import Path
+from typing import Any
 
 __all__ = ["cmd_fmu", "DEFAULT_SOURCES", "DEFAULT_ARCHIVES", "build_all"]
 
@@ -13,35 +14,42 @@ DEFAULT_SOURCES = _REPO / "generated" / "fmu"   #: committed: modelDescription.x
 DEFAULT_ARCHIVES = _REPO / "build" / "fmu"      #: built .fmu archives (git-ignored)
 
 
-def build_all(sources: str | Path, archives: str | Path) -> list[Path]:
-    """Emit every FMU's sources into ``sources`` and build ``<archives>/<id>.fmu``; returns the archives."""
+def build_all(sources: str | Path, archives: str | Path, es: Any = None) -> list[Path]:
+    """Emit every FMU's sources into ``sources`` and build ``<archives>/<id>.fmu``; returns the archives.
+
+    ``es``: the :class:`~sfjm_sym.registry.EmbeddedSet` to wrap (None: the default registry)."""
     from .emit import build_fmu, emit_fmu
     from .models import all_specs
 
     out = []
-    for spec in all_specs():
+    for spec in all_specs(es):
         emitted = emit_fmu(spec, sources)
         out.append(build_fmu(emitted, archives))
     return out
 
 
-def cmd_fmu(out: str | None) -> int:
+def cmd_fmu(out: str | None, params: str | None = None, tuning: str | None = None) -> int:
     """Build all FMUs: sources into ``out`` (default ``generated/fmu/``), archives into ``out``
-    (default ``build/fmu/``).  Prints what it built; returns the exit status (0: success)."""
+    (default ``build/fmu/``).  ``params`` / ``tuning`` build them for another plant or tuning (need
+    ``out``).  Prints what it built; returns the exit status (0: success)."""
     from sfjm_sym.errors import SfjmError
 
-    from ..options import output_dir
+    from ..cli import registry_for
+    from ..options import CodegenError, output_dir
     from .emit import BuildError
 
     try:
         from fmpy import read_model_description
     except ImportError as exc:  # before anything is written
         raise SfjmError(f"sfjm fmu needs fmpy (the 'fmu' extra): {exc}") from None
+    if out is not None and not str(out).strip():
+        raise CodegenError("sfjm fmu: --out is empty; give a folder (or leave --out out for generated/fmu)")
+    es = registry_for(params, tuning, out, "sfjm fmu")
     sources = DEFAULT_SOURCES if out is None else output_dir(out, "sfjm fmu")
     archives = DEFAULT_ARCHIVES if out is None else sources
     t0 = time.perf_counter()
     try:
-        fmus = build_all(sources, archives)
+        fmus = build_all(sources, archives, es)
     except BuildError as e:
         print(f"sfjm fmu: C build failed:\n{e}", file=sys.stderr)
         return 1
