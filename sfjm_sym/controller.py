@@ -185,7 +185,8 @@ def zero_dynamics_gains(params: Params, design: float | Sequence[float]) -> np.n
         raise ParameterError(
             f"zero_dynamics=({a2:g}, {a1:g}, {a0:g}): s^3 + a2 s^2 + (a1 + k) s + a0 + a2 k is unstable for some "
             f"k = c_g cos(theta_l) in [-{params.c_g:g}, {params.c_g:g}] ({'; '.join(failed)}); "
-            "it needs a0 > a2 c_g and a1 a2 > a0"
+            f"it needs a0 > a2 c_g and a1 a2 > a0 (e.g. a tuning file with [controller] omega = "
+            f"{1.5 * np.sqrt(cg3):.3g}, i.e. (s + omega)^3 with omega^2 > 3 c_g)"
         )
     a41 = params.a41
     return np.array([a2, (a0 - a2 * a41) / a41, 1.0, (a1 - a41) / a41])

@@ -16,6 +16,7 @@ from typing import Any, Callable
 import numpy as np
 
 from .errors import SfjmError
+from .held_out import HELD_OUT_FREQUENCIES
 from .jsonutil import to_jsonable
 from .params import PRESETS, preset
 
@@ -25,6 +26,7 @@ SCENARIOS = ("case1-printed", "case1-corrected", "case2-printed", "case2-consist
 SCHEME_ORDER = ("implementable", "paper", "lqr", "smc")
 PRESET_ORDER = ("printed", "classic")
 BEST_WEIGHTS = (0.25, 0.5, 0.75)  #: weights on θ_m of the non-causal optimum reported for Case 1 (E17)
+HELD_OUT_SCHEMES = ("implementable", "lqr", "smc")  #: schemes of the held-out frequency check
 
 
 @dataclass
@@ -198,6 +200,38 @@ def _simulate(out: Path, progress: _Progress, schemes: tuple[str, ...], compiled
     return rows
 
 
+def _held_out(out: Path, progress: _Progress, compiled: bool) -> dict[str, Any]:
+    """Case 1 at held-out reference frequencies (the surface was tuned at 0.5π rad/s): CSV, PNG, rows."""
+    from .held_out import held_out_runs, write_held_out
+
+    rows = held_out_runs(PRESET_ORDER, HELD_OUT_SCHEMES, compiled=compiled, progress=progress.step)
+    files = write_held_out(rows, out / "held_out")
+    return {"rows": rows, "files": [str(f.relative_to(out)) for f in files]}
+
+
+def _held_out_lines(res: dict[str, Any]) -> list[str]:
+    """Report section: implementable vs the better baseline per preset and frequency."""
+    import math
+
+    rows = res["rows"]
+    lines = ["## held-out reference frequencies (`held_out/held_out.csv`, [held_out.png](held_out/held_out.png))", "",
+             "The sliding surface's zero dynamics were tuned on Case 1 at 0.5π rad/s (docs/tuning.md), so the "
+             "verdicts above are in-sample. Case 1 (corrected) with every reference at another frequency "
+             "(`sfjm_sym.held_out.case1_at`), RMS θ_m / θ_l [rad]:", "",
+             "| preset | frequency | implementable | best baseline (θ_m; θ_l) | implementable loses |", "|---|---|---|---|---|"]
+    for r in rows:
+        if r["scheme"] != "implementable":
+            continue
+        others = [q for q in rows if q["preset"] == r["preset"] and q["omega"] == r["omega"] and q is not r]
+        best = {a: min(others, key=lambda q: q[a]) for a in ("theta_m_rms", "theta_l_rms")}
+        lost = [a.replace("_rms", "") for a, q in best.items() if r[a] >= q[a]]
+        lines.append(f"| {r['preset']} | {r['omega'] / math.pi:.1f}π | {r['theta_m_rms']:.3g} / {r['theta_l_rms']:.4g} | "
+                     f"{best['theta_m_rms']['theta_m_rms']:.3g} ({best['theta_m_rms']['scheme']}); "
+                     f"{best['theta_l_rms']['theta_l_rms']:.4g} ({best['theta_l_rms']['scheme']}) | "
+                     f"{', '.join(lost) or '–'} |")
+    return lines + [""]
+
+
 def _table(rows: dict[str, Any], schemes: tuple[str, ...]) -> list[str]:
     lines = ["| scenario | preset | " + " | ".join(f"{s} θ_m / θ_l RMS [rad]" for s in schemes) + " |",
              "|---|---|" + "---|" * len(schemes)]
@@ -285,6 +319,8 @@ def _report(out: Path, summary: dict[str, Any], schemes: tuple[str, ...]) -> str
                 lines.append(f"| {scen} / {pname} | " + " | ".join(
                     f"{b['theta_m_rms']:.3g} / {b['theta_l_rms']:.3g} ({b['u_max']:.3g} V)" for b in pts) + " |")
             lines.append("")
+        if "held_out" in st:
+            lines += _held_out_lines(st["held_out"]["result"])
         div = [k for k, r in rows.items() if r["status"] != "ok"]
         if div:
             lines += ["Diverged runs (stopped with the time and signal named):", ""]
@@ -328,7 +364,9 @@ def reproduce(out: Path, *, schemes: tuple[str, ...] | None = None, compiled: bo
     stages.append(("fmu", lambda: _fmu(out)))
     n_case1 = sum(s.startswith("case1") for s in SCENARIOS)
     n_sims = (len(SCENARIOS) * len(schemes) + n_case1) * len(PRESET_ORDER)  # + the best-possible optima
-    progress = _Progress(total=len(stages) + n_sims + 1)
+    held = all(s in schemes for s in HELD_OUT_SCHEMES)
+    n_held = len(HELD_OUT_FREQUENCIES) * len(HELD_OUT_SCHEMES) * len(PRESET_ORDER) if held else 0
+    progress = _Progress(total=len(stages) + n_sims + n_held + 1)
     summary: dict[str, Any] = {"stages": {}}
     for name, fn in stages:
         t0 = time.perf_counter()
@@ -337,6 +375,10 @@ def reproduce(out: Path, *, schemes: tuple[str, ...] | None = None, compiled: bo
     t0 = time.perf_counter()
     summary["stages"]["simulate"] = {"result": to_jsonable(_simulate(out, progress, schemes, compiled)),
                                      "wall_s": time.perf_counter() - t0}
+    if held:
+        t0 = time.perf_counter()
+        summary["stages"]["held_out"] = {"result": to_jsonable(_held_out(out, progress, compiled)),
+                                         "wall_s": time.perf_counter() - t0}
     (out / "summary.json").write_text(json.dumps(summary, indent=2))
     _report(out, summary, schemes)
     progress.step("report")

@@ -151,13 +151,17 @@ def test_best_possible_is_a_lower_bound_and_realizable(runs):
 def test_table1_default_tuning_runs_and_beats_baselines_on_case2():
     """table1 (c_g = 34.3) has its own (s + 12)³ surface: classic's zero dynamics would be rejected there
     (a0 = 1755 < a2 c_g = 1792), so the default tuning used to stop with an error instead of running."""
-    from sfjm_sym.controller import zero_dynamics_gains
+    from sfjm_sym.controller import zero_dynamics_check, zero_dynamics_gains
     from sfjm_sym.errors import ParameterError
     from sfjm_sym.tuning import TUNINGS
 
     p = preset("table1")
-    with pytest.raises(ParameterError, match=r"a0 = 1755 <= a2 c_g = 1792.29"):
+    with pytest.raises(ParameterError, match=r"a0 = 1755 <= a2 c_g = 1792.29") as exc:
         zero_dynamics_gains(p, TUNINGS["classic"].controller.zero_dynamics)
+    import re
+
+    suggested = float(re.search(r"omega = ([0-9.]+)", str(exc.value)).group(1))  # the message's hint is valid
+    assert zero_dynamics_check(p, zero_dynamics_gains(p, suggested))["max_real"] < 0
     m = {s: metrics(simulate(closed_loop(load_scenario("case2-consistent"), p, make_scheme(s, p)), compiled=True))
          for s in ("implementable", "lqr", "smc")}
     for base in ("lqr", "smc"):

@@ -1,0 +1,47 @@
+"""`sfjm reproduce`, the main job, end to end (slow: about a minute), and its held-out frequency check."""
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from sfjm_sym.held_out import case1_at
+from sfjm_sym.params import preset
+from sfjm_sym.scenarios import ScenarioError, load_scenario
+
+
+def test_case1_at_half_pi_is_case1_corrected():
+    """The held-out generator at the paper's frequency gives case1-corrected's references (x_r and ẋ_r)."""
+    t = np.linspace(0.0, 20.0, 2001)
+    p = preset("classic")
+    a = np.asarray(case1_at(0.5 * math.pi).reference_values(t, p, order=1))
+    b = np.asarray(load_scenario("case1-corrected").reference_values(t, p, order=1))
+    np.testing.assert_allclose(a, b, rtol=0, atol=1e-15)
+    with pytest.raises(ScenarioError, match=r"omega=-1.0 must be a finite number > 0"):
+        case1_at(-1.0)
+
+
+@pytest.mark.slow
+def test_reproduce_end_to_end(tmp_path, capsys):
+    """Exit 0; every stage's data, figures and report; the report's verdicts are the issue's acceptance
+    (implementable beats both baselines in all 16 comparisons) and it reports the held-out check."""
+    from sfjm_sym.reproduce import PRESET_ORDER, SCENARIOS, reproduce
+
+    assert reproduce(tmp_path) == 0
+    report = (tmp_path / "report.md").read_text()
+    for section in ("## verify", "## diagnose", "## design", "## embedded C", "## FMUs",
+                    "## closed-loop simulations", "## held-out reference frequencies"):
+        assert section in report, section
+    verdicts = [line for line in report.splitlines() if line.startswith("| case") and "vs" not in line
+                and ("beats" in line or "loses" in line or "diverged" in line)]
+    assert len(verdicts) == len(SCENARIOS) * len(PRESET_ORDER)
+    assert all(line.count("beats on θ_m and θ_l") == 2 for line in verdicts), verdicts
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert summary["stages"]["c"]["result"]["sil_max_abs_diff"] == {"angles": 0.0, "u": 0.0}
+    assert summary["stages"]["fmu"]["result"]["closed_loop_vs_python_max_abs"] == 0.0
+    assert len(summary["stages"]["held_out"]["result"]["rows"]) == 3 * 3 * 2
+    assert (tmp_path / "held_out" / "held_out.png").stat().st_size > 10_000
+    figs = list((tmp_path / "figures").rglob("*.png"))
+    assert len(figs) == len(PRESET_ORDER) * (2 * 5 + 2 * 11)  # Figs 2-5 + u per Case 1 scenario, 6-15 + v per Case 2
+    assert "[60/60] report" in capsys.readouterr().out  # progress reached the end
