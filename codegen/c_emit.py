@@ -548,6 +548,7 @@ def manifest(p: Plan, files: dict[str, str]) -> str:
         "parameter_vector": [float(v) for v in es.params.vector()],
         "gains_hash": es.gains_hash(),
         "controller_config": es.scheme.config.as_dict(),
+        "tuning": es.tuning.as_dict(),
         "sil_scenario": es.scenario.name,
         "sample_period": es.dt,
         "options": p.opts.as_dict(),

@@ -110,6 +110,7 @@ class ControllerConfig:
                 raise ParameterError(f"controller parameter {f.name}={v!r} must be > 0")
             if f.name in ("k_a", "eta", "gamma", "rho", "k_xi0", "surface_offset_rate") and v < 0:
                 raise ParameterError(f"controller parameter {f.name}={v!r} must be >= 0")
+            object.__setattr__(self, f.name, float(v))  # 3 and 3.0 are the same controller (and gains hash)
 
         if self.omega is not None and self.zero_dynamics is not None:
             raise ParameterError(f"give omega={self.omega!r} ((s + omega)^3) or zero_dynamics={list(self.zero_dynamics)!r} "

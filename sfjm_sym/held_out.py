@@ -15,6 +15,7 @@ import math
 from pathlib import Path
 from typing import Any, Callable, Sequence
 
+from .errors import SfjmError
 from .params import preset
 from .scenarios import Scenario, ScenarioError, load_scenario
 
@@ -52,7 +53,10 @@ def case1_at(omega: float) -> Scenario:
 def held_out_runs(presets: Sequence[str] = ("printed", "classic"), schemes: Sequence[str] = ("implementable", "lqr", "smc"),
                   frequencies: Sequence[float] = HELD_OUT_FREQUENCIES, *, compiled: bool = True,
                   progress: Callable[[str], None] | None = None) -> list[dict[str, Any]]:
-    """RMS θ_m, θ_l of each scheme on :func:`case1_at` each frequency, for each preset (one row per run)."""
+    """RMS θ_m, θ_l of each scheme on :func:`case1_at` each frequency, for each preset (one row per run).
+
+    A run that diverges is a result, not an abort: its row has ``status = "diverged"``, the error, and NaN RMS.
+    """
     from .schemes import run_scheme
     from .simulate import metrics
 
@@ -62,12 +66,19 @@ def held_out_runs(presets: Sequence[str] = ("printed", "classic"), schemes: Sequ
         for omega in frequencies:
             sc = case1_at(omega)
             for scheme in schemes:
-                m = metrics(run_scheme(sc, scheme, p, compiled=compiled))
-                rows.append({"preset": pname, "omega": float(omega), "scheme": scheme,
-                             "theta_m_rms": m["theta_m_rms"], "theta_l_rms": m["theta_l_rms"]})
+                row: dict[str, Any] = {"preset": pname, "omega": float(omega), "scheme": scheme}
+                try:
+                    m = metrics(run_scheme(sc, scheme, p, compiled=compiled))
+                except SfjmError as exc:
+                    row |= {"status": "diverged", "theta_m_rms": math.nan, "theta_l_rms": math.nan, "error": str(exc)}
+                    line = f"held-out {sc.name}/{scheme}/{pname}: diverged"
+                else:
+                    row |= {"status": "ok", "theta_m_rms": m["theta_m_rms"], "theta_l_rms": m["theta_l_rms"], "error": ""}
+                    line = (f"held-out {sc.name}/{scheme}/{pname}: theta_m / theta_l RMS "
+                            f"{m['theta_m_rms']:.3g} / {m['theta_l_rms']:.3g} rad")
+                rows.append(row)
                 if progress is not None:
-                    progress(f"held-out {sc.name}/{scheme}/{pname}: theta_m / theta_l RMS "
-                             f"{m['theta_m_rms']:.3g} / {m['theta_l_rms']:.3g} rad")
+                    progress(line)
     return rows
 
 

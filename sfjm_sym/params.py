@@ -118,10 +118,10 @@ class PhysicalParams:
         for name in ("m", "q", "G", "g"):
             object.__setattr__(self, name, _check_number(name, getattr(self, name), strict=False))
 
-    def normalized(self, name: str = "physical") -> "Params":
+    def normalized(self, name: str = "physical", tuning_base: str | None = None) -> "Params":
         """Map to the normalized coefficients of eq (3) (:func:`normalize`)."""
         return Params(**dict(zip(PARAM_NAMES, normalize(self.J_m, self.J_l, self.m, self.q, self.k, self.G,
-                                                       self.k_tau, self.g))), name=name)
+                                                       self.k_tau, self.g))), name=name, tuning_base=tuning_base)
 
 
 def normalize(J_m: Any, J_l: Any, m: Any, q: Any, k: Any, G: Any, k_tau: Any, g: Any) -> tuple[Any, ...]:
@@ -141,7 +141,11 @@ class Params:
     k, J_m, J_l : float
         Nominal stiffness and inertias against which Δk, ΔJ_m, ΔJ_l act.
     name : str
-        Label (preset name or file), carried into reports and gains files.
+        Label (preset name, or a parameter file's stem), carried into reports and gains files.
+    tuning_base : str or None
+        The preset whose tuning (:mod:`sfjm_sym.tuning`) this plant uses; None: the tuning of
+        ``name`` if it is a preset, else classic's.  A file with ``base = "printed"`` gets
+        ``tuning_base = "printed"``.
 
     Raises
     ------
@@ -166,6 +170,7 @@ class Params:
     J_m: float = 3.7e-3
     J_l: float = 9.3e-3
     name: str = "custom"
+    tuning_base: str | None = None
 
     def __post_init__(self) -> None:
         for n in _STRICTLY_POSITIVE:
@@ -174,6 +179,8 @@ class Params:
             object.__setattr__(self, n, _check_number(n, getattr(self, n), strict=False))
         if not isinstance(self.name, str):
             raise ParameterError(f"parameter name={self.name!r} must be a string")
+        if self.tuning_base is not None and self.tuning_base not in PRESET_NAMES:
+            raise ParameterError(f"tuning_base={self.tuning_base!r}; valid: {', '.join(PRESET_NAMES)} (or leave it out)")
 
     def vector(self) -> list[float]:
         """The parameter vector ``p`` in the order :data:`PARAM_NAMES`."""
@@ -205,6 +212,8 @@ def _table1() -> PhysicalParams:
 
 
 _TABLE1 = _table1()
+
+PRESET_NAMES = ("printed", "classic", "table1")  #: the presets (and the tunings of sfjm_sym.tuning)
 
 PRESETS: dict[str, Params] = {
     "printed": Params(a31=48.6, a33=1.25, b=21.6, a41=1.95, c_g=3.33, name="printed"),
@@ -246,11 +255,12 @@ def _from_mapping(data: Mapping[str, Any], source: str) -> Params:
         missing = [n for n in valid if n != "g" and n not in phys]
         if missing:
             raise ParameterError(f"{source}: missing key(s) {missing} in [physical]")
-        extra = set(data) - {"physical", "name"}
+        extra = set(data) - {"physical", "name", "tuning_base"}
         if extra:
-            raise ParameterError(f"{source}: unexpected key(s) {sorted(extra)} next to [physical]")
+            raise ParameterError(f"{source}: unexpected key(s) {sorted(extra)} next to [physical] "
+                                 "(valid there: name, tuning_base)")
         try:
-            return PhysicalParams(**phys).normalized(str(data.get("name", source)))
+            return PhysicalParams(**phys).normalized(str(data.get("name", Path(source).stem)), data.get("tuning_base"))
         except ParameterError as exc:
             raise ParameterError(f"{source}: {exc}") from None
     base_name = data.get("base")
@@ -263,7 +273,9 @@ def _from_mapping(data: Mapping[str, Any], source: str) -> Params:
     if unknown:
         raise ParameterError(f"{source}: unknown key(s) {sorted(unknown)}; valid: {valid} or a [physical] table")
     values = {k: v for k, v in data.items() if k != "base"}
-    values.setdefault("name", source)
+    values.setdefault("name", Path(source).stem)
+    if base is not None:
+        values.setdefault("tuning_base", base.tuning_base or base.name)  # the base's tuning, not classic's
     try:
         if base is not None:
             return base.replace(**values)

@@ -40,6 +40,7 @@ class EmbeddedSet:
     scenario: Scenario
     dt: float
     functions: dict[str, cs.Function]
+    tuning: Tuning
     nz: int = NZ
     nr: int = NR
 
@@ -74,7 +75,8 @@ def embedded_set(params: str | Params = EMBEDDED_PRESET, scenario: str = SIL_SCE
     dt : float
         Sample period [s].
     tuning : Tuning or None
-        The implementable scheme's tuning (None: :func:`sfjm_sym.tuning.tuning_for` the parameters).
+        The implementable scheme's tuning (None: :func:`sfjm_sym.tuning.tuning_for` the parameters;
+        recorded in the C's MANIFEST.json).
     """
     return _embedded_set(load_params(params), scenario, float(dt), tuning)
 
@@ -82,7 +84,9 @@ def embedded_set(params: str | Params = EMBEDDED_PRESET, scenario: str = SIL_SCE
 @lru_cache(maxsize=4)
 def _embedded_set(params: Params, scenario: str, dt: float, tuning: Tuning | None) -> EmbeddedSet:
     from .schemes import make_scheme
+    from .tuning import tuning_for
 
+    tuning = tuning_for(params) if tuning is None else tuning
     scheme = make_scheme("implementable", params, tuning=tuning)
     sc = load_scenario(scenario)
     funs = {
@@ -92,4 +96,4 @@ def _embedded_set(params: Params, scenario: str, dt: float, tuning: Tuning | Non
         "sfjm_plant_step": plant_step_function(params, dt),
         **_scenario_functions(sc, params),
     }
-    return EmbeddedSet(params, scheme, sc, dt, funs)
+    return EmbeddedSet(params, scheme, sc, dt, funs, tuning)

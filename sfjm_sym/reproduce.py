@@ -210,25 +210,36 @@ def _held_out(out: Path, progress: _Progress, compiled: bool) -> dict[str, Any]:
 
 
 def _held_out_lines(res: dict[str, Any]) -> list[str]:
-    """Report section: implementable vs the better baseline per preset and frequency."""
+    """Report section: implementable vs the better baseline per preset and frequency (within 0.1 %: a tie)."""
     import math
 
     rows = res["rows"]
     lines = ["## held-out reference frequencies (`held_out/held_out.csv`, [held_out.png](held_out/held_out.png))", "",
              "The sliding surface's zero dynamics were tuned on Case 1 at 0.5π rad/s (docs/tuning.md), so the "
-             "verdicts above are in-sample. Case 1 (corrected) with every reference at another frequency "
-             "(`sfjm_sym.held_out.case1_at`), RMS θ_m / θ_l [rad]:", "",
-             "| preset | frequency | implementable | best baseline (θ_m; θ_l) | implementable loses |", "|---|---|---|---|---|"]
+             "verdicts above are in-sample. Case 1 (corrected) with every reference at other frequencies "
+             "(`sfjm_sym.held_out.case1_at`; 0.5π is case1-corrected itself), RMS θ_m / θ_l [rad]; within 0.1 % "
+             "counts as a tie:", "",
+             "| preset | frequency | implementable | best baseline θ_m; θ_l | implementable loses (or ties) |", "|---|---|---|---|---|"]
     for r in rows:
         if r["scheme"] != "implementable":
             continue
-        others = [q for q in rows if q["preset"] == r["preset"] and q["omega"] == r["omega"] and q is not r]
+        freq = f"{r['omega'] / math.pi:.1f}π" + (" (in-sample)" if math.isclose(r["omega"], 0.5 * math.pi) else "")
+        others = [q for q in rows if q["preset"] == r["preset"] and q["omega"] == r["omega"] and q is not r
+                  and q["status"] == "ok"]
+        if r["status"] != "ok" or not others:
+            lines.append(f"| {r['preset']} | {freq} | {r['status']} | {'–' if not others else ''} | – |")
+            continue
         best = {a: min(others, key=lambda q: q[a]) for a in ("theta_m_rms", "theta_l_rms")}
-        lost = [a.replace("_rms", "") for a, q in best.items() if r[a] >= q[a]]
-        lines.append(f"| {r['preset']} | {r['omega'] / math.pi:.1f}π | {r['theta_m_rms']:.3g} / {r['theta_l_rms']:.4g} | "
-                     f"{best['theta_m_rms']['theta_m_rms']:.3g} ({best['theta_m_rms']['scheme']}); "
+        verdict = []
+        for a, q in best.items():
+            if r[a] > q[a] * (1 + 1e-3):
+                verdict.append(a.replace("_rms", ""))
+            elif r[a] >= q[a] * (1 - 1e-3):
+                verdict.append(a.replace("_rms", "") + f" (tie, {100 * (r[a] / q[a] - 1):+.2f} %)")
+        lines.append(f"| {r['preset']} | {freq} | {r['theta_m_rms']:.4g} / {r['theta_l_rms']:.4g} | "
+                     f"{best['theta_m_rms']['theta_m_rms']:.4g} ({best['theta_m_rms']['scheme']}); "
                      f"{best['theta_l_rms']['theta_l_rms']:.4g} ({best['theta_l_rms']['scheme']}) | "
-                     f"{', '.join(lost) or '–'} |")
+                     f"{', '.join(verdict) or '–'} |")
     return lines + [""]
 
 
@@ -321,6 +332,8 @@ def _report(out: Path, summary: dict[str, Any], schemes: tuple[str, ...]) -> str
             lines.append("")
         if "held_out" in st:
             lines += _held_out_lines(st["held_out"]["result"])
+        elif not all(s in schemes for s in HELD_OUT_SCHEMES):
+            lines += [f"The held-out frequency check was skipped: it needs the schemes {', '.join(HELD_OUT_SCHEMES)}.", ""]
         div = [k for k, r in rows.items() if r["status"] != "ok"]
         if div:
             lines += ["Diverged runs (stopped with the time and signal named):", ""]

@@ -72,6 +72,7 @@ class Tuning:
             if isinstance(v, bool) or not isinstance(v, (int, float)) or not np.isfinite(v) or v < 0 or (
                     v == 0 and name.endswith("decay")):
                 raise ParameterError(f"tuning {name}={v!r} must be a finite number {'> 0' if name.endswith('decay') else '>= 0'}")
+            object.__setattr__(self, name, float(v))
         L = tuple(self.paper_L) if isinstance(self.paper_L, (list, tuple)) else ()
         if len(L) != 2 or not all(isinstance(v, (int, float)) and not isinstance(v, bool) and np.isfinite(v) for v in L):
             raise ParameterError(f"paper_L={self.paper_L!r} must be 2 finite numbers (L is 2x1, E10)")
@@ -84,7 +85,7 @@ class Tuning:
         return d
 
 
-#: Per-preset tunings (unknown presets and parameter files use ``classic``'s).
+#: Per-preset tunings (a parameter file uses its base preset's, or its tuning_base's, else ``classic``'s).
 TUNINGS: dict[str, Tuning] = {
     "classic": Tuning(),
     # table1 (c_g = 34.3): classic's zero dynamics would need a0 > a2 c_g; (s + 12)³ is robust (144 > 3 c_g = 103)
@@ -99,7 +100,10 @@ TUNINGS: dict[str, Tuning] = {
 
 
 def tuning_for(params: Params) -> Tuning:
-    """The tuning of ``params.name`` (``classic``'s for anything else)."""
+    """The tuning of ``params.tuning_base`` if set (a parameter file with ``base = "printed"`` gets
+    printed's), else of ``params.name`` if it is a preset, else ``classic``'s."""
+    if params.tuning_base is not None:
+        return TUNINGS[params.tuning_base]
     return TUNINGS.get(params.name, TUNINGS["classic"])
 
 

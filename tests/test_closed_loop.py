@@ -160,7 +160,7 @@ def test_table1_default_tuning_runs_and_beats_baselines_on_case2():
         zero_dynamics_gains(p, TUNINGS["classic"].controller.zero_dynamics)
     import re
 
-    suggested = float(re.search(r"omega = ([0-9.]+)", str(exc.value)).group(1))  # the message's hint is valid
+    suggested = float(re.search(r"omega = ([0-9.eE+-]+),", str(exc.value)).group(1))  # the message's hint is valid
     assert zero_dynamics_check(p, zero_dynamics_gains(p, suggested))["max_real"] < 0
     m = {s: metrics(simulate(closed_loop(load_scenario("case2-consistent"), p, make_scheme(s, p)), compiled=True))
          for s in ("implementable", "lqr", "smc")}

@@ -367,7 +367,7 @@ def test_codegen_for_another_plant_and_tuning(tmp_path):
     passes and the default registry's check fails; without --out it is refused (generated/ is the default)."""
     from codegen.cli import cmd_codegen
     from codegen.options import CodegenError
-    from sfjm_sym.discrete import controller_step_function
+    from sfjm_sym.discrete import controller_step_function, plant_step_function
     from sfjm_sym.params import preset
     from sfjm_sym.schemes import make_scheme
     from sfjm_sym.tuning import load_tuning, tuning_for
@@ -386,6 +386,12 @@ def test_codegen_for_another_plant_and_tuning(tmp_path):
         args = _random_inputs(f, rng)
         for a, b in zip(f.call(args), ext.call(args)):
             np.testing.assert_allclose(np.asarray(b).ravel(), np.asarray(a).ravel(), rtol=1e-13, atol=1e-13)
+    plant = plant_step_function(p, 1e-3)  # the plant C is the printed plant's too
+    ext_p = cs.external("sfjm_plant_step", str(_shared(out / "sfjm_plant_step.c", tmp_path, [*STRICT_FLAGS, *FORCED_FLAGS])))
+    for _ in range(10):
+        args = _random_inputs(plant, rng)
+        for a, b in zip(plant.call(args), ext_p.call(args)):
+            np.testing.assert_allclose(np.asarray(b).ravel(), np.asarray(a).ravel(), rtol=1e-13, atol=1e-13)
     assert cmd_codegen(str(out), True, "printed", str(t)) == 0
     assert cmd_codegen(str(out), True) == 1
     with pytest.raises(CodegenError, match="--params/--tuning need --out"):
@@ -401,3 +407,29 @@ def test_parameter_file_name_is_sanitized_in_c(tmp_path):
     es = embedded_set(preset("classic").replace(name='my "arm" */ v2'))
     text = render_config(plan(es))
     assert '#define SFJM_PARAM_PRESET "my__arm_____v2"' in text and "*/ v2" not in text
+
+
+def test_codegen_cli_with_a_parameter_file(tmp_path):
+    """`sfjm codegen --params soft.toml --out DIR` through the CLI: a file based on printed gets printed's tuning
+    (recorded in MANIFEST.json), is labelled by its stem, and the same file spelled another way is up to date."""
+    import json
+    import subprocess
+    import sys
+
+    from sfjm_sym.tuning import TUNINGS
+
+    f = tmp_path / "soft.toml"
+    f.write_text('base = "printed"\na41 = 2.5\n')
+    out = tmp_path / "c"
+    cmd = [sys.executable, "-m", "sfjm_sym", "codegen", "--params", str(f), "--out", str(out)]
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    man = json.loads((out / "MANIFEST.json").read_text())
+    assert man["parameter_preset"] == "soft" and man["parameter_vector"][3] == 2.5
+    assert man["tuning"] == json.loads(json.dumps(TUNINGS["printed"].as_dict()))
+    assert '#define SFJM_PARAM_PRESET "soft"' in (out / "sfjm_config.h").read_text()
+    r = subprocess.run([sys.executable, "-m", "sfjm_sym", "codegen", "--params", str(tmp_path / "." / "soft.toml"),
+                        "--out", str(out), "--check"], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    r = subprocess.run([sys.executable, "-m", "sfjm_sym", "codegen", "--params", str(f)], capture_output=True, text=True)
+    assert r.returncode == 2 and "need --out" in r.stderr and "Traceback" not in r.stderr

@@ -177,3 +177,12 @@ def test_documented_tuning_file_loads(tmp_path):
     f.write_text(blocks[0])
     base = tuning_for(preset("classic"))
     assert load_tuning(f, base, params=preset("classic")) == base
+
+
+def test_integer_and_float_gains_are_the_same_controller():
+    """k_a = 3 and k_a = 3.0 (as a TOML file may write them) give equal configs, dicts and gains hashes."""
+    import json
+
+    a, b = ControllerConfig(k_a=3, omega=12), ControllerConfig(k_a=3.0, omega=12.0)
+    assert a == b and json.dumps(a.as_dict(), sort_keys=True) == json.dumps(b.as_dict(), sort_keys=True)
+    assert isinstance(a.k_a, float) and isinstance(a.omega, float)

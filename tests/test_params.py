@@ -6,7 +6,7 @@ import math
 import pytest
 
 from sfjm_sym.errors import ParameterError
-from sfjm_sym.params import PARAM_NAMES, Params, PhysicalParams, load_params, preset
+from sfjm_sym.params import PARAM_NAMES, PRESETS, Params, PhysicalParams, load_params, preset
 
 
 def test_presets_values():
@@ -85,3 +85,26 @@ def test_frozen():
     with pytest.raises(AttributeError):
         p.a31 = 1.0  # type: ignore[misc]
     assert isinstance(p, Params)
+
+
+def test_parameter_files_keep_their_base_tuning_and_a_path_free_name(tmp_path):
+    """A file with base = "printed" uses printed's tuning (not classic's, which would diverge on a soft
+    spring); a [physical] file may name one; the default name is the file's stem, however the path is spelled."""
+    from sfjm_sym.params import PRESET_NAMES
+    from sfjm_sym.tuning import TUNINGS, tuning_for
+
+    assert set(PRESET_NAMES) == set(PRESETS) == set(TUNINGS)
+    f = tmp_path / "soft.toml"
+    f.write_text('base = "printed"\na41 = 2.5\n')
+    p = load_params(f)
+    assert p.name == "soft" and p.tuning_base == "printed" and p.a41 == 2.5
+    assert tuning_for(p) is TUNINGS["printed"] and tuning_for(p) != TUNINGS["classic"]
+    assert load_params(str(tmp_path / "." / "soft.toml")) == p  # spelling of the path does not matter
+    g = tmp_path / "heavy.toml"
+    g.write_text('tuning_base = "table1"\n[physical]\nJ_m = 3.7e-3\nJ_l = 9.3e-3\nm = 0.21\nq = 0.155\nk = 0.18\n'
+                 'G = 4.6e-3\nk_tau = 0.08\n')
+    assert tuning_for(load_params(g)) is TUNINGS["table1"]
+    g.write_text('base = "classic"\ntuning_base = "stiff"\n')
+    with pytest.raises(ParameterError, match=r"tuning_base='stiff'; valid: printed, classic, table1"):
+        load_params(g)
+    assert tuning_for(preset("classic").replace(name="mine")) is TUNINGS["classic"]  # no base: classic's

@@ -26,7 +26,7 @@ def test_case1_at_half_pi_is_case1_corrected():
 def test_reproduce_end_to_end(tmp_path, capsys):
     """Exit 0; every stage's data, figures and report; the report's verdicts are the issue's acceptance
     (implementable beats both baselines in all 16 comparisons) and it reports the held-out check."""
-    from sfjm_sym.reproduce import PRESET_ORDER, SCENARIOS, reproduce
+    from sfjm_sym.reproduce import PRESET_ORDER, SCENARIOS, SCHEME_ORDER, reproduce
 
     assert reproduce(tmp_path) == 0
     report = (tmp_path / "report.md").read_text()
@@ -44,4 +44,7 @@ def test_reproduce_end_to_end(tmp_path, capsys):
     assert (tmp_path / "held_out" / "held_out.png").stat().st_size > 10_000
     figs = list((tmp_path / "figures").rglob("*.png"))
     assert len(figs) == len(PRESET_ORDER) * (2 * 5 + 2 * 11)  # Figs 2-5 + u per Case 1 scenario, 6-15 + v per Case 2
-    assert "[60/60] report" in capsys.readouterr().out  # progress reached the end
+    n = (len(summary["stages"]) - 2  # verify .. fmu (simulate and held_out are counted per run)
+         + len(SCENARIOS) * len(SCHEME_ORDER) * len(PRESET_ORDER) + 2 * len(PRESET_ORDER)  # runs + Case 1 optima
+         + len(summary["stages"]["held_out"]["result"]["rows"]) + 1)  # held-out runs + the report
+    assert f"[{n}/{n}] report" in capsys.readouterr().out  # progress reached the end
