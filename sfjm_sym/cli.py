@@ -150,6 +150,59 @@ def cmd_simulate(ns: argparse.Namespace) -> int:
     return 0
 
 
+def _parse_start(text: str | None) -> Any:
+    if text is None:
+        return None
+    try:
+        vals = [float(v) for v in text.split(",")]
+    except ValueError:
+        raise SfjmError(f"--start {text!r}: give omega (e.g. 12) or a2,a1,a0 (e.g. 52.2,363,1755)") from None
+    if len(vals) not in (1, 3):
+        raise SfjmError(f"--start {text!r}: give omega (one number) or a2,a1,a0 (three numbers)")
+    return vals[0] if len(vals) == 1 else tuple(vals)
+
+
+def _parse_limits(items: Sequence[str]) -> dict[str, tuple[float, float]]:
+    out = {}
+    for it in items:
+        name, _, caps = it.partition("=")
+        try:
+            thm, thl = (float(v) for v in caps.split(","))
+        except ValueError:
+            raise SfjmError(f"--limit {it!r}: give SCENARIO=THETA_M_CAP,THETA_L_CAP (e.g. case2-consistent=0.06,0.12)") from None
+        out[name] = (thm, thl)
+    return out
+
+
+def cmd_tune_surface(ns: argparse.Namespace) -> int:
+    """`sfjm tune-surface`: search the zero-dynamics cubic against the baselines (:mod:`sfjm_sym.surface_search`)."""
+    from .surface_search import search_surface, write_tuning_file
+    from .tuning import load_tuning, tuning_for
+
+    params = load_params(ns.params)
+    base = tuning_for(params) if ns.tuning is None else load_tuning(ns.tuning, base=tuning_for(params), params=params)
+    res = search_surface(params, ns.scenario or ("case1-printed", "case1-corrected"), start=_parse_start(ns.start),
+                         limits=_parse_limits(ns.limit), max_evals=ns.evals, base=base,
+                         progress=None if ns.json else (lambda line: print(line, flush=True)))
+    if ns.output:
+        write_tuning_file(ns.output, res, params)
+    out = {"params": params.name, "coefficients": list(res.coefficients), "worst_ratio": res.worst_ratio,
+           "start_ratio": res.start_ratio, "rms": res.rms, "reference": res.reference, "evaluations": res.evaluations,
+           "poles": [[float(z.real), float(z.imag)] for z in res.poles()], "tuning_file": ns.output}
+    if ns.json:
+        print(json.dumps(to_jsonable(out), indent=2))
+    else:
+        a2, a1, a0 = res.coefficients
+        print(f"best zero dynamics s^3 + {a2:.6g} s^2 + {a1:.6g} s + {a0:.6g}: worst ratio {res.worst_ratio:.4f} "
+              f"(start {res.start_ratio:.4f}, {res.evaluations} evaluations; < 1 beats the best baseline everywhere)")
+        for name, r in res.rms.items():
+            print(f"  {name}: theta_m / theta_l RMS {r[0]:.4g} / {r[1]:.4g} (reference {res.reference[name][0]:.4g} / "
+                  f"{res.reference[name][1]:.4g})")
+        if ns.output:
+            print(f"wrote {ns.output} (use it with --tuning)")
+    return 0
+
+
 def cmd_reproduce(ns: argparse.Namespace) -> int:
     """`sfjm reproduce`: the main job (see :mod:`sfjm_sym.reproduce`)."""
     from .reproduce import reproduce
@@ -228,6 +281,19 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", default=None, help="output folder (default: generated/fmu)")
     _add_build_options(p, params_help)
     p.set_defaults(func=cmd_fmu)
+
+    p = sub.add_parser("tune-surface", help="search the sliding surface's zero dynamics against the baselines")
+    p.add_argument("--params", default="classic", help=params_help.replace("printed)", "classic)"))
+    p.add_argument("--tuning", default=None, help="TOML file with the rest of the tuning (docs/tuning.md)")
+    p.add_argument("--scenario", action="append", default=None,
+                   help="scenario compared with LQR-I and SMC (repeatable; default: case1-printed, case1-corrected)")
+    p.add_argument("--limit", action="append", default=[], metavar="SCENARIO=THM,THL",
+                   help="also hold SCENARIO to RMS caps (repeatable), e.g. case2-consistent=0.06,0.12")
+    p.add_argument("--start", default=None, help="omega of (s + omega)^3 or a2,a1,a0 (default: the tuning's surface)")
+    p.add_argument("--evals", type=int, default=60, help="closed-loop evaluations (default 60, ~1.5 s per scenario each)")
+    p.add_argument("-o", "--output", default=None, help="write a tuning file (TOML) with the best surface")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(func=cmd_tune_surface)
 
     p = sub.add_parser("reproduce", help="the main job: reproduce the paper end to end")
     p.add_argument("--out", default="out/reproduce", help="output folder (default: out/reproduce)")
