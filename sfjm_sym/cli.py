@@ -181,11 +181,13 @@ def cmd_tune_surface(ns: argparse.Namespace) -> int:
 
     params = load_params(ns.params)
     base = tuning_for(params) if ns.tuning is None else load_tuning(ns.tuning, base=tuning_for(params), params=params)
+    if ns.output is not None and not Path(ns.output).resolve().parent.is_dir():  # before a search of minutes
+        raise SfjmError(f"-o {ns.output!r}: the folder {str(Path(ns.output).parent)!r} does not exist")
     res = search_surface(params, ns.scenario or ("case1-printed", "case1-corrected"), start=_parse_start(ns.start),
                          limits=_parse_limits(ns.limit), max_evals=ns.evals, base=base,
                          progress=None if ns.json else (lambda line: print(line, flush=True)))
     if ns.output:
-        write_tuning_file(ns.output, res, params)
+        write_tuning_file(ns.output, res, params, base)
     out = {"params": params.name, "coefficients": list(res.coefficients), "worst_ratio": res.worst_ratio,
            "start_ratio": res.start_ratio, "rms": res.rms, "reference": res.reference, "evaluations": res.evaluations,
            "poles": [[float(z.real), float(z.imag)] for z in res.poles()], "tuning_file": ns.output}
@@ -288,10 +290,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--scenario", action="append", default=None,
                    help="scenario compared with LQR-I and SMC (repeatable; default: case1-printed, case1-corrected)")
     p.add_argument("--limit", action="append", default=[], metavar="SCENARIO=THM,THL",
-                   help="also hold SCENARIO to RMS caps (repeatable), e.g. case2-consistent=0.06,0.12")
+                   help="hold a further SCENARIO to RMS caps instead of comparing it with the baselines (repeatable), "
+                        "e.g. case2-consistent=0.06,0.12")
     p.add_argument("--start", default=None, help="omega of (s + omega)^3 or a2,a1,a0 (default: the tuning's surface)")
-    p.add_argument("--evals", type=int, default=60, help="closed-loop evaluations (default 60, ~1.5 s per scenario each)")
-    p.add_argument("-o", "--output", default=None, help="write a tuning file (TOML) with the best surface")
+    p.add_argument("--evals", type=int, default=60, help="closed-loop evaluations (default 60; each about 0.5-2 s per scenario)")
+    p.add_argument("-o", "--output", default=None, help="write a tuning file (TOML): the whole tuning with the best surface")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_tune_surface)
 

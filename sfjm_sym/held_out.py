@@ -15,7 +15,6 @@ import math
 from pathlib import Path
 from typing import Any, Callable, Sequence
 
-from .errors import SfjmError
 from .params import preset
 from .scenarios import Scenario, ScenarioError, load_scenario
 
@@ -55,10 +54,11 @@ def held_out_runs(presets: Sequence[str] = ("printed", "classic"), schemes: Sequ
                   progress: Callable[[str], None] | None = None) -> list[dict[str, Any]]:
     """RMS θ_m, θ_l of each scheme on :func:`case1_at` each frequency, for each preset (one row per run).
 
-    A run that diverges is a result, not an abort: its row has ``status = "diverged"``, the error, and NaN RMS.
+    A run that diverges (:class:`~sfjm_sym.simulate.SimulationError`) is a result, not an abort: its row has
+    ``status = "diverged"``, the error, and NaN RMS.
     """
     from .schemes import run_scheme
-    from .simulate import metrics
+    from .simulate import SimulationError, metrics
 
     rows = []
     for pname in presets:
@@ -69,7 +69,7 @@ def held_out_runs(presets: Sequence[str] = ("printed", "classic"), schemes: Sequ
                 row: dict[str, Any] = {"preset": pname, "omega": float(omega), "scheme": scheme}
                 try:
                     m = metrics(run_scheme(sc, scheme, p, compiled=compiled))
-                except SfjmError as exc:
+                except SimulationError as exc:
                     row |= {"status": "diverged", "theta_m_rms": math.nan, "theta_l_rms": math.nan, "error": str(exc)}
                     line = f"held-out {sc.name}/{scheme}/{pname}: diverged"
                 else:

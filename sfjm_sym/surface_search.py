@@ -19,6 +19,7 @@ The result is in-sample for the scenarios it was given (docs/tuning.md, :mod:`sf
 
 from __future__ import annotations
 
+import json
 import math
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -26,13 +27,13 @@ from typing import Any, Callable, Mapping, Sequence
 
 import numpy as np
 
-from .controller import zero_dynamics_coefficients
+from .controller import DEFAULT_OMEGA, zero_dynamics_coefficients
 from .errors import ParameterError, SfjmError
 from .params import Params
 from .scenarios import load_scenario
 from .tuning import Tuning, tuning_for
 
-__all__ = ["SurfaceSearch", "evaluate_surface", "search_surface", "write_tuning_file"]
+__all__ = ["SurfaceSearch", "evaluate_surface", "search_surface", "with_surface", "write_tuning_file"]
 
 ANGLES = ("theta_m_rms", "theta_l_rms")
 ROUTH_MARGIN = 1.02  #: candidates must meet a0 > 1.02 a2 c_g and a1 a2 > 1.02 a0
@@ -102,19 +103,25 @@ def _references(params: Params, scenarios: Sequence[str], limits: Mapping[str, t
     return ref
 
 
+def with_surface(base: Tuning, coefficients: Sequence[float]) -> Tuning:
+    """``base`` with the zero-dynamics cubic ``coefficients`` (and ω cleared)."""
+    return replace(base, controller=replace(base.controller, omega=None, zero_dynamics=tuple(coefficients)))
+
+
 def evaluate_surface(params: Params, coefficients: Sequence[float], reference: Mapping[str, Sequence[float]],
                      base: Tuning | None = None) -> tuple[float, dict[str, list[float]]]:
     """(worst ratio, ``{scenario: [θ_m, θ_l] RMS}``) of the implementable scheme with this zero-dynamics cubic.
 
-    A run that diverges gives ratio inf.
+    A run that diverges (:class:`~sfjm_sym.simulate.SimulationError`) gives ratio inf; any other error is raised.
     """
-    base = tuning_for(params) if base is None else base
-    tn = replace(base, controller=replace(base.controller, omega=None, zero_dynamics=tuple(coefficients)))
+    from .simulate import SimulationError
+
+    tn = with_surface(tuning_for(params) if base is None else base, coefficients)
     worst, rms = 0.0, {}
     for name, den in reference.items():
         try:
             r = _rms(load_scenario(name), "implementable", params, tn)
-        except SfjmError:
+        except SimulationError:
             return math.inf, rms
         rms[name] = r
         worst = max(worst, *(r[i] / den[i] for i in range(2)))
@@ -136,10 +143,10 @@ def search_surface(params: Params, scenarios: Sequence[str] = ("case1-printed", 
     start : float, 3 floats or None
         ω of (s + ω)³ or (a2, a1, a0) to start from; None: the tuning's current surface.
     limits : mapping, optional
-        ``{scenario: (θ_m cap, θ_l cap)}``: scenarios held to absolute RMS caps instead (they are added to
-        the runs).
+        ``{scenario: (θ_m cap, θ_l cap)}``: further scenarios held to absolute RMS caps instead of being
+        compared with the baselines (a scenario cannot be in both).
     max_evals : int
-        Budget of closed-loop evaluations (each one run per scenario).
+        Budget of distinct closed-loop evaluations (each one run per scenario; the start is one of them).
     base : Tuning, optional
         The rest of the tuning (default :func:`sfjm_sym.tuning.tuning_for` the plant).
     progress : callable, optional
@@ -150,54 +157,84 @@ def search_surface(params: Params, scenarios: Sequence[str] = ("case1-printed", 
     base = tuning_for(params) if base is None else base
     limits = dict(limits or {})
     for k, v in limits.items():
-        if len(v) != 2 or not all(isinstance(x, (int, float)) and x > 0 for x in v):
-            raise ParameterError(f"limits[{k!r}]={v!r} must be (theta_m cap, theta_l cap), two numbers > 0")
+        if len(v) != 2 or not all(isinstance(x, (int, float)) and math.isfinite(x) and x > 0 for x in v):
+            raise ParameterError(f"limits[{k!r}]={v!r} must be (theta_m cap, theta_l cap), two finite numbers > 0")
+    both = sorted(set(scenarios) & set(limits))
+    if both:
+        raise ParameterError(f"scenario(s) {both} given both to compare with the baselines and with caps (limits); "
+                             "give each one either way, not both")
     if not isinstance(max_evals, int) or isinstance(max_evals, bool) or max_evals < 1:
         raise ParameterError(f"max_evals={max_evals!r} must be an integer >= 1")
     names = list(dict.fromkeys([*scenarios, *limits]))
     if not names:
         raise ParameterError("search_surface needs at least one scenario")
+    for name in names:  # every scenario loads (clear error) before any run
+        load_scenario(name)
     if start is None:
         cfg = base.controller
-        start = cfg.zero_dynamics if cfg.zero_dynamics is not None else (cfg.omega or 5.0)
+        start = cfg.zero_dynamics if cfg.zero_dynamics is not None else (cfg.omega or DEFAULT_OMEGA)
     c0 = zero_dynamics_coefficients(start)
     if not _robust(params, c0):
         raise ParameterError(f"start {c0} is not robust for this plant (needs a0 > {ROUTH_MARGIN} a2 c_g and "
                              f"a1 a2 > {ROUTH_MARGIN} a0, c_g = {params.c_g:g}); give another start")
     reference = _references(params, names, limits)
-    state: dict[str, Any] = {"n": 0, "best": (math.inf, c0, {}), "history": []}
+    q0 = np.log(c0)
+    seen: dict[tuple[float, float, float], float] = {}
+    state: dict[str, Any] = {"best": (math.inf, c0, {}), "history": [], "worst_finite": 1.0}
 
     def objective(q: np.ndarray) -> float:
-        c = tuple(float(v) for v in np.exp(q))
-        if not _robust(params, c):  # never simulated; a penalty that points back into the robust region
-            return 10.0 + params.c_g * c[0] / c[2] + c[2] / (c[0] * c[1])
-        if state["n"] >= max_evals:
-            return state["best"][0] + 1.0
-        state["n"] += 1
+        c = c0 if np.array_equal(q, q0) else tuple(float(v) for v in np.exp(q))
+        if not _robust(params, c):  # never simulated; worse than anything seen, pointing back into the region
+            return 10.0 * state["worst_finite"] + params.c_g * c[0] / c[2] + c[2] / (c[0] * c[1])
+        if c in seen:
+            return seen[c]
+        if len(seen) >= max_evals:  # budget spent: every new point is worse than the best
+            return state["worst_finite"] + 1.0
         w, rms = evaluate_surface(params, c, reference, base)
+        seen[c] = w
+        if math.isfinite(w):
+            state["worst_finite"] = max(state["worst_finite"], w)
         if w < state["best"][0]:
             state["best"] = (w, c, rms)
-            state["history"].append((state["n"], w, c))
+            state["history"].append((len(seen), w, c))
             if progress is not None:
-                progress(f"[{state['n']}/{max_evals}] worst ratio {w:.4f} at (a2, a1, a0) = "
+                progress(f"[{len(seen)}/{max_evals}] worst ratio {w:.4f} at (a2, a1, a0) = "
                          f"({c[0]:.4g}, {c[1]:.4g}, {c[2]:.4g})")
         return w
 
-    start_ratio = objective(np.log(c0))
-    minimize(objective, np.log(c0), method="Nelder-Mead",
-             options={"maxfev": 3 * max_evals, "xatol": 1e-3, "fatol": 1e-4})
+    start_ratio = objective(q0)
+    minimize(objective, q0, method="Nelder-Mead", options={"maxfev": 5 * max_evals, "xatol": 1e-3, "fatol": 1e-4})
     w, c, rms = state["best"]
-    return SurfaceSearch(c, w, start_ratio, rms, reference, state["n"], state["history"])
+    if not math.isfinite(w):
+        raise SfjmError(f"every candidate surface diverged on {', '.join(names)} ({len(seen)} runs); "
+                        "try another start or a larger budget")
+    return SurfaceSearch(c, w, start_ratio, rms, reference, len(seen), state["history"])
 
 
-def write_tuning_file(path: str | Path, result: SurfaceSearch, params: Params) -> Path:
-    """A tuning file (``sfjm simulate --tuning``) that sets the found cubic; the rest stays the preset's."""
+def _toml_value(v: Any) -> str:
+    if isinstance(v, str):
+        return json.dumps(v)  # a TOML basic string
+    if isinstance(v, (tuple, list)):
+        return "[" + ", ".join(_toml_value(x) for x in v) + "]"
+    return repr(float(v))
+
+
+def write_tuning_file(path: str | Path, result: SurfaceSearch, params: Params, base: Tuning | None = None) -> Path:
+    """A tuning file (``sfjm simulate --tuning``) with the whole tuning the search ran: ``base`` (default: the
+    plant's preset tuning) with the found cubic.  Loading it over any preset tuning gives that tuning back."""
+    tuning = with_surface(tuning_for(params) if base is None else base, result.coefficients)
     path = Path(path)
-    a2, a1, a0 = result.coefficients
+    d = tuning.as_dict()
+    ctl = {k: v for k, v in d.pop("controller").items() if v is not None}
     lines = [f"# written by `sfjm tune-surface` for parameters {params.name!r}: worst ratio {result.worst_ratio:.4f} "
              f"(start {result.start_ratio:.4f}) on {', '.join(result.reference)}",
-             "# in-sample for these scenarios (docs/tuning.md); poles "
+             "# in-sample for these scenarios (docs/tuning.md); zero-dynamics poles "
              + ", ".join(f"{z.real:.4g}{z.imag:+.4g}j" if abs(z.imag) > 1e-12 else f"{z.real:.4g}" for z in result.poles()),
-             "", "[controller]", f"zero_dynamics = [{a2!r}, {a1!r}, {a0!r}]", ""]
-    path.write_text("\n".join(lines))
+             ""]
+    lines += [f"{k} = {_toml_value(v)}" for k, v in d.items() if v is not None]
+    lines += ["", "[controller]"] + [f"{k} = {_toml_value(v)}" for k, v in ctl.items()] + [""]
+    try:
+        path.write_text("\n".join(lines))
+    except OSError as exc:
+        raise SfjmError(f"cannot write the tuning file {str(path)!r}: {exc.strerror or exc}") from None
     return path
