@@ -16,6 +16,7 @@ from typing import Any, Callable
 import numpy as np
 
 from .errors import SfjmError
+from .simulate import SimulationError
 from .held_out import HELD_OUT_FREQUENCIES
 from .jsonutil import to_jsonable
 from .params import PRESETS, preset
@@ -175,9 +176,10 @@ def _simulate(out: Path, progress: _Progress, schemes: tuple[str, ...], compiled
                 t0 = time.perf_counter()
                 try:
                     tr = run_scheme(sc, sname, params, compiled=compiled)
-                except SfjmError as exc:  # divergence is a result, reported as such
-                    rows[key] = {"status": "diverged", "error": str(exc), "wall_s": time.perf_counter() - t0}
-                    progress.step(f"simulate {key}: diverged")
+                except SfjmError as exc:  # divergence is a result; any other error (e.g. a design) is reported as failed
+                    status = "diverged" if isinstance(exc, SimulationError) else "failed"
+                    rows[key] = {"status": status, "error": str(exc), "wall_s": time.perf_counter() - t0}
+                    progress.step(f"simulate {key}: {status}")
                     continue
                 m = metrics(tr)
                 rows[key] = {"status": "ok", "metrics": m, "wall_s": time.perf_counter() - t0}
@@ -254,7 +256,7 @@ def _table(rows: dict[str, Any], schemes: tuple[str, ...]) -> list[str]:
                 if r is None:
                     cells.append("–")
                 elif r["status"] != "ok":
-                    cells.append("diverged")
+                    cells.append(r["status"])
                 else:
                     cells.append(f"{r['metrics']['theta_m_rms']:.3g} / {r['metrics']['theta_l_rms']:.3g}")
             lines.append(f"| {scen} | {pname} | " + " | ".join(cells) + " |")
@@ -273,9 +275,9 @@ def _verdicts(rows: dict[str, Any]) -> list[str]:
                 if me is None or mb is None:
                     cells.append("–")
                 elif me["status"] != "ok":
-                    cells.append("implementable diverged" if mb["status"] == "ok" else "both diverged")
+                    cells.append(f"implementable {me['status']}" + ("" if mb["status"] == "ok" else f", {base} {mb['status']}"))
                 elif mb["status"] != "ok":
-                    cells.append(f"{base} diverged")
+                    cells.append(f"{base} {mb['status']}")
                 else:
                     lost = [f"{a} ({me['metrics'][a + '_rms']:.3g} vs {mb['metrics'][a + '_rms']:.3g})"
                             for a in ("theta_m", "theta_l") if me["metrics"][a + "_rms"] >= mb["metrics"][a + "_rms"]]
@@ -336,8 +338,8 @@ def _report(out: Path, summary: dict[str, Any], schemes: tuple[str, ...]) -> str
             lines += [f"The held-out frequency check was skipped: it needs the schemes {', '.join(HELD_OUT_SCHEMES)}.", ""]
         div = [k for k, r in rows.items() if r["status"] != "ok"]
         if div:
-            lines += ["Diverged runs (stopped with the time and signal named):", ""]
-            lines += [f"- `{k}`: {rows[k]['error']}" for k in div] + [""]
+            lines += ["Runs that diverged (stopped with the time and signal named) or failed (e.g. a design error):", ""]
+            lines += [f"- `{k}` ({rows[k]['status']}): {rows[k]['error']}" for k in div] + [""]
         lines += ["Figures (Figs 2-5 for Case 1, 6-15 for Case 2; first curve = first scheme):", ""]
         for pname in PRESET_ORDER:
             for scen in SCENARIOS:

@@ -48,3 +48,31 @@ def test_reproduce_end_to_end(tmp_path, capsys):
          + len(SCENARIOS) * len(SCHEME_ORDER) * len(PRESET_ORDER) + 2 * len(PRESET_ORDER)  # runs + Case 1 optima
          + len(summary["stages"]["held_out"]["result"]["rows"]) + 1)  # held-out runs + the report
     assert f"[{n}/{n}] report" in capsys.readouterr().out  # progress reached the end
+
+
+def test_reproduce_reports_divergence_and_other_failures_apart(tmp_path, monkeypatch):
+    """A run that diverges (SimulationError) is 'diverged'; any other sfjm error (e.g. a design that cannot be
+    made) is 'failed', not passed off as a divergence; the tables and the report list both with their errors."""
+    import sfjm_sym.consistency as consistency
+    import sfjm_sym.schemes as schemes
+    from sfjm_sym import reproduce as rp
+    from sfjm_sym.errors import ParameterError
+    from sfjm_sym.simulate import SimulationError
+
+    def fake_run(sc, name, params, **kw):
+        if name == "implementable":
+            raise SimulationError("state theta_l beyond 1e3 at t = 1.234 s")
+        raise ParameterError(f"no design for {name}")
+
+    monkeypatch.setattr(schemes, "run_scheme", fake_run)
+    monkeypatch.setattr(consistency, "best_possible", lambda *a, **k: None)
+    monkeypatch.setattr(rp, "SCENARIOS", ("case2-consistent",))
+    rows = rp._simulate(tmp_path, rp._Progress(total=99), ("implementable", "lqr"), compiled=True)
+    assert rows["case2-consistent/implementable/classic"]["status"] == "diverged"
+    assert rows["case2-consistent/lqr/classic"]["status"] == "failed"
+    table = "\n".join(rp._table(rows, ("implementable", "lqr")))
+    assert "| case2-consistent | classic | diverged | failed |" in table
+    verdicts = "\n".join(rp._verdicts(rows))
+    assert "implementable diverged, lqr failed" in verdicts
+    report = rp._report(tmp_path, {"stages": {"simulate": {"result": rows}}}, ("implementable", "lqr"))
+    assert "(failed): no design for lqr" in report and "(diverged): state theta_l beyond 1e3" in report
