@@ -15,19 +15,16 @@ import math
 import os
 from pathlib import Path
 
-from sfjm_sym.held_out import held_out_runs, write_held_out
+from sfjm_sym.held_out import held_out_runs, held_out_verdicts, write_held_out
 
 
 def main() -> None:
     out = Path(os.environ.get("SFJM_EXAMPLE_OUT", "out")) / "example06"
     rows = held_out_runs(progress=lambda line: print(line, flush=True))
-    for r in rows:
-        if r["scheme"] == "implementable":
-            best = {a: min(q[a] for q in rows if q["preset"] == r["preset"] and q["omega"] == r["omega"]
-                           and q["scheme"] != "implementable") for a in ("theta_m_rms", "theta_l_rms")}
-            lost = [a for a in best if r[a] >= best[a]]
-            print(f"{r['preset']:>8} {r['omega'] / math.pi:.1f}pi: implementable "
-                  + ("beats both baselines" if not lost else "loses " + ", ".join(lost)))
+    for v in held_out_verdicts(rows):
+        words = [f"loses {a}" for a in v["lost"]] + [f"ties {a} ({100 * d:+.2f} %)" for a, d in v["ties"].items()]
+        print(f"{v['preset']:>8} {v['omega'] / math.pi:.1f}pi: implementable "
+              + (", ".join(words) if words else "beats both baselines"))
     for f in write_held_out(rows, out):
         print("wrote", f)
 

@@ -38,7 +38,7 @@ import numpy as np
 from .errors import ParameterError
 from .params import Params
 
-__all__ = ["ControllerConfig", "zero_dynamics_gains", "zero_dynamics_coefficients", "surface_weights",
+__all__ = ["ControllerConfig", "zero_dynamics_gains", "zero_dynamics_coefficients", "robustness_ratios", "surface_weights",
            "zero_dynamics_check", "SlidingModeLaw", "sliding_mode_law",
            "controller_state_derivative", "controller_state0", "NC", "DEFAULT_OMEGA"]
 
@@ -146,6 +146,13 @@ def zero_dynamics_coefficients(design: float | Sequence[float]) -> tuple[float, 
     return _coefficients(design)
 
 
+def robustness_ratios(params: Params, coefficients: Sequence[float]) -> tuple[float, float]:
+    """(a0 / (a2 c_g), a1 a2 / a0): the zero dynamics s³ + a2 s² + (a1 + κ) s + a0 + a2 κ are Hurwitz for every
+    κ = c_g cos θ_l ∈ [−c_g, c_g] iff both exceed 1 (Routh-Hurwitz, :func:`zero_dynamics_gains`)."""
+    a2, a1, a0 = coefficients
+    return a0 / (a2 * params.c_g), a1 * a2 / a0
+
+
 def zero_dynamics_gains(params: Params, design: float | Sequence[float]) -> np.ndarray:
     """Surface weights λ_x on e = x̂ − x_r (state order θ_m, θ_l, w_m, w_l), λ on w_m = 1.
 
@@ -180,8 +187,9 @@ def zero_dynamics_gains(params: Params, design: float | Sequence[float]) -> np.n
             f"omega={design:g}: the zero dynamics are unstable for some cos(theta_l) in [-1, 1] unless "
             f"omega^2 > 3 c_g = {cg3:.4g}, i.e. omega > {np.sqrt(cg3):.4g}"
         )
-    failed = [msg for ok, msg in ((a0 > a2 * params.c_g, f"a0 = {a0:.6g} <= a2 c_g = {a2 * params.c_g:.6g}"),
-                                  (a1 * a2 > a0, f"a1 a2 = {a1 * a2:.6g} <= a0 = {a0:.6g}")) if not ok]
+    r_gravity, r_damping = robustness_ratios(params, (a2, a1, a0))
+    failed = [msg for ok, msg in ((r_gravity > 1, f"a0 = {a0:.6g} <= a2 c_g = {a2 * params.c_g:.6g}"),
+                                  (r_damping > 1, f"a1 a2 = {a1 * a2:.6g} <= a0 = {a0:.6g}")) if not ok]
     if failed:
         raise ParameterError(
             f"zero_dynamics=({a2:g}, {a1:g}, {a0:g}): s^3 + a2 s^2 + (a1 + k) s + a0 + a2 k is unstable for some "

@@ -18,10 +18,12 @@ from typing import Any, Callable, Sequence
 from .params import preset
 from .scenarios import Scenario, ScenarioError, load_scenario
 
-__all__ = ["HELD_OUT_FREQUENCIES", "case1_at", "held_out_runs", "write_held_out"]
+__all__ = ["HELD_OUT_FREQUENCIES", "TIE", "case1_at", "held_out_runs", "held_out_verdicts", "write_held_out"]
 
 #: reference frequencies [rad/s]; 0.5π is the paper's (in-sample), the others are held out
 HELD_OUT_FREQUENCIES = (0.4 * math.pi, 0.5 * math.pi, 0.7 * math.pi)
+TIE = 1e-3  #: relative difference below which a comparison is a tie
+ANGLES = ("theta_m_rms", "theta_l_rms")
 
 
 def case1_at(omega: float) -> Scenario:
@@ -30,7 +32,7 @@ def case1_at(omega: float) -> Scenario:
     θ_mr = 0.5 sin ωt; θ_lr = 0.6 sin ωt before t = 8 s and 0.4 sin ωt after; w_mr and w_lr are the
     derivatives (E18); x0 = 0, 20 s, no faults or disturbances.  At ω = π/2 this is case1-corrected.
     """
-    if not (isinstance(omega, (int, float)) and math.isfinite(omega) and omega > 0):
+    if isinstance(omega, bool) or not (isinstance(omega, (int, float)) and math.isfinite(omega) and omega > 0):
         raise ScenarioError(f"omega={omega!r} must be a finite number > 0 (rad/s)")
 
     def piece(kind: str, amp: float, t0: float = 0.0, t1: float = math.inf) -> dict[str, Any]:
@@ -82,6 +84,35 @@ def held_out_runs(presets: Sequence[str] = ("printed", "classic"), schemes: Sequ
     return rows
 
 
+def held_out_verdicts(rows: Sequence[dict[str, Any]], scheme: str = "implementable", tie: float = TIE
+                      ) -> list[dict[str, Any]]:
+    """``scheme`` against the better of the other schemes, per preset and frequency, angle by angle.
+
+    Each item: ``preset``, ``omega``, ``status`` of the scheme's run, ``own`` (RMS per angle), ``best``
+    (``{angle: (RMS, scheme)}`` of the other runs that did not diverge), ``lost`` (angles worse by more than
+    ``tie``) and ``ties`` (``{angle: relative difference}`` within ``tie``).
+    """
+    out = []
+    for r in rows:
+        if r["scheme"] != scheme:
+            continue
+        others = [q for q in rows if q["preset"] == r["preset"] and q["omega"] == r["omega"] and q is not r
+                  and q["status"] == "ok"]
+        item: dict[str, Any] = {"preset": r["preset"], "omega": r["omega"], "status": r["status"],
+                                "own": {a: r[a] for a in ANGLES}, "best": {}, "lost": [], "ties": {}}
+        if r["status"] == "ok" and others:
+            for a in ANGLES:
+                q = min(others, key=lambda q: q[a])
+                item["best"][a] = (q[a], q["scheme"])
+                rel = r[a] / q[a] - 1
+                if rel > tie:
+                    item["lost"].append(a)
+                elif rel >= -tie:
+                    item["ties"][a] = rel
+        out.append(item)
+    return out
+
+
 def write_held_out(rows: Sequence[dict[str, Any]], out: Path) -> list[Path]:
     """``held_out.csv`` and ``held_out.png`` (RMS against frequency, one panel per preset and angle) in ``out``."""
     from .figures import _plt
@@ -98,7 +129,7 @@ def write_held_out(rows: Sequence[dict[str, Any]], out: Path) -> list[Path]:
     fig, axes = plt.subplots(2, len(presets), figsize=(4.5 * len(presets), 6), sharex=True, squeeze=False,
                              constrained_layout=True)
     for i, pname in enumerate(presets):
-        for j, angle in enumerate(("theta_m_rms", "theta_l_rms")):
+        for j, angle in enumerate(ANGLES):
             ax = axes[j, i]
             for scheme in schemes:
                 pts = [(r["omega"] / math.pi, r[angle]) for r in rows if r["preset"] == pname and r["scheme"] == scheme]

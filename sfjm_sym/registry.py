@@ -20,6 +20,7 @@ import numpy as np
 from .closed_loop_schemes import ImplementableScheme
 from .discrete import (NR, NZ, controller_delta_function, controller_init_function, controller_step_function,
                        plant_step_function)
+from .errors import ParameterError
 from .params import Params, load_params
 from .scenarios import Scenario, load_scenario
 from .tuning import Tuning
@@ -78,6 +79,8 @@ def embedded_set(params: str | Params = EMBEDDED_PRESET, scenario: str = SIL_SCE
         The implementable scheme's tuning (None: :func:`sfjm_sym.tuning.tuning_for` the parameters;
         recorded in the C's MANIFEST.json).
     """
+    if tuning is not None and not isinstance(tuning, Tuning):
+        raise ParameterError(f"tuning must be a sfjm_sym.tuning.Tuning (e.g. from load_tuning), got {type(tuning).__name__}")
     return _embedded_set(load_params(params), scenario, float(dt), tuning)
 
 

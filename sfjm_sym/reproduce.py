@@ -212,36 +212,29 @@ def _held_out(out: Path, progress: _Progress, compiled: bool) -> dict[str, Any]:
 
 
 def _held_out_lines(res: dict[str, Any]) -> list[str]:
-    """Report section: implementable vs the better baseline per preset and frequency (within 0.1 %: a tie)."""
+    """Report section: implementable vs the better baseline per preset and frequency (:func:`held_out_verdicts`)."""
     import math
 
-    rows = res["rows"]
+    from .held_out import TIE, held_out_verdicts
+
     lines = ["## held-out reference frequencies (`held_out/held_out.csv`, [held_out.png](held_out/held_out.png))", "",
              "The sliding surface's zero dynamics were tuned on Case 1 at 0.5π rad/s (docs/tuning.md), so the "
              "verdicts above are in-sample. Case 1 (corrected) with every reference at other frequencies "
-             "(`sfjm_sym.held_out.case1_at`; 0.5π is case1-corrected itself), RMS θ_m / θ_l [rad]; within 0.1 % "
-             "counts as a tie:", "",
-             "| preset | frequency | implementable | best baseline θ_m; θ_l | implementable loses (or ties) |", "|---|---|---|---|---|"]
-    for r in rows:
-        if r["scheme"] != "implementable":
+             "(`sfjm_sym.held_out.case1_at`; 0.5π is case1-corrected itself), RMS θ_m / θ_l [rad]; within "
+             f"{100 * TIE:g} % counts as a tie:", "",
+             "| preset | frequency | implementable | best baseline θ_m; θ_l | implementable loses (or ties) |",
+             "|---|---|---|---|---|"]
+    for v in held_out_verdicts(res["rows"]):
+        freq = f"{v['omega'] / math.pi:.1f}π" + (" (in-sample)" if math.isclose(v["omega"], 0.5 * math.pi) else "")
+        if not v["best"]:
+            lines.append(f"| {v['preset']} | {freq} | {v['status']} | – | – |")
             continue
-        freq = f"{r['omega'] / math.pi:.1f}π" + (" (in-sample)" if math.isclose(r["omega"], 0.5 * math.pi) else "")
-        others = [q for q in rows if q["preset"] == r["preset"] and q["omega"] == r["omega"] and q is not r
-                  and q["status"] == "ok"]
-        if r["status"] != "ok" or not others:
-            lines.append(f"| {r['preset']} | {freq} | {r['status']} | {'–' if not others else ''} | – |")
-            continue
-        best = {a: min(others, key=lambda q: q[a]) for a in ("theta_m_rms", "theta_l_rms")}
-        verdict = []
-        for a, q in best.items():
-            if r[a] > q[a] * (1 + 1e-3):
-                verdict.append(a.replace("_rms", ""))
-            elif r[a] >= q[a] * (1 - 1e-3):
-                verdict.append(a.replace("_rms", "") + f" (tie, {100 * (r[a] / q[a] - 1):+.2f} %)")
-        lines.append(f"| {r['preset']} | {freq} | {r['theta_m_rms']:.4g} / {r['theta_l_rms']:.4g} | "
-                     f"{best['theta_m_rms']['theta_m_rms']:.4g} ({best['theta_m_rms']['scheme']}); "
-                     f"{best['theta_l_rms']['theta_l_rms']:.4g} ({best['theta_l_rms']['scheme']}) | "
-                     f"{', '.join(verdict) or '–'} |")
+        own, best = v["own"], v["best"]
+        verdict = [a.replace("_rms", "") for a in v["lost"]]
+        verdict += [f"{a.replace('_rms', '')} (tie, {100 * rel:+.2f} %)" for a, rel in v["ties"].items()]
+        lines.append(f"| {v['preset']} | {freq} | {own['theta_m_rms']:.4g} / {own['theta_l_rms']:.4g} | "
+                     f"{best['theta_m_rms'][0]:.4g} ({best['theta_m_rms'][1]}); "
+                     f"{best['theta_l_rms'][0]:.4g} ({best['theta_l_rms'][1]}) | {', '.join(verdict) or '–'} |")
     return lines + [""]
 
 

@@ -27,7 +27,7 @@ from typing import Any, Callable, Mapping, Sequence
 
 import numpy as np
 
-from .controller import DEFAULT_OMEGA, zero_dynamics_coefficients
+from .controller import DEFAULT_OMEGA, robustness_ratios, zero_dynamics_coefficients
 from .errors import ParameterError, SfjmError
 from .params import Params
 from .scenarios import load_scenario
@@ -76,8 +76,7 @@ class SurfaceSearch:
 
 
 def _robust(params: Params, c: Sequence[float]) -> bool:
-    a2, a1, a0 = c
-    return a0 > ROUTH_MARGIN * a2 * params.c_g and a1 * a2 > ROUTH_MARGIN * a0
+    return min(robustness_ratios(params, c)) > ROUTH_MARGIN
 
 
 def _rms(scenario: Any, scheme: str, params: Params, tuning: Tuning | None) -> list[float]:
@@ -155,6 +154,8 @@ def search_surface(params: Params, scenarios: Sequence[str] = ("case1-printed", 
     from scipy.optimize import minimize
 
     base = tuning_for(params) if base is None else base
+    if isinstance(scenarios, (str, Path)):  # one scenario, not its characters
+        scenarios = (str(scenarios),)
     limits = dict(limits or {})
     for k, v in limits.items():
         if len(v) != 2 or not all(isinstance(x, (int, float)) and math.isfinite(x) and x > 0 for x in v):
@@ -185,7 +186,7 @@ def search_surface(params: Params, scenarios: Sequence[str] = ("case1-printed", 
     def objective(q: np.ndarray) -> float:
         c = c0 if np.array_equal(q, q0) else tuple(float(v) for v in np.exp(q))
         if not _robust(params, c):  # never simulated; worse than anything seen, pointing back into the region
-            return 10.0 * state["worst_finite"] + params.c_g * c[0] / c[2] + c[2] / (c[0] * c[1])
+            return 10.0 * state["worst_finite"] + sum(1.0 / r for r in robustness_ratios(params, c))
         if c in seen:
             return seen[c]
         if len(seen) >= max_evals:  # budget spent: every new point is worse than the best

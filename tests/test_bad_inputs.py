@@ -11,7 +11,9 @@ P = preset("classic")
 
 def _cases():
     from sfjm_sym.controller import zero_dynamics_gains
+    from sfjm_sym.held_out import case1_at
     from sfjm_sym.lmi import PRINTED_GAINS, observer_matrices, tau_bound_theorem3
+    from sfjm_sym.registry import embedded_set
     from sfjm_sym.model import SFJMModel, default_model
     from sfjm_sym.observer_impl import design_implementable, open_loop_run
     from sfjm_sym.transform import theorem1
@@ -32,10 +34,12 @@ def _cases():
         (lambda: preset(["classic"]), "unknown parameter preset ['classic']"),
         (lambda: zero_dynamics_gains(P, (1.0, 1.0, 10.0)), "(a1 a2 = 1 <= a0 = 10)"),
         (lambda: zero_dynamics_gains(P, np.array([1.0, 2.0])), "must be 3 numbers"),
+        (lambda: embedded_set("classic", tuning={"k_a": 3.0}), "tuning must be a sfjm_sym.tuning.Tuning"),
+        (lambda: case1_at(True), "omega=True must be a finite number > 0"),
     ]
 
 
-@pytest.mark.parametrize("k", range(14))
+@pytest.mark.parametrize("k", range(16))
 def test_bad_input_is_a_clear_error(k):
     call, needle = _cases()[k]
     with pytest.raises(SfjmError) as exc:

@@ -95,8 +95,8 @@ def test_omega_and_zero_dynamics_are_exclusive_and_tuning_files_switch_between_t
     f.write_text("[controller]\nzero_dynamics = [1, 2]\n")
     with pytest.raises(ParameterError, match=r"t.toml: zero_dynamics=\[1, 2\] must be 3 numbers"):
         load_tuning(f, base)
-    assert surface_weights(preset("classic"), ControllerConfig()) @ np.ones(4) == pytest.approx(
-        zero_dynamics_gains(preset("classic"), 5.0) @ np.ones(4), rel=1e-15)  # neither: (s + 5)³
+    np.testing.assert_array_equal(surface_weights(preset("classic"), ControllerConfig()),
+                                  zero_dynamics_gains(preset("classic"), 5.0))  # neither: (s + 5)³
 
 
 def test_config_validation():

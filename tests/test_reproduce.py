@@ -22,6 +22,25 @@ def test_case1_at_half_pi_is_case1_corrected():
         case1_at(-1.0)
 
 
+def test_held_out_verdicts_loss_tie_win_and_divergence():
+    """Angle by angle against the better baseline: worse by > 0.1 % is lost, within 0.1 % a tie, a diverged
+    baseline is left out, a diverged own run has no comparison."""
+    from sfjm_sym.held_out import held_out_verdicts
+
+    def row(scheme, m, l, omega=1.0, status="ok"):
+        return {"preset": "p", "omega": omega, "scheme": scheme, "status": status, "theta_m_rms": m, "theta_l_rms": l}
+
+    rows = [row("implementable", 0.20, 0.10005), row("lqr", 0.15, 0.10), row("smc", 0.30, 0.12),
+            row("lqr", 0.01, 0.01, status="diverged"),  # never the "best"
+            row("implementable", 0.1, 0.1, omega=2.0, status="diverged"), row("lqr", 0.2, 0.2, omega=2.0)]
+    v1, v2 = held_out_verdicts(rows)
+    assert v1["lost"] == ["theta_m_rms"] and v1["best"]["theta_m_rms"] == (0.15, "lqr")
+    assert set(v1["ties"]) == {"theta_l_rms"} and v1["ties"]["theta_l_rms"] == pytest.approx(5e-4)
+    assert v2["status"] == "diverged" and v2["best"] == {} and v2["lost"] == []
+    rows[0]["theta_l_rms"] = 0.09  # a clear win: neither lost nor tied
+    assert held_out_verdicts(rows)[0]["ties"] == {}
+
+
 @pytest.mark.slow
 def test_reproduce_end_to_end(tmp_path, capsys):
     """Exit 0; every stage's data, figures and report; the report's verdicts are the issue's acceptance
