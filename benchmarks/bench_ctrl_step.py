@@ -29,9 +29,9 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from codegen.c_emit import emitted_function, plan  # noqa: E402
-from codegen.cli import DEFAULT_OUT as GEN  # noqa: E402
-from codegen.options import FORCED_FLAGS, STRICT_FLAGS  # noqa: E402
+from sfjm_codegen.c_emit import emitted_function, plan  # noqa: E402
+from sfjm_codegen.cli import DEFAULT_OUT as GEN  # noqa: E402
+from sfjm_codegen.options import FORCED_FLAGS, STRICT_FLAGS  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from numpy_eval import _OPNAME, ARITH, TRANS, numpy_step  # noqa: E402
@@ -83,6 +83,7 @@ int main(void) {
 }
 """
 
+
 def op_counts(f: cs.Function) -> tuple[Counter, int]:
     """Operation counts of ``f`` and the critical path (arithmetic ops on the longest dependency chain)."""
     c = Counter()
@@ -110,13 +111,16 @@ def main() -> int:
     f_reg = p.es.functions["sfjm_ctrl_step"]
     f = emitted_function(p, "sfjm_ctrl_step")  # exactly what generated/c holds
     # a representative operating point: sample 5000 (t = 5 s) of the Python closed loop
-    from sfjm_sym.discrete import sampled_closed_loop
+    from sfjm_sym.embedded.sampled import sampled_closed_loop
 
     run = sampled_closed_loop(p.es.scenario, p.es.params, p.es.scheme, p.es.dt, 5.001)
     k = 5000
     ref = np.array(p.es.functions["sfjm_sil_ref"](run.t[k]).full()).ravel()
-    y = np.array(p.es.functions["sfjm_plant_step"](run.t[k], run.x[k], 0, *[np.array(
-        p.es.functions["sfjm_sil_exo"](run.t[k]).full()).ravel()] * 3)[1].full()).ravel()
+    y = np.array(
+        p.es.functions["sfjm_plant_step"](
+            run.t[k], run.x[k], 0, *[np.array(p.es.functions["sfjm_sil_exo"](run.t[k]).full()).ravel()] * 3
+        )[1].full()
+    ).ravel()
     z = run.z[k]
     args = [np.array([run.t[k]]), z, y, ref]
     cli = [repr(float(v)) for v in (*z, *y, *ref)]
@@ -126,26 +130,67 @@ def main() -> int:
         (tmp / "bench.c").write_text(BENCH_C)
         (tmp / "micro.c").write_text(MICRO_C)
         flags = [*STRICT_FLAGS, *FORCED_FLAGS, "-O2"]
-        subprocess.run([cc, *flags, "-I", str(GEN), str(tmp / "bench.c"), str(GEN / "sfjm_ctrl_step.c"),
-                        "-o", str(tmp / "bench"), "-lm"], check=True)
-        subprocess.run([cc, "-O2", "-fno-tree-vectorize", str(tmp / "micro.c"), "-o", str(tmp / "micro"), "-lm"], check=True)
+        subprocess.run(
+            [
+                cc,
+                *flags,
+                "-I",
+                str(GEN),
+                str(tmp / "bench.c"),
+                str(GEN / "sfjm_ctrl_step.c"),
+                "-o",
+                str(tmp / "bench"),
+                "-lm",
+            ],
+            check=True,
+        )
+        subprocess.run(
+            [cc, "-O2", "-fno-tree-vectorize", str(tmp / "micro.c"), "-o", str(tmp / "micro"), "-lm"], check=True
+        )
         out = subprocess.run([str(tmp / "bench"), "1", "1", *cli], capture_output=True, text=True, check=True).stdout
         u_c = float(out.split()[0].split("=")[1])
-        times = [float(v) for v in subprocess.run([str(tmp / "bench"), "20000", "200", *cli], capture_output=True,
-                                                  text=True, check=True).stdout.split()]
+        times = [
+            float(v)
+            for v in subprocess.run(
+                [str(tmp / "bench"), "20000", "200", *cli], capture_output=True, text=True, check=True
+            ).stdout.split()
+        ]
         ns_c = statistics.median(times)
         ir = None
         vg = shutil.which("valgrind")
         if vg:
             tot = []
             for n in (1000, 11000):
-                subprocess.run([vg, "--tool=callgrind", f"--callgrind-out-file={tmp}/cg.{n}", str(tmp / "bench"),
-                                    str(n), "1", *cli], capture_output=True, text=True, check=True)
-                tot.append(int(next(line.split()[1] for line in (tmp / f"cg.{n}").read_text().splitlines()
-                                    if line.startswith(("summary:", "totals:")))))
+                subprocess.run(
+                    [
+                        vg,
+                        "--tool=callgrind",
+                        f"--callgrind-out-file={tmp}/cg.{n}",
+                        str(tmp / "bench"),
+                        str(n),
+                        "1",
+                        *cli,
+                    ],
+                    capture_output=True,
+                    text=True,
+                    check=True,
+                )
+                tot.append(
+                    int(
+                        next(
+                            line.split()[1]
+                            for line in (tmp / f"cg.{n}").read_text().splitlines()
+                            if line.startswith(("summary:", "totals:"))
+                        )
+                    )
+                )
             ir = (tot[1] - tot[0]) / 10000
-        micro = dict(line.split() for line in subprocess.run([str(tmp / "micro")], capture_output=True, text=True,
-                                                             check=True).stdout.splitlines())
+        micro = dict(
+            line.split()
+            for line in subprocess.run(
+                [str(tmp / "micro")], capture_output=True, text=True, check=True
+            ).stdout.splitlines()
+        )
     lat, tp, t_sin, t_tanh = (float(micro[k]) for k in ("lat", "tp", "sin", "tanh"))
 
     # numpy and CasADi-VM baselines
@@ -171,21 +216,34 @@ def main() -> int:
     print("sfjm_ctrl_step benchmark (generated/c, gcc -O2, operating point t = 5 s of the SIL run)")
     print(f"  check: u(C) = {u_c:.17g}, u(numpy) = {float(u_np[0]):.17g}, u(CasADi VM) = {u_vm:.17g}")
     print(f"  C:            {ns_c:8.1f} ns/step (median of 200 batches x 20000)")
-    print(f"  instructions: {ir:8.0f} per step (callgrind, 11000 - 1000 steps)" if ir is not None else
-          "  instructions: valgrind not found (scripts/install-toolchains.sh)")
-    print(f"  numpy:        {t_np / 1e3:8.1f} us/step ({f.n_instructions()} SX ops as numpy calls)  "
-          f"ratio numpy/C = {t_np / ns_c:,.0f}")
+    print(
+        f"  instructions: {ir:8.0f} per step (callgrind, 11000 - 1000 steps)"
+        if ir is not None
+        else "  instructions: valgrind not found (scripts/install-toolchains.sh)"
+    )
+    print(
+        f"  numpy:        {t_np / 1e3:8.1f} us/step ({f.n_instructions()} SX ops as numpy calls)  "
+        f"ratio numpy/C = {t_np / ns_c:,.0f}"
+    )
     print(f"  CasADi VM:    {t_vm / 1e3:8.2f} us/step (Function.call)  ratio VM/C = {t_vm / ns_c:,.0f}")
-    print(f"  emitted Function: {f.n_instructions()} SX ops (CSE {'on' if p.opts.cse else 'off'}: gcc -O2 merges "
-          "the repeated arithmetic itself)")
-    print(f"  minimal work (after CSE): {n_arith} scalar arithmetic/compare/select ({dict(c)}), "
-          f"{n_sin} sin, {n_tanh} tanh, {n_other} other transcendental; binary ops in the C text: {flops_c}; "
-          f"critical path {crit} ops")
+    print(
+        f"  emitted Function: {f.n_instructions()} SX ops (CSE {'on' if p.opts.cse else 'off'}: gcc -O2 merges "
+        "the repeated arithmetic itself)"
+    )
+    print(
+        f"  minimal work (after CSE): {n_arith} scalar arithmetic/compare/select ({dict(c)}), "
+        f"{n_sin} sin, {n_tanh} tanh, {n_other} other transcendental; binary ops in the C text: {flops_c}; "
+        f"critical path {crit} ops"
+    )
     print(f"  machine: add {tp:.3f} ns throughput / {lat:.3f} ns latency, sin {t_sin:.1f} ns, tanh {t_tanh:.1f} ns")
-    print(f"  scalar FP lower bound: {bound:.0f} ns (throughput {bound_tp:.0f} ns = {n_arith} x {tp:.3f} + "
-          f"{n_sin} x {t_sin:.1f} + {n_tanh} x {t_tanh:.1f}; latency {bound_lat:.0f} ns = {crit} x {lat:.3f})")
-    print(f"  C / bound = {ns_c / bound:.2f}; targets: <= 250 ns ({'met' if ns_c <= 250 else 'MISSED'}), "
-          f"<= 2500 instructions ({'met' if ir is not None and ir <= 2500 else 'MISSED or not measured'})")
+    print(
+        f"  scalar FP lower bound: {bound:.0f} ns (throughput {bound_tp:.0f} ns = {n_arith} x {tp:.3f} + "
+        f"{n_sin} x {t_sin:.1f} + {n_tanh} x {t_tanh:.1f}; latency {bound_lat:.0f} ns = {crit} x {lat:.3f})"
+    )
+    print(
+        f"  C / bound = {ns_c / bound:.2f}; targets: <= 250 ns ({'met' if ns_c <= 250 else 'MISSED'}), "
+        f"<= 2500 instructions ({'met' if ir is not None and ir <= 2500 else 'MISSED or not measured'})"
+    )
     return 0
 
 

@@ -10,20 +10,19 @@ Run:  .venv/bin/python benchmarks/bench_design.py [--repeat 7] [--params classic
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
 import sys
+from pathlib import Path
 
 import numpy as np
 import scipy.linalg as sla
 
-from sfjm_sym.lmi import lmi31_certificate, salvage_design
-from sfjm_sym.observer_impl import design_implementable, impl_matrices
-from sfjm_sym.params import load_params
-from sfjm_sym.tuning import tuning_for
+from sfjm_sym.control.tuning import tuning_for
+from sfjm_sym.design.lmi import lmi31_certificate, salvage_design
+from sfjm_sym.model.params import load_params
+from sfjm_sym.observers.implementable import design_implementable, impl_matrices
+
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from timing import median_time  # noqa: E402
-
-
+from timing import median_time
 
 
 def main() -> None:
@@ -35,7 +34,9 @@ def main() -> None:
         raise SystemExit("--repeat must be >= 5")
     p = load_params(a.params)
     m = impl_matrices(p)
-    base = median_time(lambda: sla.solve_continuous_are(m.A.T, m.C.T, np.diag(tuning_for(p).observer_weights), np.eye(4)), a.repeat)
+    base = median_time(
+        lambda: sla.solve_continuous_are(m.A.T, m.C.T, np.diag(tuning_for(p).observer_weights), np.eye(4)), a.repeat
+    )
     rows = [
         ("paper (salvage, alpha=1)", median_time(lambda: salvage_design(p, 1.0), a.repeat)),
         ("implementable (alpha=0.05)", median_time(lambda: design_implementable(p, 0.05), a.repeat)),
@@ -43,8 +44,10 @@ def main() -> None:
     ]
     print(f"params={p.name}, median of {a.repeat}; baseline scipy solve_continuous_are (n=8): {base * 1e3:.3f} ms")
     for name, t in rows:
-        print(f"  {name:38s} {t * 1e3:8.1f} ms   {t / base:8.0f}x baseline   target <= 50 ms: "
-              f"{'met' if t <= 0.05 else 'NOT met'}")
+        print(
+            f"  {name:38s} {t * 1e3:8.1f} ms   {t / base:8.0f}x baseline   target <= 50 ms: "
+            f"{'met' if t <= 0.05 else 'NOT met'}"
+        )
 
 
 if __name__ == "__main__":

@@ -1,7 +1,7 @@
 """FMU benchmark (not a test; prints, asserts nothing about wall time).
 
 Wall time of fmpy simulating 20 s (Case 2) of each FMU, as a ratio to the Python closed loop
-:func:`sfjm_sym.discrete.sampled_closed_loop` (CasADi mapaccum) measured in the same run.
+:func:`sfjm_sym.embedded.sampled.sampled_closed_loop` (CasADi mapaccum) measured in the same run.
 Median of N runs each (one warm-up).  FMUs are built fresh into a temporary folder.
 
 * ``sfjm_closed_loop``: fmpy CS master, output every 1 ms;
@@ -20,20 +20,18 @@ import sys
 import tempfile
 from pathlib import Path
 
-
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from fmpy import simulate_fmu  # noqa: E402
+from fmpy import simulate_fmu
 
-from codegen.fmu import build_all  # noqa: E402
-from sfjm_sym.discrete import sampled_closed_loop  # noqa: E402
-from sfjm_sym.registry import embedded_set  # noqa: E402
+from sfjm_codegen.fmu import build_all
+from sfjm_sym.embedded.registry import embedded_set
+from sfjm_sym.embedded.sampled import sampled_closed_loop
+
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from timing import median_time  # noqa: E402
+from timing import median_time
 
 T_END = 20.0
-
-
 
 
 def _cosim(fmus: dict[str, Path], es) -> None:
@@ -52,15 +50,22 @@ def main() -> None:
         fmus = {f.stem: f for f in build_all(Path(tmp) / "src", Path(tmp) / "fmu")}
         base = median_time(lambda: sampled_closed_loop(es.scenario, es.params, es.scheme, es.dt, T_END), a.repeat)
         runs = {
-            "sfjm_closed_loop (CS, 1 ms)": lambda: simulate_fmu(str(fmus["sfjm_closed_loop"]), stop_time=T_END,
-                                                                 output_interval=es.dt),
-            "sfjm_plant (CS, 1 ms)": lambda: simulate_fmu(str(fmus["sfjm_plant"]), stop_time=T_END,
-                                                          output_interval=es.dt),
-            "sfjm_controller (CS, 1 ms)": lambda: simulate_fmu(str(fmus["sfjm_controller"]), stop_time=T_END,
-                                                               output_interval=es.dt),
-            "sfjm_plant_me (ME, CVode)": lambda: simulate_fmu(str(fmus["sfjm_plant_me"]), fmi_type="ModelExchange",
-                                                              stop_time=T_END, output_interval=0.01,
-                                                              relative_tolerance=1e-8),
+            "sfjm_closed_loop (CS, 1 ms)": lambda: simulate_fmu(
+                str(fmus["sfjm_closed_loop"]), stop_time=T_END, output_interval=es.dt
+            ),
+            "sfjm_plant (CS, 1 ms)": lambda: simulate_fmu(
+                str(fmus["sfjm_plant"]), stop_time=T_END, output_interval=es.dt
+            ),
+            "sfjm_controller (CS, 1 ms)": lambda: simulate_fmu(
+                str(fmus["sfjm_controller"]), stop_time=T_END, output_interval=es.dt
+            ),
+            "sfjm_plant_me (ME, CVode)": lambda: simulate_fmu(
+                str(fmus["sfjm_plant_me"]),
+                fmi_type="ModelExchange",
+                stop_time=T_END,
+                output_interval=0.01,
+                relative_tolerance=1e-8,
+            ),
             "co-simulation plant+controller (Python master, 1 ms)": lambda: _cosim(fmus, es),
         }
         print(f"baseline sampled_closed_loop (Python/CasADi, 20 s, 20000 steps): {base * 1e3:.1f} ms")

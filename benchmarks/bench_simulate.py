@@ -1,6 +1,6 @@
 """Benchmark: 20-s Case 2 closed loop (implementable scheme), compiled simulation vs a plain numpy RK4 loop.
 
-Both integrate the same closed-loop right-hand side (``sfjm_sym.simulate.closed_loop``): the
+Both integrate the same closed-loop right-hand side (``sfjm_sym.simulation.simulate.closed_loop``): the
 compiled run is the C-generated ``mapaccum`` of RK4 steps; the numpy run is an RK4 loop in
 Python whose right-hand side is the same SX graph evaluated with numpy calls
 (``numpy_eval.numpy_step``).  The numpy loop is timed on ``--numpy-steps`` steps and
@@ -21,13 +21,13 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from numpy_eval import numpy_step  # noqa: E402
+from numpy_eval import numpy_step
 
-from sfjm_sym.jit import compile_function  # noqa: E402
-from sfjm_sym.params import preset  # noqa: E402
-from sfjm_sym.scenarios import load_scenario  # noqa: E402
-from sfjm_sym.schemes import make_scheme  # noqa: E402
-from sfjm_sym.simulate import _rk4_step, closed_loop  # noqa: E402
+from sfjm_sym.core.jit import compile_function
+from sfjm_sym.model.params import preset
+from sfjm_sym.scenarios.scenario import load_scenario
+from sfjm_sym.simulation.schemes import make_scheme
+from sfjm_sym.simulation.simulate import _rk4_step, closed_loop
 
 
 def main() -> int:
@@ -65,13 +65,21 @@ def main() -> int:
     # same arithmetic: the numpy loop's state after numpy_steps equals the compiled run's
     ref = np.array(step.mapaccum("chk", a.numpy_steps)(X0)[0].full())[1:, -1]
     err = float(np.max(np.abs(ref - X)))
-    print(f"Case 2 closed loop, implementable, classic, {sc.t_end:g} s at 1 kHz ({n} RK4 steps, "
-          f"{cl.rhs.n_instructions()} SX ops per rhs)")
-    print(f"  compiled (C, mapaccum):   {t_c * 1e3:9.2f} ms  (median of {a.repeat})  target <= 50 ms: "
-          f"{'met' if t_c <= 0.05 else 'MISSED'}")
-    print(f"  numpy RK4 loop:           {t_np:9.2f} s   (extrapolated from {a.numpy_steps} steps; "
-          f"state agrees to {err:.1e})")
-    print(f"  ratio numpy / compiled:   {t_np / t_c:9.0f} x   target >= 100: {'met' if t_np / t_c >= 100 else 'MISSED'}")
+    print(
+        f"Case 2 closed loop, implementable, classic, {sc.t_end:g} s at 1 kHz ({n} RK4 steps, "
+        f"{cl.rhs.n_instructions()} SX ops per rhs)"
+    )
+    print(
+        f"  compiled (C, mapaccum):   {t_c * 1e3:9.2f} ms  (median of {a.repeat})  target <= 50 ms: "
+        f"{'met' if t_c <= 0.05 else 'MISSED'}"
+    )
+    print(
+        f"  numpy RK4 loop:           {t_np:9.2f} s   (extrapolated from {a.numpy_steps} steps; "
+        f"state agrees to {err:.1e})"
+    )
+    print(
+        f"  ratio numpy / compiled:   {t_np / t_c:9.0f} x   target >= 100: {'met' if t_np / t_c >= 100 else 'MISSED'}"
+    )
     return 0
 
 

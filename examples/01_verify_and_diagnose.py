@@ -6,10 +6,10 @@ Run: ``python examples/01_verify_and_diagnose.py [preset]``.
 import sys
 
 from sfjm_sym import preset
-from sfjm_sym.diagnose import diagnose
-from sfjm_sym.model import default_model
-from sfjm_sym.transform import theorem1
-from sfjm_sym.verify import run_checks
+from sfjm_sym.model.plant import default_model
+from sfjm_sym.structure.diagnose import diagnose
+from sfjm_sym.structure.transform import theorem1
+from sfjm_sym.structure.verify import run_checks
 
 
 def main(name: str = "printed") -> int:
@@ -22,8 +22,7 @@ def main(name: str = "printed") -> int:
     errata = sorted({c.erratum for c in checks if c.erratum})
     print(f"{len(checks)} checks, errata confirmed: {', '.join(errata)}")
     d = diagnose(params)
-    print("invariant zeros:", [(z["re"], z["im"]) for z in d["invariant_zeros"]],
-          "minimum phase:", d["minimum_phase"])
+    print("invariant zeros:", [(z["re"], z["im"]) for z in d["invariant_zeros"]], "minimum phase:", d["minimum_phase"])
     return 1 if any(c.status == "fails" for c in checks) else 0
 
 

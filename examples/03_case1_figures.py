@@ -7,10 +7,10 @@ import os
 from pathlib import Path
 
 from sfjm_sym import preset
-from sfjm_sym.figures import plot_case
-from sfjm_sym.scenarios import load_scenario
-from sfjm_sym.schemes import make_scheme
-from sfjm_sym.simulate import closed_loop, metrics, simulate
+from sfjm_sym.report.figures import plot_case
+from sfjm_sym.scenarios.scenario import load_scenario
+from sfjm_sym.simulation.schemes import make_scheme
+from sfjm_sym.simulation.simulate import closed_loop, metrics, simulate
 
 
 def main() -> None:

@@ -7,10 +7,10 @@ import os
 from pathlib import Path
 
 from sfjm_sym import preset
-from sfjm_sym.figures import plot_case
-from sfjm_sym.scenarios import load_scenario
-from sfjm_sym.schemes import make_scheme
-from sfjm_sym.simulate import closed_loop, metrics, simulate
+from sfjm_sym.report.figures import plot_case
+from sfjm_sym.scenarios.scenario import load_scenario
+from sfjm_sym.simulation.schemes import make_scheme
+from sfjm_sym.simulation.simulate import closed_loop, metrics, simulate
 
 
 def main() -> None:
@@ -21,7 +21,9 @@ def main() -> None:
     for tr in runs:
         m = metrics(tr)
         est = ", ".join(f"{k} {v:.3g}" for k, v in m["estimation_rms"].items())
-        print(f"{tr.scheme:>13}: theta_m {m['theta_m_rms']:.4f}, theta_l {m['theta_l_rms']:.4f} rad; estimation RMS: {est}")
+        print(
+            f"{tr.scheme:>13}: theta_m {m['theta_m_rms']:.4f}, theta_l {m['theta_l_rms']:.4f} rad; estimation RMS: {est}"
+        )
     for f in plot_case(runs, out, case=2):
         print("wrote", f)
 

@@ -4,10 +4,10 @@ Run: ``python examples/05_change_parameters_and_redesign.py``.
 """
 
 from sfjm_sym import preset
-from sfjm_sym.diagnose import diagnose
-from sfjm_sym.scenarios import load_scenario
-from sfjm_sym.schemes import make_scheme
-from sfjm_sym.simulate import closed_loop, metrics, simulate
+from sfjm_sym.scenarios.scenario import load_scenario
+from sfjm_sym.simulation.schemes import make_scheme
+from sfjm_sym.simulation.simulate import closed_loop, metrics, simulate
+from sfjm_sym.structure.diagnose import diagnose
 
 
 def main() -> None:

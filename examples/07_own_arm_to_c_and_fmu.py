@@ -20,10 +20,10 @@ Run: ``python examples/07_own_arm_to_c_and_fmu.py``; output goes to ``$SFJM_EXAM
 import os
 from pathlib import Path
 
-from codegen.cli import cmd_codegen
-from codegen.fmu.cli import cmd_fmu
-from sfjm_sym.params import load_params
-from sfjm_sym.surface_search import search_surface, write_tuning_file
+from sfjm_codegen.cli import cmd_codegen
+from sfjm_codegen.fmu.cli import cmd_fmu
+from sfjm_sym.analysis.surface_search import search_surface, write_tuning_file
+from sfjm_sym.model.params import load_params
 
 
 def main() -> None:

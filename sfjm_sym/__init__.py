@@ -5,20 +5,20 @@ Flexible Joint Manipulator System", IEEE Access. Every equation is a CasADi
 expression (see README, "Paper equations ↔ modules").
 """
 
-from .errors import ParameterError, RankConditionError, SfjmError, ShapeError
-from .params import PRESETS, Params, PhysicalParams, load_params, preset
+from sfjm_sym.core.errors import ParameterError, RankConditionError, SfjmError, ShapeError
+from sfjm_sym.model.params import PRESETS, Params, PhysicalParams, load_params, preset
 
 __version__ = "0.1.0"
 
 __all__ = [
-    "__version__",
+    "PRESETS",
+    "ParameterError",
     "Params",
     "PhysicalParams",
-    "PRESETS",
-    "preset",
-    "load_params",
-    "SfjmError",
-    "ParameterError",
-    "ShapeError",
     "RankConditionError",
+    "SfjmError",
+    "ShapeError",
+    "__version__",
+    "load_params",
+    "preset",
 ]

@@ -4,8 +4,9 @@ import importlib
 import inspect
 import pkgutil
 
-import sfjm_sym
 from ci_policy import in_ci
+
+import sfjm_sym
 
 
 def _public_modules():

@@ -3,8 +3,8 @@
 import casadi as cs
 import numpy as np
 
-from sfjm_sym.augmented import BLOCK_NAMES, augmented_system
-from sfjm_sym.params import preset
+from sfjm_sym.model.params import preset
+from sfjm_sym.structure.augmented import BLOCK_NAMES, augmented_system
 
 
 def test_blocks_printed_by_hand():
@@ -20,7 +20,10 @@ def test_blocks_printed_by_hand():
     np.testing.assert_array_equal(m["A_q"], np.block([[A4, np.zeros((3, 3))], [np.eye(3), np.zeros((3, 3))]]))
     np.testing.assert_array_equal(m["A_1q"][:, 0], [0, 1, 0, 0, 0, 0])
     np.testing.assert_array_equal(m["B_q"].ravel(), [0, 0, b, 0, 0, 0])
-    Bf = np.zeros((6, 3)); Bf[2, 0] = 1; Bf[2, 1] = b; Bf[3:, 2] = [1, -2, 0.5]
+    Bf = np.zeros((6, 3))
+    Bf[2, 0] = 1
+    Bf[2, 1] = b
+    Bf[3:, 2] = [1, -2, 0.5]
     np.testing.assert_array_equal(m["B_f"], Bf)
     np.testing.assert_array_equal(m["C_q"], np.hstack([np.zeros((3, 3)), np.eye(3)]))
 

@@ -3,20 +3,20 @@
 import numpy as np
 import pytest
 
-from sfjm_sym.errors import SfjmError
-from sfjm_sym.params import preset
+from sfjm_sym.core.errors import SfjmError
+from sfjm_sym.model.params import preset
 
 P = preset("classic")
 
 
 def _cases():
-    from sfjm_sym.controller import zero_dynamics_gains
-    from sfjm_sym.held_out import case1_at
-    from sfjm_sym.lmi import PRINTED_GAINS, observer_matrices, tau_bound_theorem3
-    from sfjm_sym.registry import embedded_set
-    from sfjm_sym.model import SFJMModel, default_model
-    from sfjm_sym.observer_impl import design_implementable, open_loop_run
-    from sfjm_sym.transform import theorem1
+    from sfjm_sym.analysis.held_out import case1_at
+    from sfjm_sym.control.sliding_mode import zero_dynamics_gains
+    from sfjm_sym.design.lmi import PRINTED_GAINS, observer_matrices, tau_bound_theorem3
+    from sfjm_sym.embedded.registry import embedded_set
+    from sfjm_sym.model.plant import SFJMModel, default_model
+    from sfjm_sym.observers.implementable import design_implementable, open_loop_run
+    from sfjm_sym.structure.transform import theorem1
 
     L = np.zeros((8, 4))
     return [
@@ -34,7 +34,7 @@ def _cases():
         (lambda: preset(["classic"]), "unknown parameter preset ['classic']"),
         (lambda: zero_dynamics_gains(P, (1.0, 1.0, 10.0)), "(a1 a2 = 1 <= a0 = 10)"),
         (lambda: zero_dynamics_gains(P, np.array([1.0, 2.0])), "must be 3 numbers"),
-        (lambda: embedded_set("classic", tuning={"k_a": 3.0}), "tuning must be a sfjm_sym.tuning.Tuning"),
+        (lambda: embedded_set("classic", tuning={"k_a": 3.0}), "tuning must be a sfjm_sym.control.tuning.Tuning"),
         (lambda: case1_at(True), "omega=True must be a finite number > 0"),
     ]
 
@@ -48,8 +48,8 @@ def test_bad_input_is_a_clear_error(k):
 
 
 def test_fmu_specs_reject_bad_registry():
-    from codegen.fmu.models import all_specs
-    from sfjm_sym.registry import embedded_set
+    from sfjm_codegen.fmu.models import all_specs
+    from sfjm_sym.embedded.registry import embedded_set
 
     with pytest.raises(SfjmError, match="es must be an EmbeddedSet"):
         all_specs("classic")  # type: ignore[arg-type]
@@ -61,7 +61,7 @@ def test_fmu_value_reference_blocks_checked():
     """The model C indexes blocks from their first value reference: a reordered variable list is refused."""
     from dataclasses import replace
 
-    from codegen.fmu.models import Z_NAMES, _check_contiguous, all_specs
+    from sfjm_codegen.fmu.models import Z_NAMES, _check_contiguous, all_specs
 
     ctrl = all_specs()[1]
     _check_contiguous(ctrl, [Z_NAMES])  # as built: consecutive

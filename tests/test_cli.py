@@ -34,10 +34,13 @@ def test_diagnose_json_printed():
     assert any(s.startswith("v = ") for s in d["identifiable"])
 
 
-@pytest.mark.parametrize("args,needle", [
-    (("verify", "--params", "nope"), "unknown parameter preset 'nope'"),
-    (("diagnose", "--params", "missing.toml"), "does not exist"),
-])
+@pytest.mark.parametrize(
+    "args,needle",
+    [
+        (("verify", "--params", "nope"), "unknown parameter preset 'nope'"),
+        (("diagnose", "--params", "missing.toml"), "does not exist"),
+    ],
+)
 def test_bad_input_one_line_exit_2(args, needle):
     r = sfjm(*args)
     assert r.returncode == 2
@@ -66,8 +69,16 @@ def test_simulate_json_and_tuning_file(tmp_path):
     assert r.returncode == 0, r.stderr
     d = json.loads(r.stdout)
     assert set(d) >= {"scenario", "scheme", "params", "metrics", "wall_s"}
-    assert set(d["metrics"]) >= {"theta_m_rms", "theta_m_max", "theta_l_rms", "theta_l_max", "w_m_rms", "w_l_rms",
-                                 "u_max", "estimation_rms"}
+    assert set(d["metrics"]) >= {
+        "theta_m_rms",
+        "theta_m_max",
+        "theta_l_rms",
+        "theta_l_max",
+        "w_m_rms",
+        "w_l_rms",
+        "u_max",
+        "estimation_rms",
+    }
     r0 = json.loads(sfjm("simulate", "case1-corrected", "--scheme", "implementable", "--json").stdout)
     assert d["metrics"]["theta_l_rms"] != r0["metrics"]["theta_l_rms"]  # the tuning file took effect
     t.write_text("[controller]\nomega = 1.0\n")
@@ -87,7 +98,8 @@ def test_simulate_with_gains_file_and_bad_options(tmp_path):
     assert r.returncode == 0, r.stderr
     r0 = sfjm("simulate", "case1-corrected", "--json")
     assert json.loads(r.stdout)["metrics"]["theta_l_rms"] == pytest.approx(
-        json.loads(r0.stdout)["metrics"]["theta_l_rms"], rel=1e-6)
+        json.loads(r0.stdout)["metrics"]["theta_l_rms"], rel=1e-6
+    )
     r = sfjm("simulate", "case1-corrected", "--scheme", "lqr", "--gains", str(g))
     assert r.returncode == 2 and "--gains applies to the schemes" in r.stderr and "Traceback" not in r.stderr
     sub = tmp_path / "sub"
@@ -101,15 +113,22 @@ def test_simulate_with_gains_file_and_bad_options(tmp_path):
     r = sfjm("simulate", "case1-corrected", "--params", str(sub / "q.toml"))
     assert r.returncode == 2 and "key 'base'" in r.stderr and "Traceback" not in r.stderr
     sc = tmp_path / "tiny.toml"
-    sc.write_text('name = "tiny"\nt_end = 1e-5\nx0 = [0.0, 0.0, 0.0, 0.0]\n[signals]\n[references]\nkind = "explicit"\n'
-                  'theta_mr = []\ntheta_lr = []\nw_mr = []\nw_lr = []\n')
+    sc.write_text(
+        'name = "tiny"\nt_end = 1e-5\nx0 = [0.0, 0.0, 0.0, 0.0]\n[signals]\n[references]\nkind = "explicit"\n'
+        "theta_mr = []\ntheta_lr = []\nw_mr = []\nw_lr = []\n"
+    )
     r = sfjm("simulate", str(sc), "--scheme", "lqr")
     assert r.returncode == 2 and "shorter than one step" in r.stderr, r.stderr
 
 
-@pytest.mark.parametrize("text,needle", [("observer_weights = 5\n", "observer_weights=5 must be"),
-                                         ('paper_L = ["a", "b"]\n', "paper_L=['a', 'b'] must be"),
-                                         ("observer_decay = 1e6\n", "try a smaller decay")])
+@pytest.mark.parametrize(
+    "text,needle",
+    [
+        ("observer_weights = 5\n", "observer_weights=5 must be"),
+        ('paper_L = ["a", "b"]\n', "paper_L=['a', 'b'] must be"),
+        ("observer_decay = 1e6\n", "try a smaller decay"),
+    ],
+)
 def test_bad_tuning_files_are_clear(tmp_path, text, needle):
     t = tmp_path / "t.toml"
     t.write_text(text)
@@ -120,8 +139,12 @@ def test_bad_tuning_files_are_clear(tmp_path, text, needle):
 def test_codegen_and_fmu_out_checked(tmp_path):
     f = tmp_path / "file"
     f.write_text("x")
-    for cmd in (("codegen", "--out", str(f)), ("codegen", "--out", ""), ("fmu", "--out", str(f / "sub")),
-                ("fmu", "--out", "")):
+    for cmd in (
+        ("codegen", "--out", str(f)),
+        ("codegen", "--out", ""),
+        ("fmu", "--out", str(f / "sub")),
+        ("fmu", "--out", ""),
+    ):
         r = sfjm(*cmd)
         assert r.returncode == 2 and ("--out" in r.stderr or "cannot create" in r.stderr), (cmd, r.stderr)
         assert "Traceback" not in r.stderr

@@ -3,11 +3,11 @@
 import numpy as np
 import pytest
 
-from sfjm_sym.consistency import inconsistency_bound
-from sfjm_sym.params import preset
-from sfjm_sym.scenarios import load_scenario
-from sfjm_sym.schemes import make_scheme
-from sfjm_sym.simulate import closed_loop, metrics, simulate
+from sfjm_sym.analysis.best_possible import inconsistency_bound
+from sfjm_sym.model.params import preset
+from sfjm_sym.scenarios.scenario import load_scenario
+from sfjm_sym.simulation.schemes import make_scheme
+from sfjm_sym.simulation.simulate import closed_loop, metrics, simulate
 
 CLASSIC = preset("classic")
 
@@ -49,12 +49,14 @@ def test_surface_offset_removes_the_slow_reaching_phase(runs):
     LQR-I wins on θ_l (0.057 vs 0.048); the offset φ = s(0)e^{−ct} removes the reaching phase set by the printed β."""
     from dataclasses import replace
 
-    from sfjm_sym.tuning import tuning_for
+    from sfjm_sym.control.tuning import tuning_for
 
     tn = tuning_for(CLASSIC)
     off = replace(tn, controller=replace(tn.controller, surface_offset_rate=0.0))
-    tr = simulate(closed_loop(load_scenario("case1-corrected"), CLASSIC,
-                              make_scheme("implementable", CLASSIC, tuning=off)), compiled=True)
+    tr = simulate(
+        closed_loop(load_scenario("case1-corrected"), CLASSIC, make_scheme("implementable", CLASSIC, tuning=off)),
+        compiled=True,
+    )
     t, d = tr.t, tr.data
     on_tr = runs["case1-corrected", "implementable"][0]
     start = lambda tr_: float(np.sqrt(np.mean((tr_.data["theta_l"] - tr_.data["theta_l_ref"])[tr_.t < 2] ** 2)))  # noqa: E731
@@ -78,8 +80,10 @@ def test_paper_scheme_runs_with_oracle_and_tracks():
 def _printed_lost(scen, tuning=None):
     """(baseline, angle) pairs in which the implementable scheme does not beat a baseline on printed."""
     p = preset("printed")
-    m = {s: metrics(simulate(closed_loop(load_scenario(scen), p, make_scheme(s, p, **kw)), compiled=True))
-         for s, kw in (("implementable", {"tuning": tuning}), ("lqr", {}), ("smc", {}))}
+    m = {
+        s: metrics(simulate(closed_loop(load_scenario(scen), p, make_scheme(s, p, **kw)), compiled=True))
+        for s, kw in (("implementable", {"tuning": tuning}), ("lqr", {}), ("smc", {}))
+    }
     return [(b, a) for b in ("lqr", "smc") for a in ("theta_m_rms", "theta_l_rms") if m["implementable"][a] >= m[b][a]]
 
 
@@ -95,7 +99,7 @@ def test_printed_cubic_surface_is_what_beats_lqr_on_case1(scen, angle):
     the complex-pole zero dynamics (s + 18)(s² + 3.6 s + 9.25) of the printed tuning is what removes it."""
     from dataclasses import replace
 
-    from sfjm_sym.tuning import tuning_for
+    from sfjm_sym.control.tuning import tuning_for
 
     tn = tuning_for(preset("printed"))
     assert np.iscomplex(np.roots([1.0, *tn.controller.zero_dynamics])).sum() == 2
@@ -108,9 +112,9 @@ def test_best_possible_is_a_lower_bound_and_realizable(runs):
     replayed through scipy's integrator, gives the same errors."""
     from scipy.integrate import solve_ivp
 
-    from sfjm_sym.consistency import best_possible
-    from sfjm_sym.errors import SfjmError
-    from sfjm_sym.model import default_model
+    from sfjm_sym.analysis.best_possible import best_possible
+    from sfjm_sym.core.errors import SfjmError
+    from sfjm_sym.model.plant import default_model
 
     sc = load_scenario("case1-corrected")
     for w in (0.25, 0.5, 0.75):
@@ -118,8 +122,10 @@ def test_best_possible_is_a_lower_bound_and_realizable(runs):
         assert b.status == "Solve_Succeeded"
         for scheme in ("implementable", "lqr", "smc"):
             m = runs["case1-corrected", scheme][1]
-            assert w * m["theta_m_rms"] ** 2 + (1 - w) * m["theta_l_rms"] ** 2 >= \
-                w * b.theta_m_rms ** 2 + (1 - w) * b.theta_l_rms ** 2, (w, scheme)
+            assert (
+                w * m["theta_m_rms"] ** 2 + (1 - w) * m["theta_l_rms"] ** 2
+                >= w * b.theta_m_rms**2 + (1 - w) * b.theta_l_rms**2
+            ), (w, scheme)
     fine = best_possible(sc, CLASSIC, 0.5, dt=0.005)
     coarse = best_possible(sc, CLASSIC, 0.5, dt=0.01)
     assert fine.theta_l_rms == pytest.approx(coarse.theta_l_rms, rel=0.02)
@@ -129,8 +135,13 @@ def test_best_possible_is_a_lower_bound_and_realizable(runs):
     f = model.rhs_function
     x, xs = np.zeros(4), [np.zeros(4)]
     for k in range(len(coarse.u)):
-        sol = solve_ivp(lambda tt, xx: np.array(f(tt, xx, coarse.u[k], np.zeros(model.nw), CLASSIC.vector()).full()).ravel(),
-                        (coarse.t[k], coarse.t[k + 1]), x, rtol=1e-9, atol=1e-11)
+        sol = solve_ivp(
+            lambda tt, xx: np.array(f(tt, xx, coarse.u[k], np.zeros(model.nw), CLASSIC.vector()).full()).ravel(),
+            (coarse.t[k], coarse.t[k + 1]),
+            x,
+            rtol=1e-9,
+            atol=1e-11,
+        )
         x = sol.y[:, -1]
         xs.append(x)
     X = np.array(xs)
@@ -138,8 +149,10 @@ def test_best_possible_is_a_lower_bound_and_realizable(runs):
     assert np.sqrt(np.mean((X[:, 1] - ref[:, 1]) ** 2)) == pytest.approx(coarse.theta_l_rms, rel=0.02)
     assert np.sqrt(np.mean((X[:, 0] - ref[:, 0]) ** 2)) == pytest.approx(coarse.theta_m_rms, rel=0.02)
     bounded = best_possible(sc, CLASSIC, 0.5, u_max=3.0)
-    assert bounded.u_max <= 3.0 + 1e-6 and bounded.theta_l_rms ** 2 + bounded.theta_m_rms ** 2 >= \
-        coarse.theta_l_rms ** 2 + coarse.theta_m_rms ** 2 - 1e-9
+    assert (
+        bounded.u_max <= 3.0 + 1e-6
+        and bounded.theta_l_rms**2 + bounded.theta_m_rms**2 >= coarse.theta_l_rms**2 + coarse.theta_m_rms**2 - 1e-9
+    )
     with pytest.raises(SfjmError, match="weight=1.5 must lie in"):
         best_possible(sc, CLASSIC, 1.5)
     with pytest.raises(SfjmError, match="u_max=-1.0 must be > 0"):
@@ -151,9 +164,9 @@ def test_best_possible_is_a_lower_bound_and_realizable(runs):
 def test_table1_default_tuning_runs_and_beats_baselines_on_case2():
     """table1 (c_g = 34.3) has its own (s + 12)³ surface: classic's zero dynamics would be rejected there
     (a0 = 1755 < a2 c_g = 1792), so the default tuning used to stop with an error instead of running."""
-    from sfjm_sym.controller import zero_dynamics_check, zero_dynamics_gains
-    from sfjm_sym.errors import ParameterError
-    from sfjm_sym.tuning import TUNINGS
+    from sfjm_sym.control.sliding_mode import zero_dynamics_check, zero_dynamics_gains
+    from sfjm_sym.control.tuning import TUNINGS
+    from sfjm_sym.core.errors import ParameterError
 
     p = preset("table1")
     with pytest.raises(ParameterError, match=r"a0 = 1755 <= a2 c_g = 1792.29") as exc:
@@ -162,8 +175,10 @@ def test_table1_default_tuning_runs_and_beats_baselines_on_case2():
 
     suggested = float(re.search(r"omega = ([0-9.eE+-]+),", str(exc.value)).group(1))  # the message's hint is valid
     assert zero_dynamics_check(p, zero_dynamics_gains(p, suggested))["max_real"] < 0
-    m = {s: metrics(simulate(closed_loop(load_scenario("case2-consistent"), p, make_scheme(s, p)), compiled=True))
-         for s in ("implementable", "lqr", "smc")}
+    m = {
+        s: metrics(simulate(closed_loop(load_scenario("case2-consistent"), p, make_scheme(s, p)), compiled=True))
+        for s in ("implementable", "lqr", "smc")
+    }
     for base in ("lqr", "smc"):
         for a in ("theta_m_rms", "theta_l_rms"):
             assert m["implementable"][a] < m[base][a], (base, a, m["implementable"][a], m[base][a])

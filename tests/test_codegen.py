@@ -17,13 +17,18 @@ from pathlib import Path
 import casadi as cs
 import numpy as np
 import pytest
-
-from codegen.c_emit import (CONTROLLER_FUNCTIONS, LOW_PRECISION_CONTROLLER_FUNCTIONS, SIL_COLUMNS, SIL_FUNCTIONS,
-                            Z_NAMES)
-from codegen.cli import DEFAULT_OUT, check_generated, cmd_codegen
-from codegen.options import FLOAT_FLAGS, FORCED_FLAGS, STRICT_FLAGS, CodegenError, CodegenOptions
 from ci_policy import require_tool
-from sfjm_sym.registry import embedded_set
+
+from sfjm_codegen.c_emit import (
+    CONTROLLER_FUNCTIONS,
+    LOW_PRECISION_CONTROLLER_FUNCTIONS,
+    SIL_COLUMNS,
+    SIL_FUNCTIONS,
+    Z_NAMES,
+)
+from sfjm_codegen.cli import DEFAULT_OUT, check_generated, cmd_codegen
+from sfjm_codegen.options import FLOAT_FLAGS, FORCED_FLAGS, STRICT_FLAGS, CodegenError, CodegenOptions
+from sfjm_sym.embedded.registry import embedded_set
 
 GEN = DEFAULT_OUT
 
@@ -47,15 +52,15 @@ def make(build: Path, *targets: str, **var: str) -> None:
 
 
 def read_csv(path: Path) -> np.ndarray:
-    """A SIL CSV (header skipped) as an array, columns as in :data:`codegen.c_emit.SIL_COLUMNS`."""
+    """A SIL CSV (header skipped) as an array, columns as in :data:`sfjm_codegen.c_emit.SIL_COLUMNS`."""
     return np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
 
 
 @lru_cache(maxsize=1)
 def python_reference() -> np.ndarray:
     """The Python closed loop (:func:`sampled_closed_loop`) of the registry over the scenario, as SIL columns."""
-    from sfjm_sym.discrete import sampled_closed_loop
-    from sfjm_sym.registry import embedded_set
+    from sfjm_sym.embedded.registry import embedded_set
+    from sfjm_sym.embedded.sampled import sampled_closed_loop
 
     es = embedded_set()
     r = sampled_closed_loop(es.scenario, es.params, es.scheme, es.dt, es.scenario.t_end)
@@ -68,16 +73,33 @@ def sil_errors(c: np.ndarray, ref: np.ndarray) -> dict[str, float]:
     d = np.abs(c - ref)
     nz = len(Z_NAMES)  # columns: t, x (4), u, z (nz), x_ref (4), as SIL_COLUMNS
     assert c.shape[1] == len(SIL_COLUMNS) == 6 + nz + 4, c.shape
-    return {"t": float(d[:, 0].max()), "angles": float(d[:, 1:3].max()), "velocities": float(d[:, 3:5].max()),
-            "u": float(d[:, 5].max()), "z": float(d[:, 6:6 + nz].max()), "x_ref": float(d[:, 6 + nz:].max())}
+    return {
+        "t": float(d[:, 0].max()),
+        "angles": float(d[:, 1:3].max()),
+        "velocities": float(d[:, 3:5].max()),
+        "u": float(d[:, 5].max()),
+        "z": float(d[:, 6 : 6 + nz].max()),
+        "x_ref": float(d[:, 6 + nz :].max()),
+    }
 
 
 # ---------------------------------------------------------------------------------------------
 # options, regeneration, --check
 # ---------------------------------------------------------------------------------------------
 
-@pytest.mark.parametrize("kw", [dict(variants=("float",)), dict(variants=("double", "half")), dict(variants=[]),
-                                dict(cse=1), dict(casadi_int="short"), dict(indent=-1), dict(indent=True)])
+
+@pytest.mark.parametrize(
+    "kw",
+    [
+        dict(variants=("float",)),
+        dict(variants=("double", "half")),
+        dict(variants=[]),
+        dict(cse=1),
+        dict(casadi_int="short"),
+        dict(indent=-1),
+        dict(indent=True),
+    ],
+)
 def test_options_are_validated(kw):
     with pytest.raises(CodegenError):
         CodegenOptions(**kw)
@@ -116,14 +138,22 @@ def test_manifest_records_provenance_and_hashes():
 def test_config_header_macros():
     es = embedded_set()
     h = (GEN / "sfjm_config.h").read_text()
-    for macro, value in [("SFJM_NX", "4"), ("SFJM_NY", "4"), ("SFJM_NZ", str(es.nz)), ("SFJM_NR", str(es.nr)),
-                         ("SFJM_TS", repr(es.dt)), ("SFJM_X_THETA_L", "1"), ("SFJM_R_W_L_REF_DOT", "7")]:
+    for macro, value in [
+        ("SFJM_NX", "4"),
+        ("SFJM_NY", "4"),
+        ("SFJM_NZ", str(es.nz)),
+        ("SFJM_NR", str(es.nr)),
+        ("SFJM_TS", repr(es.dt)),
+        ("SFJM_X_THETA_L", "1"),
+        ("SFJM_R_W_L_REF_DOT", "7"),
+    ]:
         assert f"#define {macro} {value}" in h, macro
 
 
 # ---------------------------------------------------------------------------------------------
 # strict compilation, symbols, memory, stack
 # ---------------------------------------------------------------------------------------------
+
 
 def _c_files():
     return sorted(p for p in GEN.glob("*.c"))
@@ -150,8 +180,9 @@ def test_forced_flag_is_exactly_unused_parameter(tmp_path):
     cc = require("gcc")
     warned = set()
     for src in _c_files():
-        r = subprocess.run([cc, *STRICT_FLAGS[:-1], "-c", str(src), "-o", str(tmp_path / "x.o")],
-                           capture_output=True, text=True)
+        r = subprocess.run(
+            [cc, *STRICT_FLAGS[:-1], "-c", str(src), "-o", str(tmp_path / "x.o")], capture_output=True, text=True
+        )
         warned |= set(re.findall(r"\[(-W[\w-]+)\]", r.stderr))
     assert warned == {"-Wunused-parameter"}
     assert FORCED_FLAGS == ("-Wno-unused-parameter",)
@@ -168,7 +199,7 @@ MATH = {"sin", "cos", "sincos", "tan", "tanh", "exp", "log", "sqrt", "fabs", "fm
 def test_nm_only_prefixed_exports_no_heap(tmp_path):
     nm = require("nm")
     objs = _lib_objects(tmp_path) + [tmp_path / f"{n}.o" for n in SIL_FUNCTIONS]
-    make(tmp_path, *(str(o) for o in objs[-len(SIL_FUNCTIONS):]))
+    make(tmp_path, *(str(o) for o in objs[-len(SIL_FUNCTIONS) :]))
     for o in objs:
         out = run([nm, "-P", str(o)]).stdout.split("\n")
         rows = [line.split() for line in out if line.strip()]
@@ -176,8 +207,11 @@ def test_nm_only_prefixed_exports_no_heap(tmp_path):
         undefined = {r[0] for r in rows if r[1] == "U"}
         assert defined and all(s.startswith("sfjm_") for s in defined), (o.name, defined)
         assert not undefined & {"malloc", "calloc", "realloc", "free"}, o.name
-        allowed = MATH | {m + "f" for m in MATH} | {"sfjm_ctrl_step", "sfjm_ctrl_init", "sfjm_ctrl_delta_f32",
-                                                    "sfjm_ctrl_init_f32"}
+        allowed = (
+            MATH
+            | {m + "f" for m in MATH}
+            | {"sfjm_ctrl_step", "sfjm_ctrl_init", "sfjm_ctrl_delta_f32", "sfjm_ctrl_init_f32"}
+        )
         assert undefined <= allowed, (o.name, undefined - allowed)
         if "_f32" in o.name:
             assert not undefined & MATH, f"{o.name} calls double math {undefined & MATH}"
@@ -212,14 +246,17 @@ def test_stack_of_the_step(tmp_path):
     _lib_objects(tmp_path)
     su = stack_usage(tmp_path)
     d, f = worst_step_stack(su), worst_step_stack(su, "_f32")
-    print(f"\nworst stack of one sample (x86-64 gcc -O2): double {d} B, float {f} B; per function: "
-          f"{ {k: v for k, v in su.items() if k.startswith(('sfjm_controller_step', 'sfjm_ctrl_')) and v > 8} }")
+    print(
+        f"\nworst stack of one sample (x86-64 gcc -O2): double {d} B, float {f} B; per function: "
+        f"{ {k: v for k, v in su.items() if k.startswith(('sfjm_controller_step', 'sfjm_ctrl_')) and v > 8} }"
+    )
     assert 0 < d <= 1024 and 0 < f <= 1024
 
 
 # ---------------------------------------------------------------------------------------------
 # the CasADi codegen-test loop: compile, load back, compare with the symbolic Function
 # ---------------------------------------------------------------------------------------------
+
 
 def _random_inputs(f: cs.Function, rng) -> list[np.ndarray]:
     out = []
@@ -285,6 +322,7 @@ def test_float_functions_match_symbolic(name, tmp_path):
 # software in the loop (x86-64)
 # ---------------------------------------------------------------------------------------------
 
+
 @pytest.fixture(scope="module")
 def sil_x86(tmp_path_factory):
     build = tmp_path_factory.mktemp("sil")
@@ -318,15 +356,19 @@ def test_sil_clang_equals_gcc(tmp_path, sil_x86):
 
 def test_float_files_are_single_precision_text():
     """No double literal, no double math call, no `double` in the _f32 files (beyond -Wdouble-promotion)."""
-    from codegen.c_emit import _LIT_RE, _MATH
+    from sfjm_codegen.c_emit import _LIT_RE, _MATH
 
     for src in GEN.glob("*_f32.[ch]"):
-        code = "\n".join(line for line in src.read_text().splitlines()
-                         if not line.lstrip().startswith(("/*", "*", "#")) and '"' not in line)
+        code = "\n".join(
+            line
+            for line in src.read_text().splitlines()
+            if not line.lstrip().startswith(("/*", "*", "#")) and '"' not in line
+        )
         assert not re.search(r"\bdouble\b", code), src.name
         assert not re.search(r"\b(" + "|".join(_MATH) + r")\(", code), src.name
-        assert all(m.group(0).endswith("f") or code[m.end():m.end() + 1] == "f" for m in _LIT_RE.finditer(code)), \
+        assert all(m.group(0).endswith("f") or code[m.end() : m.end() + 1] == "f" for m in _LIT_RE.finditer(code)), (
             src.name
+        )
 
 
 @pytest.mark.parametrize("doc", ["README.md", "docs/embedded.md"])
@@ -338,18 +380,33 @@ def test_documented_integration_snippet_compiles_and_matches_python(doc, tmp_pat
     snippet = re.search(r"```c\n(#include \"sfjm.h\".*?)```", text, re.S).group(1)
     y0 = [0.01, -0.02, 0.3, -0.4]
     harness = (
-        "#include <stdio.h>\n#include \"sfjm.h\"\n"
+        '#include <stdio.h>\n#include "sfjm.h"\n'
         "static void read_sensors(double *y);\nstatic void reference_sample(double t, double *r);\n"
-        "static void write_motor_voltage(double u);\n" + snippet
+        "static void write_motor_voltage(double u);\n"
+        + snippet
         + "static void read_sensors(double *y) { static const double v[SFJM_NY] = {"
-        + ", ".join(map(repr, y0)) + "}; int i; for (i = 0; i < SFJM_NY; ++i) y[i] = v[i]; }\n"
+        + ", ".join(map(repr, y0))
+        + "}; int i; for (i = 0; i < SFJM_NY; ++i) y[i] = v[i]; }\n"
         "static void reference_sample(double t, double *r) { int i; for (i = 0; i < SFJM_NR; ++i) r[i] = 0.1 * (i + 1) * (1 + t); }\n"
-        "static void write_motor_voltage(double v) { printf(\"%.17g\\n\", v); }\n"
-        "int main(void) { control_start(); control_isr(); control_isr(); return 0; }\n")
+        'static void write_motor_voltage(double v) { printf("%.17g\\n", v); }\n'
+        "int main(void) { control_start(); control_isr(); control_isr(); return 0; }\n"
+    )
     (tmp_path / "snippet.c").write_text(harness)
     srcs = [str(GEN / f"{n}.c") for n in ("sfjm_ctrl_step", "sfjm_ctrl_init", "sfjm_ctrl")]
-    run([cc, *STRICT_FLAGS, *FORCED_FLAGS, "-I", str(GEN), str(tmp_path / "snippet.c"), *srcs, "-lm",
-         "-o", str(tmp_path / "snippet")])
+    run(
+        [
+            cc,
+            *STRICT_FLAGS,
+            *FORCED_FLAGS,
+            "-I",
+            str(GEN),
+            str(tmp_path / "snippet.c"),
+            *srcs,
+            "-lm",
+            "-o",
+            str(tmp_path / "snippet"),
+        ]
+    )
     u_c = [float(v) for v in run([str(tmp_path / "snippet")]).stdout.split()]
     F = embedded_set().functions
     r = lambda t: np.array([0.1 * (i + 1) * (1 + t) for i in range(8)])  # noqa: E731
@@ -365,12 +422,12 @@ def test_codegen_for_another_plant_and_tuning(tmp_path):
     """`sfjm codegen --params printed --tuning T --out DIR`: the C of that design (compiled, equal to the
     symbolic step of the same scheme), labelled in the config header; `--check` against the same options
     passes and the default registry's check fails; without --out it is refused (generated/ is the default)."""
-    from codegen.cli import cmd_codegen
-    from codegen.options import CodegenError
-    from sfjm_sym.discrete import controller_step_function, plant_step_function
-    from sfjm_sym.params import preset
-    from sfjm_sym.schemes import make_scheme
-    from sfjm_sym.tuning import load_tuning, tuning_for
+    from sfjm_codegen.cli import cmd_codegen
+    from sfjm_codegen.options import CodegenError
+    from sfjm_sym.control.tuning import load_tuning, tuning_for
+    from sfjm_sym.embedded.sampled import controller_step_function, plant_step_function
+    from sfjm_sym.model.params import preset
+    from sfjm_sym.simulation.schemes import make_scheme
 
     t = tmp_path / "t.toml"
     t.write_text("[controller]\nk_a = 3.0\n")
@@ -380,14 +437,18 @@ def test_codegen_for_another_plant_and_tuning(tmp_path):
     assert (out / "sfjm_ctrl_step.c").read_bytes() != (GEN / "sfjm_ctrl_step.c").read_bytes()
     p = preset("printed")
     f = controller_step_function(make_scheme("implementable", p, tuning=load_tuning(t, tuning_for(p))))
-    ext = cs.external("sfjm_ctrl_step", str(_shared(out / "sfjm_ctrl_step.c", tmp_path, [*STRICT_FLAGS, *FORCED_FLAGS])))
+    ext = cs.external(
+        "sfjm_ctrl_step", str(_shared(out / "sfjm_ctrl_step.c", tmp_path, [*STRICT_FLAGS, *FORCED_FLAGS]))
+    )
     rng = np.random.default_rng(7)
     for _ in range(10):
         args = _random_inputs(f, rng)
         for a, b in zip(f.call(args), ext.call(args)):
             np.testing.assert_allclose(np.asarray(b).ravel(), np.asarray(a).ravel(), rtol=1e-13, atol=1e-13)
     plant = plant_step_function(p, 1e-3)  # the plant C is the printed plant's too
-    ext_p = cs.external("sfjm_plant_step", str(_shared(out / "sfjm_plant_step.c", tmp_path, [*STRICT_FLAGS, *FORCED_FLAGS])))
+    ext_p = cs.external(
+        "sfjm_plant_step", str(_shared(out / "sfjm_plant_step.c", tmp_path, [*STRICT_FLAGS, *FORCED_FLAGS]))
+    )
     for _ in range(10):
         args = _random_inputs(plant, rng)
         for a, b in zip(plant.call(args), ext_p.call(args)):
@@ -400,9 +461,9 @@ def test_codegen_for_another_plant_and_tuning(tmp_path):
 
 def test_parameter_file_name_is_sanitized_in_c(tmp_path):
     """A parameter file's name (here with a quote and a comment terminator) cannot break the C it labels."""
-    from codegen.c_emit import plan, render_config
-    from sfjm_sym.params import preset
-    from sfjm_sym.registry import embedded_set
+    from sfjm_codegen.c_emit import plan, render_config
+    from sfjm_sym.embedded.registry import embedded_set
+    from sfjm_sym.model.params import preset
 
     es = embedded_set(preset("classic").replace(name='my "arm" */ v2'))
     text = render_config(plan(es))
@@ -416,7 +477,7 @@ def test_codegen_cli_with_a_parameter_file(tmp_path):
     import subprocess
     import sys
 
-    from sfjm_sym.tuning import TUNINGS
+    from sfjm_sym.control.tuning import TUNINGS
 
     f = tmp_path / "soft.toml"
     f.write_text('base = "printed"\na41 = 2.5\n')
@@ -428,8 +489,23 @@ def test_codegen_cli_with_a_parameter_file(tmp_path):
     assert man["parameter_preset"] == "soft" and man["parameter_vector"][3] == 2.5
     assert man["tuning"] == json.loads(json.dumps(TUNINGS["printed"].as_dict()))
     assert '#define SFJM_PARAM_PRESET "soft"' in (out / "sfjm_config.h").read_text()
-    r = subprocess.run([sys.executable, "-m", "sfjm_sym", "codegen", "--params", str(tmp_path / "." / "soft.toml"),
-                        "--out", str(out), "--check"], capture_output=True, text=True)
+    r = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "sfjm_sym",
+            "codegen",
+            "--params",
+            str(tmp_path / "." / "soft.toml"),
+            "--out",
+            str(out),
+            "--check",
+        ],
+        capture_output=True,
+        text=True,
+    )
     assert r.returncode == 0, r.stderr
-    r = subprocess.run([sys.executable, "-m", "sfjm_sym", "codegen", "--params", str(f)], capture_output=True, text=True)
+    r = subprocess.run(
+        [sys.executable, "-m", "sfjm_sym", "codegen", "--params", str(f)], capture_output=True, text=True
+    )
     assert r.returncode == 2 and "need --out" in r.stderr and "Traceback" not in r.stderr

@@ -10,11 +10,23 @@ from __future__ import annotations
 import re
 
 import pytest
-from test_codegen import sil_x86  # noqa: F401  (the x86 SIL fixture, shared)
-from test_codegen import (FLOAT_TARGET, FORCED_FLAGS, GEN, STRICT_FLAGS, make, python_reference, read_csv, require,
-                          run, sil_errors, stack_usage, worst_step_stack)
+from test_codegen import (
+    FLOAT_TARGET,
+    FORCED_FLAGS,
+    GEN,
+    STRICT_FLAGS,
+    make,
+    python_reference,
+    read_csv,
+    require,
+    run,
+    sil_errors,
+    sil_x86,  # noqa: F401  (the x86 SIL fixture, shared)
+    stack_usage,
+    worst_step_stack,
+)
 
-from codegen.options import FLOAT_FLAGS
+from sfjm_codegen.options import FLOAT_FLAGS
 
 M4 = ("-mcpu=cortex-m4", "-mfpu=fpv4-sp-d16", "-mfloat-abi=hard", "-mthumb")
 F32_SOURCES = ("sfjm_ctrl_delta_f32.c", "sfjm_ctrl_init_f32.c", "sfjm_ctrl_f32.c")
@@ -27,8 +39,21 @@ def test_cortex_m4f_float_controller(opt, tmp_path):
     objs = []
     for src in F32_SOURCES:
         o = tmp_path / src.replace(".c", ".o")
-        run([cc, *STRICT_FLAGS, *FORCED_FLAGS, *FLOAT_FLAGS, *M4, opt, "-fstack-usage", "-c", str(GEN / src),
-             "-o", str(o)])
+        run(
+            [
+                cc,
+                *STRICT_FLAGS,
+                *FORCED_FLAGS,
+                *FLOAT_FLAGS,
+                *M4,
+                opt,
+                "-fstack-usage",
+                "-c",
+                str(GEN / src),
+                "-o",
+                str(o),
+            ]
+        )
         objs.append(o)
     text = 0
     for o in objs:
@@ -38,12 +63,16 @@ def test_cortex_m4f_float_controller(opt, tmp_path):
         syms = run([nm, "-P", str(o)]).stdout.split("\n")
         undefined = {line.split()[0] for line in syms if line.split()[1:2] == ["U"]}
         # no software double arithmetic (__aeabi_d*), no double math, no heap
-        assert not {u for u in undefined if u.startswith("__aeabi_d") or u in ("sin", "tanh", "fabs", "cos")}, \
-            (o.name, undefined)
+        assert not {u for u in undefined if u.startswith("__aeabi_d") or u in ("sin", "tanh", "fabs", "cos")}, (
+            o.name,
+            undefined,
+        )
         assert not undefined & {"malloc", "calloc", "realloc", "free"}
     stack = worst_step_stack(stack_usage(tmp_path), "_f32")
-    print(f"\nCortex-M4F float controller {opt}: code+rodata {text} B, worst step stack {stack} B "
-          "(without libm's sinf/tanhf)")
+    print(
+        f"\nCortex-M4F float controller {opt}: code+rodata {text} B, worst step stack {stack} B "
+        "(without libm's sinf/tanhf)"
+    )
     assert 0 < stack <= 1024
 
 
@@ -52,8 +81,14 @@ def sil_arm(tmp_path_factory):
     cc = require("arm-linux-gnueabihf-gcc")
     qemu = require("qemu-arm")
     build = tmp_path_factory.mktemp("sil_arm")
-    make(build, str(build / "sfjm_sil"), str(build / "sfjm_sil_f32"), CC=cc, AR="arm-linux-gnueabihf-ar",
-         OPT="-O2 -static")
+    make(
+        build,
+        str(build / "sfjm_sil"),
+        str(build / "sfjm_sil_f32"),
+        CC=cc,
+        AR="arm-linux-gnueabihf-ar",
+        OPT="-O2 -static",
+    )
     out = {}
     for v, exe in (("double", "sfjm_sil"), ("float", "sfjm_sil_f32")):
         run([qemu, str(build / exe), str(build / f"{v}.csv")])

@@ -4,10 +4,16 @@ import casadi as cs
 import numpy as np
 import pytest
 
-from sfjm_sym.controller import (ControllerConfig, controller_state0, sliding_mode_law, surface_weights,
-                                zero_dynamics_check, zero_dynamics_gains)
-from sfjm_sym.errors import ParameterError
-from sfjm_sym.params import preset
+from sfjm_sym.control.sliding_mode import (
+    ControllerConfig,
+    controller_state0,
+    sliding_mode_law,
+    surface_weights,
+    zero_dynamics_check,
+    zero_dynamics_gains,
+)
+from sfjm_sym.core.errors import ParameterError
+from sfjm_sym.model.params import preset
 
 
 @pytest.mark.parametrize("name", ["printed", "classic", "table1"])
@@ -59,8 +65,15 @@ def test_general_zero_dynamics_placed_and_robust_iff_routh(name):
         assert zero_dynamics_check(p, lam_in, n=2001)["max_real"] < 0
 
 
-@pytest.mark.parametrize("bad,msg", [("abc", "must be 3 numbers"), ([1.0, 2.0], "must be 3 numbers"),
-                                     ([1.0, -2.0, 3.0], "finite numbers > 0"), ([1.0, float("nan"), 3.0], "finite")])
+@pytest.mark.parametrize(
+    "bad,msg",
+    [
+        ("abc", "must be 3 numbers"),
+        ([1.0, 2.0], "must be 3 numbers"),
+        ([1.0, -2.0, 3.0], "finite numbers > 0"),
+        ([1.0, float("nan"), 3.0], "finite"),
+    ],
+)
 def test_zero_dynamics_validation(bad, msg):
     with pytest.raises(ParameterError, match=msg):
         ControllerConfig(zero_dynamics=bad)
@@ -71,7 +84,7 @@ def test_omega_and_zero_dynamics_are_exclusive_and_tuning_files_switch_between_t
     file that sets one replaces the base tuning's other (so ``omega = 12`` is never silently ignored)."""
     from dataclasses import replace
 
-    from sfjm_sym.tuning import load_tuning, tuning_for
+    from sfjm_sym.control.tuning import load_tuning, tuning_for
 
     with pytest.raises(ParameterError, match=r"give omega=12.0 .* or zero_dynamics=\[21.6, 74.05, 166.5\].*not both"):
         ControllerConfig(omega=12.0, zero_dynamics=(21.6, 74.05, 166.5))
@@ -83,20 +96,24 @@ def test_omega_and_zero_dynamics_are_exclusive_and_tuning_files_switch_between_t
     f.write_text("[controller]\nomega = 12.0\n")
     t = load_tuning(f, base)
     assert t.controller.omega == 12.0 and t.controller.zero_dynamics is None
-    np.testing.assert_array_equal(surface_weights(preset("printed"), t.controller), zero_dynamics_gains(preset("printed"), 12.0))
+    np.testing.assert_array_equal(
+        surface_weights(preset("printed"), t.controller), zero_dynamics_gains(preset("printed"), 12.0)
+    )
     f.write_text("[controller]\nzero_dynamics = [30, 300, 1000]\n")
     t = load_tuning(f, t)
     assert t.controller.zero_dynamics == (30.0, 300.0, 1000.0) and t.controller.omega is None
-    np.testing.assert_allclose(surface_weights(preset("classic"), t.controller), zero_dynamics_gains(preset("classic"), 10.0),
-                               rtol=1e-14)  # (s + 10)³ given as coefficients
+    np.testing.assert_allclose(
+        surface_weights(preset("classic"), t.controller), zero_dynamics_gains(preset("classic"), 10.0), rtol=1e-14
+    )  # (s + 10)³ given as coefficients
     f.write_text("[controller]\nzero_dynamics = [1, 1, 10]\n")  # a1 a2 < a0: reported with the file's name
     with pytest.raises(ParameterError, match=r"t.toml: zero_dynamics=\(1, 1, 10\).*\(a1 a2 = 1 <= a0 = 10\)"):
         load_tuning(f, base, params=preset("classic"))
     f.write_text("[controller]\nzero_dynamics = [1, 2]\n")
     with pytest.raises(ParameterError, match=r"t.toml: zero_dynamics=\[1, 2\] must be 3 numbers"):
         load_tuning(f, base)
-    np.testing.assert_array_equal(surface_weights(preset("classic"), ControllerConfig()),
-                                  zero_dynamics_gains(preset("classic"), 5.0))  # neither: (s + 5)³
+    np.testing.assert_array_equal(
+        surface_weights(preset("classic"), ControllerConfig()), zero_dynamics_gains(preset("classic"), 5.0)
+    )  # neither: (s + 5)³
 
 
 def test_config_validation():
@@ -142,8 +159,9 @@ def test_sigma_equals_u_n_plus_injection(switching, offset):
             assert ds[2] == pytest.approx(cfg.gamma * abs(sig), rel=1e-12)
         assert ds[3] == pytest.approx(-offset * cv[3], abs=1e-14)
         # independent evaluation of (51) (with dφ/dt = −cφ in ṡ̃)
-        u_ref = (cv[1] - cfg.beta1 * (lam @ ev - cv[3]) - cfg.beta3 * cv[0]
-                 - cfg.beta2 * (lam @ av + offset * cv[3])) / (cfg.beta2 * lam @ bv)
+        u_ref = (
+            cv[1] - cfg.beta1 * (lam @ ev - cv[3]) - cfg.beta3 * cv[0] - cfg.beta2 * (lam @ av + offset * cv[3])
+        ) / (cfg.beta2 * lam @ bv)
         assert u[0] == pytest.approx(u_ref, rel=1e-12)
     assert 10 <= inside <= 30  # both branches of the deadzone were exercised
 
@@ -168,7 +186,7 @@ def test_documented_tuning_file_loads(tmp_path):
     import re
     from pathlib import Path
 
-    from sfjm_sym.tuning import load_tuning, tuning_for
+    from sfjm_sym.control.tuning import load_tuning, tuning_for
 
     text = (Path(__file__).resolve().parents[1] / "docs" / "tuning.md").read_text()
     blocks = re.findall(r"```toml\n(.*?)```", text, flags=re.S)

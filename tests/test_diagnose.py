@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from sfjm_sym.diagnose import diagnose, invariant_zeros, unknown_input_system
-from sfjm_sym.params import preset
+from sfjm_sym.model.params import preset
+from sfjm_sym.structure.diagnose import diagnose, invariant_zeros, unknown_input_system
 
 
 @pytest.mark.parametrize("name", ["printed", "classic", "table1"])

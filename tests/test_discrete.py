@@ -1,14 +1,13 @@
 """Sampled controller and plant steps (the functions emitted as C) vs the continuous closed loop."""
 
 import numpy as np
-import pytest
 
-from sfjm_sym.discrete import plant_step_function, sampled_closed_loop
-from sfjm_sym.params import preset
-from sfjm_sym.registry import embedded_set
-from sfjm_sym.scenarios import load_scenario
-from sfjm_sym.schemes import make_scheme
-from sfjm_sym.simulate import closed_loop, simulate
+from sfjm_sym.embedded.registry import embedded_set
+from sfjm_sym.embedded.sampled import plant_step_function, sampled_closed_loop
+from sfjm_sym.model.params import preset
+from sfjm_sym.scenarios.scenario import load_scenario
+from sfjm_sym.simulation.schemes import make_scheme
+from sfjm_sym.simulation.simulate import closed_loop, simulate
 
 
 def test_sampled_close_to_continuous():
@@ -25,7 +24,7 @@ def test_sampled_close_to_continuous():
 def test_plant_step_matches_scipy_for_constant_signals():
     from scipy.integrate import solve_ivp
 
-    from sfjm_sym.model import default_model
+    from sfjm_sym.model.plant import default_model
 
     p = preset("table1")
     f = plant_step_function(p, 1e-3)
@@ -35,8 +34,13 @@ def test_plant_step_matches_scipy_for_constant_signals():
     xn = x.copy()
     for k in range(100):
         xn = np.array(f(k * 1e-3, xn, 0.4, w, w, w)[0].full()).ravel()
-    ref = solve_ivp(lambda t, s: np.array(m.rhs_function(t, s, 0.4, w, p.vector()).full()).ravel(), (0, 0.1), x,
-                    rtol=1e-12, atol=1e-13).y[:, -1]
+    ref = solve_ivp(
+        lambda t, s: np.array(m.rhs_function(t, s, 0.4, w, p.vector()).full()).ravel(),
+        (0, 0.1),
+        x,
+        rtol=1e-12,
+        atol=1e-13,
+    ).y[:, -1]
     np.testing.assert_allclose(xn, ref, atol=1e-10)
 
 

@@ -1,7 +1,7 @@
 """FMUs (issue 6): validation, error handling, rebuild, symbols, and numerical agreement.
 
 The FMUs are built once per session from the registry into a temporary folder
-(``codegen.fmu.build_all``); the committed ``generated/fmu`` sources are checked for drift.
+(``sfjm_codegen.fmu.build_all``); the committed ``generated/fmu`` sources are checked for drift.
 """
 
 from __future__ import annotations
@@ -9,7 +9,6 @@ from __future__ import annotations
 import ctypes
 import filecmp
 import json
-import os
 import shutil
 import subprocess
 import zipfile
@@ -18,25 +17,29 @@ from pathlib import Path
 import casadi as cs
 import numpy as np
 import pytest
-
-from ci_policy import missing as _missing  # noqa: E402
-from ci_policy import require_module  # noqa: E402
+from ci_policy import missing as _missing
+from ci_policy import require_module
 
 fmpy = require_module("fmpy", "fmpy is needed for the FMU tests (extra 'fmu')")
 from fmpy import extract, read_model_description, simulate_fmu  # noqa: E402
 from fmpy.fmi1 import FMICallException  # noqa: E402
-from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,  # noqa: E402
-                       fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
+from fmpy.fmi2 import (
+    FMU2Slave,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+)
 from fmpy.fmi3 import FMU3Model  # noqa: E402
 from fmpy.validation import validate_fmu  # noqa: E402
 
-from codegen.fmu import build_all  # noqa: E402
-from codegen.fmu.cli import DEFAULT_SOURCES  # noqa: E402
-from codegen.fmu.models import REF_NAMES  # noqa: E402
-from codegen.fmu.switches import check_against_registry, switch_table  # noqa: E402
-from sfjm_sym.discrete import sampled_closed_loop  # noqa: E402
-from sfjm_sym.model import EXO_NAMES, OUTPUT_NAMES, STATE_NAMES, default_model  # noqa: E402
-from sfjm_sym.registry import embedded_set  # noqa: E402
+from sfjm_codegen.fmu import build_all  # noqa: E402
+from sfjm_codegen.fmu.cli import DEFAULT_SOURCES  # noqa: E402
+from sfjm_codegen.fmu.models import REF_NAMES  # noqa: E402
+from sfjm_codegen.fmu.switches import check_against_registry, switch_table  # noqa: E402
+from sfjm_sym.embedded.registry import embedded_set  # noqa: E402
+from sfjm_sym.embedded.sampled import sampled_closed_loop  # noqa: E402
+from sfjm_sym.model.plant import EXO_NAMES, OUTPUT_NAMES, STATE_NAMES, default_model  # noqa: E402
 
 NAMES = ("sfjm_plant", "sfjm_controller", "sfjm_closed_loop", "sfjm_plant_me")
 T_END = 20.0
@@ -78,8 +81,12 @@ class Log:
 
 def _cs(path: Path, log: Log | None = None) -> tuple[FMU2Slave, dict[str, int]]:
     md = read_model_description(str(path))
-    fmu = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(path)), modelIdentifier=md.coSimulation.modelIdentifier,
-                    instanceName=md.modelName)
+    fmu = FMU2Slave(
+        guid=md.guid,
+        unzipDirectory=extract(str(path)),
+        modelIdentifier=md.coSimulation.modelIdentifier,
+        instanceName=md.modelName,
+    )
     if log is None:
         fmu.instantiate()
     else:
@@ -94,8 +101,12 @@ def _cs(path: Path, log: Log | None = None) -> tuple[FMU2Slave, dict[str, int]]:
 
 def _me(path: Path, log: Log) -> tuple[FMU3Model, dict[str, int]]:
     md = read_model_description(str(path))
-    fmu = FMU3Model(guid=md.guid, unzipDirectory=extract(str(path)),
-                    modelIdentifier=md.modelExchange.modelIdentifier, instanceName=md.modelName)
+    fmu = FMU3Model(
+        guid=md.guid,
+        unzipDirectory=extract(str(path)),
+        modelIdentifier=md.modelExchange.modelIdentifier,
+        instanceName=md.modelName,
+    )
     fmu.instantiate(logMessage=log.fmi3)
     return fmu, {v.name: v.valueReference for v in md.modelVariables}
 
@@ -189,9 +200,13 @@ def test_fmi2_bad_value_reference(built, name):
     fmu.setupExperiment(startTime=0.0)
     fmu.enterInitializationMode()
     fmu.exitInitializationMode()
-    for call in (lambda: fmu.getReal([9999]), lambda: fmu.setReal([9999], [1.0]), lambda: fmu.getReal([0]),
-                 lambda: fmu.getBoolean([vr["theta_m"] if name != "sfjm_controller" else vr["u"]]),
-                 lambda: fmu.getInteger([1])):
+    for call in (
+        lambda: fmu.getReal([9999]),
+        lambda: fmu.setReal([9999], [1.0]),
+        lambda: fmu.getReal([0]),
+        lambda: fmu.getBoolean([vr["theta_m"] if name != "sfjm_controller" else vr["u"]]),
+        lambda: fmu.getInteger([1]),
+    ):
         with pytest.raises(FMICallException) as e:
             call()
         assert e.value.status == 3
@@ -241,8 +256,12 @@ def test_fmi2_illegal_call_order(built, name):
 def test_fmi2_wrong_guid_and_invalid_switch_times(built):
     log = Log()
     md = read_model_description(str(built["sfjm_closed_loop"]))
-    fmu = FMU2Slave(guid="{00000000-0000-0000-0000-000000000000}", unzipDirectory=extract(str(built["sfjm_closed_loop"])),
-                    modelIdentifier="sfjm_closed_loop", instanceName="x")
+    fmu = FMU2Slave(
+        guid="{00000000-0000-0000-0000-000000000000}",
+        unzipDirectory=extract(str(built["sfjm_closed_loop"])),
+        modelIdentifier="sfjm_closed_loop",
+        instanceName="x",
+    )
     cb = fmi2CallbackFunctions()
     cb.logger = fmi2CallbackLoggerTYPE(log.fmi2)
     cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(fmpy.calloc)
@@ -251,7 +270,7 @@ def test_fmi2_wrong_guid_and_invalid_switch_times(built):
         fmu.instantiate(callbacks=cb)
     assert "wrong GUID" in log.errors()[-1] and md.guid in log.errors()[-1]
     fmu2, vr = _cs(built["sfjm_closed_loop"], log)
-    fmu2.setReal([vr["switch_u_f_1"]], [3.5])   # after switch_u_f_2 = 3: not increasing
+    fmu2.setReal([vr["switch_u_f_1"]], [3.5])  # after switch_u_f_2 = 3: not increasing
     fmu2.setupExperiment(startTime=0.0)
     fmu2.enterInitializationMode()
     with pytest.raises(FMICallException):
@@ -271,22 +290,23 @@ def test_fmi3_bad_value_reference_and_call_order(built):
     assert "fmi3GetFloat64: illegal call sequence" in log.errors()[-1]
     fmu.enterInitializationMode(startTime=0.0)
     fmu.exitInitializationMode()
-    for call, msg in [(lambda: fmu.getFloat64([9999]), "unknown value reference 9999"),
-                      (lambda: fmu.setFloat64([9999], [0.0]), "unknown value reference 9999"),
-                      (lambda: fmu.getBoolean([vr["theta_m"]]), "another type"),
-                      (lambda: fmu.getInt32([1]), "no variables of this type"),
-                      (lambda: fmu.setFloat64([vr["a31"]], [1.0]), "cannot be set in state EventMode"),
-                      (lambda: fmu.setFloat64([vr["theta_m"]], [float("nan")]), "cannot be set"),
-                      (lambda: fmu.getDirectionalDerivative([vr["der(theta_m)"]], [vr["theta_m"]], [1.0]),
-                       "not supported"),
-                      (lambda: fmu.getContinuousStates((ctypes.c_double * 3)(), 3), "expected 4 states")]:
+    for call, msg in [
+        (lambda: fmu.getFloat64([9999]), "unknown value reference 9999"),
+        (lambda: fmu.setFloat64([9999], [0.0]), "unknown value reference 9999"),
+        (lambda: fmu.getBoolean([vr["theta_m"]]), "another type"),
+        (lambda: fmu.getInt32([1]), "no variables of this type"),
+        (lambda: fmu.setFloat64([vr["a31"]], [1.0]), "cannot be set in state EventMode"),
+        (lambda: fmu.setFloat64([vr["theta_m"]], [float("nan")]), "cannot be set"),
+        (lambda: fmu.getDirectionalDerivative([vr["der(theta_m)"]], [vr["theta_m"]], [1.0]), "not supported"),
+        (lambda: fmu.getContinuousStates((ctypes.c_double * 3)(), 3), "expected 4 states"),
+    ]:
         n0 = len(log.errors())
         with pytest.raises(FMICallException) as exc:
             call()
         assert exc.value.status == 3  # fmi3Error, returned by the FMU itself
         assert len(log.errors()) == n0 + 1 and msg in log.errors()[-1], (msg, log.errors()[n0:])
     assert fmu.getNumberOfEventIndicators() == 0 and fmu.getNumberOfContinuousStates() == 4
-    assert fmu.getEventIndicators((ctypes.c_double * 1)(), 0) == 0   # no indicators: fmi3OK, not Fatal
+    assert fmu.getEventIndicators((ctypes.c_double * 1)(), 0) == 0  # no indicators: fmi3OK, not Fatal
     fmu.enterContinuousTimeMode()
     fmu.terminate()
     fmu.freeInstance()
@@ -333,7 +353,7 @@ def test_cosimulation_plant_and_controller_reproduce_sampled_closed_loop(built, 
 
 
 def test_closed_loop_fmu_reproduces_sampled_closed_loop(built, es, reference):
-    from codegen.fmu.models import Z_NAMES
+    from sfjm_codegen.fmu.models import Z_NAMES
 
     names = list(STATE_NAMES) + ["u", *Z_NAMES]
     r = simulate_fmu(str(built["sfjm_closed_loop"]), stop_time=T_END, output_interval=es.dt, output=names)
@@ -350,8 +370,13 @@ def test_closed_loop_fmu_reproduces_sampled_closed_loop(built, es, reference):
 
 def test_closed_loop_switch_time_parameter_moves_the_fault(built, es):
     """switch_u_f_1 = 2.5: the actuator fault (output u_f) starts at 2.5 instead of 2."""
-    r = simulate_fmu(str(built["sfjm_closed_loop"]), stop_time=3.0, output_interval=es.dt,
-                     start_values={"switch_u_f_1": 2.5}, output=["u_f", "d_m"])
+    r = simulate_fmu(
+        str(built["sfjm_closed_loop"]),
+        stop_time=3.0,
+        output_interval=es.dt,
+        start_values={"switch_u_f_1": 2.5},
+        output=["u_f", "d_m"],
+    )
     w = es.scenario.exo_values(r["time"])
     # the FMU's time is accumulated (t += dt, as in sampled_closed_loop): skip the sample at 2.5 itself
     on, off = r["time"] > 2.5 + 5e-4, r["time"] < 2.5 - 5e-4
@@ -392,8 +417,15 @@ def _reference_me(es, tu, uk, t_end: float):
             cache[key] = cs.Function("f", [t, x, u], [m.rhs_function(t, x, u, w, p)])
         f = cache[key]
         uval = float(uk[min(int(np.floor(a / DU + 1e-9)), len(uk) - 1)])
-        sol = solve_ivp(lambda tt, xx: np.array(f(tt, xx, uval)).ravel(), (a, b), xk, method="DOP853",
-                        rtol=1e-12, atol=1e-12, dense_output=True)
+        sol = solve_ivp(
+            lambda tt, xx: np.array(f(tt, xx, uval)).ravel(),
+            (a, b),
+            xk,
+            method="DOP853",
+            rtol=1e-12,
+            atol=1e-12,
+            dense_output=True,
+        )
         pieces.append((a, b, sol.sol))
         xk = sol.y[:, -1]
 
@@ -402,6 +434,7 @@ def _reference_me(es, tu, uk, t_end: float):
             if a <= tq <= b:
                 return s(tq)
         raise ValueError(tq)
+
     return at
 
 
@@ -413,8 +446,16 @@ def _me_input(tt, uu):
 
 def test_me_plant_cvode_matches_casadi_reference(built, es, reference):
     tu, uk, tt, uu = _input_sequence(es, reference, T_END)
-    r = simulate_fmu(str(built["sfjm_plant_me"]), fmi_type="ModelExchange", stop_time=T_END, input=_me_input(tt, uu),
-                     relative_tolerance=1e-10, output_interval=DU, record_events=True, output=list(STATE_NAMES))
+    r = simulate_fmu(
+        str(built["sfjm_plant_me"]),
+        fmi_type="ModelExchange",
+        stop_time=T_END,
+        input=_me_input(tt, uu),
+        relative_tolerance=1e-10,
+        output_interval=DU,
+        record_events=True,
+        output=list(STATE_NAMES),
+    )
     at = _reference_me(es, tu, uk, T_END)
     X = np.stack([r[n] for n in STATE_NAMES], 1)
     err = np.max(np.abs(X - np.array([at(t) for t in r["time"]])))
@@ -422,18 +463,32 @@ def test_me_plant_cvode_matches_casadi_reference(built, es, reference):
     assert err <= 1e-6
     times = r["time"].tolist()
     for T in switch_table(es.scenario).defaults():
-        assert times.count(T) >= 2, f"switch time {T} not hit exactly as an event"   # before/after the event
+        assert times.count(T) >= 2, f"switch time {T} not hit exactly as an event"  # before/after the event
 
 
 def test_me_plant_time_event_follows_switch_parameter(built):
-    r = simulate_fmu(str(built["sfjm_plant_me"]), fmi_type="ModelExchange", stop_time=3.0, output_interval=0.1,
-                     record_events=True, start_values={"switch_u_f_1": 2.345}, output=["theta_m"])
+    r = simulate_fmu(
+        str(built["sfjm_plant_me"]),
+        fmi_type="ModelExchange",
+        stop_time=3.0,
+        output_interval=0.1,
+        record_events=True,
+        start_values={"switch_u_f_1": 2.345},
+        output=["theta_m"],
+    )
     times = r["time"].tolist()
-    assert times.count(2.345) >= 2          # the event moved to the new switch time ...
-    assert times.count(2.0) == 1            # ... and left the default one (2.0 is only an output point)
-    r = simulate_fmu(str(built["sfjm_plant_me"]), fmi_type="ModelExchange", stop_time=3.0, output_interval=0.1,
-                     record_events=True, start_values={"scenario": False}, output=["theta_m"])
-    assert np.all(np.diff(r["time"]) > 0)   # scenario off: no time events anywhere (no repeated time stamps)
+    assert times.count(2.345) >= 2  # the event moved to the new switch time ...
+    assert times.count(2.0) == 1  # ... and left the default one (2.0 is only an output point)
+    r = simulate_fmu(
+        str(built["sfjm_plant_me"]),
+        fmi_type="ModelExchange",
+        stop_time=3.0,
+        output_interval=0.1,
+        record_events=True,
+        start_values={"scenario": False},
+        output=["theta_m"],
+    )
+    assert np.all(np.diff(r["time"]) > 0)  # scenario off: no time events anywhere (no repeated time stamps)
 
 
 def test_fmutool_check_passes(built):
@@ -453,11 +508,23 @@ def test_container_runtime_runs_me_plant_like_fmpy(built, es, reference, tmp_pat
     require_module("fmu_manipulation_toolbox", "fmu-manipulation-toolbox not installed (extra 'fmu')")
     exe = shutil.which("fmucontainer") or str(Path(fmpy.__file__).parents[4] / "bin" / "fmucontainer")
     shutil.copy(built["sfjm_plant_me"], tmp_path)
-    (tmp_path / "c.json").write_text(json.dumps({
-        "name": "sfjm_plant_me_container.fmu", "step_size": es.dt, "auto_input": True, "auto_output": True,
-        "fmu": ["sfjm_plant_me.fmu"]}))
-    out = subprocess.run([exe, "-container", "c.json", "-fmi", "3", "-fmu-directory", str(tmp_path)],
-                         capture_output=True, text=True, cwd=tmp_path)
+    (tmp_path / "c.json").write_text(
+        json.dumps(
+            {
+                "name": "sfjm_plant_me_container.fmu",
+                "step_size": es.dt,
+                "auto_input": True,
+                "auto_output": True,
+                "fmu": ["sfjm_plant_me.fmu"],
+            }
+        )
+    )
+    out = subprocess.run(
+        [exe, "-container", "c.json", "-fmi", "3", "-fmu-directory", str(tmp_path)],
+        capture_output=True,
+        text=True,
+        cwd=tmp_path,
+    )
     container = tmp_path / "sfjm_plant_me_container.fmu"
     assert container.exists(), out.stdout + out.stderr
     md = read_model_description(str(container))
@@ -466,11 +533,23 @@ def test_container_runtime_runs_me_plant_like_fmpy(built, es, reference, tmp_pat
     _, _, tt, uu = _input_sequence(es, reference, T_END)
     sig = np.zeros(len(tt), dtype=[("time", float), (u_in, float)])
     sig["time"], sig[u_in] = tt, uu
-    rc = simulate_fmu(str(container), stop_time=T_END, output_interval=es.dt, input=sig,
-                      start_values={"container.solver": 1}, output=[outs[n] for n in STATE_NAMES])
-    rf = simulate_fmu(str(built["sfjm_plant_me"]), fmi_type="ModelExchange", stop_time=T_END,
-                      input=_me_input(tt, uu), relative_tolerance=1e-10, output_interval=es.dt,
-                      output=list(STATE_NAMES))
+    rc = simulate_fmu(
+        str(container),
+        stop_time=T_END,
+        output_interval=es.dt,
+        input=sig,
+        start_values={"container.solver": 1},
+        output=[outs[n] for n in STATE_NAMES],
+    )
+    rf = simulate_fmu(
+        str(built["sfjm_plant_me"]),
+        fmi_type="ModelExchange",
+        stop_time=T_END,
+        input=_me_input(tt, uu),
+        relative_tolerance=1e-10,
+        output_interval=es.dt,
+        output=list(STATE_NAMES),
+    )
     idx = np.searchsorted(rf["time"], rc["time"], side="right") - 1
     assert np.all(np.abs(rf["time"][idx] - rc["time"]) < 1e-12)
     Xc = np.stack([rc[outs[n]] for n in STATE_NAMES], 1)
@@ -501,8 +580,8 @@ def test_closed_loop_fmu_matches_c_sil(built, es, tmp_path):
 def test_fmus_for_another_plant_reproduce_its_sampled_closed_loop(tmp_path, capsys):
     """`sfjm fmu --params printed --out DIR`: the closed-loop FMU of the printed design reproduces that design's
     sampled closed loop (over 2 s), and its model description names the preset; without --out it is refused."""
-    from codegen.fmu.cli import cmd_fmu
-    from codegen.options import CodegenError
+    from sfjm_codegen.fmu.cli import cmd_fmu
+    from sfjm_codegen.options import CodegenError
 
     assert cmd_fmu(str(tmp_path), "printed") == 0
     es_p = embedded_set("printed")

@@ -7,11 +7,11 @@ import sys
 import numpy as np
 import pytest
 
-from sfjm_sym.design import cmd_design, design_checks
-from sfjm_sym.gains import GainsFileError, check_gains_file, impl_payload, model_hash, paper_payload, write_gains
-from sfjm_sym.lmi import salvage_design
-from sfjm_sym.observer_impl import design_implementable
-from sfjm_sym.params import preset
+from sfjm_sym.design.gains import GainsFileError, check_gains_file, impl_payload, model_hash, paper_payload, write_gains
+from sfjm_sym.design.lmi import salvage_design
+from sfjm_sym.design.payload import cmd_design, design_checks
+from sfjm_sym.model.params import preset
+from sfjm_sym.observers.implementable import design_implementable
 
 
 @pytest.fixture(scope="module")
@@ -29,9 +29,11 @@ def test_round_trip_holds(files):
 
 
 def test_check_is_numpy_only(files):
-    code = ("import sys; from sfjm_sym.gains import check_gains_file; "
-            f"assert check_gains_file({str(files[0])!r}) == []; assert check_gains_file({str(files[1])!r}) == []; "
-            "assert 'cvxpy' not in sys.modules, 'cvxpy imported'")
+    code = (
+        "import sys; from sfjm_sym.design.gains import check_gains_file; "
+        f"assert check_gains_file({str(files[0])!r}) == []; assert check_gains_file({str(files[1])!r}) == []; "
+        "assert 'cvxpy' not in sys.modules, 'cvxpy imported'"
+    )
     subprocess.run([sys.executable, "-c", code], check=True, cwd=str(files[0].parent.parent))
 
 
@@ -46,6 +48,7 @@ def _edit(path, tmp_path, fn, name="edited.json"):
 def test_tampered_gain_detected(files, tmp_path):
     def bump(d):
         d["gains"]["H2"][5][2] *= -1.0
+
     problems = check_gains_file(_edit(files[0], tmp_path, bump))
     assert any("LMI max eigenvalue" in p for p in problems)
 
@@ -53,26 +56,31 @@ def test_tampered_gain_detected(files, tmp_path):
 def test_model_hash_mismatch(files, tmp_path):
     def other(d):
         d["params"]["a41"] = 1.95
+
     problems = check_gains_file(_edit(files[1], tmp_path, other))
     assert any("model_hash" in p for p in problems)
     assert any("param_vector" in p for p in problems)
     assert model_hash("paper", preset("printed")) != model_hash("paper", preset("classic"))
     from dataclasses import replace
+
     rebuilt = replace(preset("classic"), name="classic")  # an equal, separately built Params
     assert rebuilt is not preset("classic")
     assert model_hash("paper", rebuilt) == model_hash("paper", preset("classic"))
     assert model_hash("paper", preset("classic")) != model_hash("implementable", preset("classic"))
 
 
-@pytest.mark.parametrize("edit,field", [
-    (lambda d: d.pop("gains"), "gains"),
-    (lambda d: d["gains"].pop("H1"), "gains.H1"),
-    (lambda d: d["gains"].__setitem__("L", [[1.2]]), "gains.L"),
-    (lambda d: d["certified"].__setitem__("decay", -1), "certified.decay"),
-    (lambda d: d.__setitem__("scheme", "magic"), "scheme"),
-    (lambda d: d["params"].__setitem__("a31", "x"), "params"),
-    (lambda d: d["certified"]["P_a"][0].__setitem__(0, "nan"), "certified.P_a"),
-])
+@pytest.mark.parametrize(
+    "edit,field",
+    [
+        (lambda d: d.pop("gains"), "gains"),
+        (lambda d: d["gains"].pop("H1"), "gains.H1"),
+        (lambda d: d["gains"].__setitem__("L", [[1.2]]), "gains.L"),
+        (lambda d: d["certified"].__setitem__("decay", -1), "certified.decay"),
+        (lambda d: d.__setitem__("scheme", "magic"), "scheme"),
+        (lambda d: d["params"].__setitem__("a31", "x"), "params"),
+        (lambda d: d["certified"]["P_a"][0].__setitem__(0, "nan"), "certified.P_a"),
+    ],
+)
 def test_malformed_names_field(files, tmp_path, edit, field):
     bad = _edit(files[0], tmp_path, edit)
     with pytest.raises(GainsFileError, match=field.replace(".", r"\.")):
@@ -97,7 +105,8 @@ def test_cmd_design_exit_codes(tmp_path, capsys):
     assert cmd_design("paper", preset("printed"), 100.0, None, None, True) == 3
     assert json.loads(capsys.readouterr().out.strip().splitlines()[-1])["feasible"] is False
     assert cmd_design("implementable", preset("classic"), None, None, None, True) == 0
-    from sfjm_sym.errors import SfjmError
+    from sfjm_sym.core.errors import SfjmError
+
     with pytest.raises(SfjmError, match="scheme"):
         cmd_design("magic", preset("printed"), None, None, None, False)
     with pytest.raises(SfjmError, match="decay"):
@@ -107,6 +116,7 @@ def test_cmd_design_exit_codes(tmp_path, capsys):
 def test_cmd_design_check_failing_file(files, tmp_path, capsys):
     def bump(d):
         d["gains"]["L"][0][0] = 0.0
+
     bad = _edit(files[1], tmp_path, bump)
     assert cmd_design("implementable", preset("classic"), None, None, str(bad), False) == 1
     assert "DOES NOT HOLD" in capsys.readouterr().out
@@ -114,8 +124,13 @@ def test_cmd_design_check_failing_file(files, tmp_path, capsys):
 
 def test_design_checks_statuses():
     checks = {c.id: c for c in design_checks(preset("printed"))}
-    for cid, err in [("E10.dimensions", "E10"), ("E11.e_w_zero_eigenvalue", "E11"),
-                     ("E13.lmi31_infeasible", "E13"), ("E13.printed_gains_lmi31", "E13"), ("E14.theorem3_4", "E14")]:
+    for cid, err in [
+        ("E10.dimensions", "E10"),
+        ("E11.e_w_zero_eigenvalue", "E11"),
+        ("E13.lmi31_infeasible", "E13"),
+        ("E13.printed_gains_lmi31", "E13"),
+        ("E14.theorem3_4", "E14"),
+    ]:
         assert checks[cid].status == "erratum-confirmed" and checks[cid].erratum == err
     assert checks["T2.printed_gains_hurwitz"].status == "holds"
     assert checks["T2.salvage_design"].status == "holds"

@@ -3,12 +3,20 @@
 import numpy as np
 import pytest
 
-from sfjm_sym.errors import SfjmError
-from sfjm_sym.lmi import (
-    LMI31_LABELS, PRINTED_GAINS, InfeasibleDesign, lmi31_certificate, lmi31_matrix, observer_matrices,
-    printed_gains_check, salvage_design, salvage_lmi_matrix, tau_bound_theorem3,
+from sfjm_sym.core.errors import SfjmError
+from sfjm_sym.design.lmi import (
+    LMI31_LABELS,
+    PRINTED_GAINS,
+    InfeasibleDesign,
+    lmi31_certificate,
+    lmi31_matrix,
+    observer_matrices,
+    printed_gains_check,
+    salvage_design,
+    salvage_lmi_matrix,
+    tau_bound_theorem3,
 )
-from sfjm_sym.params import preset
+from sfjm_sym.model.params import preset
 
 
 @pytest.mark.parametrize("name", ["printed", "classic"])
@@ -34,8 +42,15 @@ def test_zero_diagonal_is_exact_dual_certificate():
     rng = np.random.default_rng(5)
     for _ in range(10):
         a, b, c = rng.normal(size=(2, 2)), rng.normal(size=(6, 6)), rng.normal(size=(2, 2))
-        M = lmi31_matrix(mats, a @ a.T + np.eye(2), b @ b.T + np.eye(6), c @ c.T + np.eye(2),
-                         rng.normal(size=(2, 1)) * 10, rng.normal(size=(6, 3)) * 10, rng.normal(size=(2, 1)) * 10)
+        M = lmi31_matrix(
+            mats,
+            a @ a.T + np.eye(2),
+            b @ b.T + np.eye(6),
+            c @ c.T + np.eye(2),
+            rng.normal(size=(2, 1)) * 10,
+            rng.normal(size=(6, 3)) * 10,
+            rng.normal(size=(2, 1)) * 10,
+        )
         assert M[k, k] == 0.0
         # hence the LMI is never negative definite
         assert np.max(np.linalg.eigvalsh(M)) >= 0.0
@@ -102,8 +117,12 @@ def test_tau_bound_and_E14():
     Pa = PRINTED_GAINS["P_a"]
     Qa = np.zeros((6, 6))
     Qa[1, 1] = 3.33**2
-    manual = (np.linalg.norm(b["A_1q"], 2) + 0.5 * np.linalg.norm(np.linalg.solve(Pa, Qa), 2)
-              + 0.5 * np.linalg.norm(b["M1_bar"] @ b["M1_bar"].T @ Pa, 2) + 1) / np.linalg.norm(b["B_f"], 2)
+    manual = (
+        np.linalg.norm(b["A_1q"], 2)
+        + 0.5 * np.linalg.norm(np.linalg.solve(Pa, Qa), 2)
+        + 0.5 * np.linalg.norm(b["M1_bar"] @ b["M1_bar"].T @ Pa, 2)
+        + 1
+    ) / np.linalg.norm(b["B_f"], 2)
     assert tb["tau_bound"] == pytest.approx(manual)
     assert tb["tau_bound"] > 7  # the paper's tau = 7 does not satisfy its own bound with the printed P_a
 

@@ -4,11 +4,11 @@ import casadi as cs
 import numpy as np
 import pytest
 
-from sfjm_sym.delta_f import delta_f_corrected, delta_f_printed, param_vector, physical_symbols
-from sfjm_sym.errors import ShapeError
-from sfjm_sym.model import EXO_NAMES, SFJMModel, default_model
-from sfjm_sym.params import TABLE1_PHYSICAL, preset
-from sfjm_sym.printed import PRINTED
+from sfjm_sym.core.errors import ShapeError
+from sfjm_sym.model.delta_f import delta_f_corrected, delta_f_printed, param_vector, physical_symbols
+from sfjm_sym.model.params import TABLE1_PHYSICAL, preset
+from sfjm_sym.model.plant import EXO_NAMES, SFJMModel, default_model
+from sfjm_sym.model.printed import PRINTED
 
 
 def plant_numpy(x, u, w, ph):
@@ -16,12 +16,14 @@ def plant_numpy(x, u, w, ph):
     u_f, d_m, d_l, _u_s, _d_s, dk, dJm, dJl = w
     Jm, Jl = ph.J_m + dJm, ph.J_l + dJl
     k = ph.k + dk
-    return np.array([
-        x[2],
-        x[3],
-        k / Jm * (x[1] - x[0]) - ph.G / Jm * x[2] + ph.k_tau / Jm * (u + u_f) + d_m,
-        -k / Jl * (x[1] - x[0]) - ph.m * ph.g * ph.q / Jl * np.sin(x[1]) + d_l,
-    ])
+    return np.array(
+        [
+            x[2],
+            x[3],
+            k / Jm * (x[1] - x[0]) - ph.G / Jm * x[2] + ph.k_tau / Jm * (u + u_f) + d_m,
+            -k / Jl * (x[1] - x[0]) - ph.m * ph.g * ph.q / Jl * np.sin(x[1]) + d_l,
+        ]
+    )
 
 
 def test_printed_matrices_from_jacobians():
@@ -33,8 +35,14 @@ def test_printed_matrices_from_jacobians():
 def test_table1_matrices_equal_physics():
     ph = TABLE1_PHYSICAL
     lf = default_model().linear_form(preset("table1"))
-    A = np.array([[0, 0, 1, 0], [0, 0, 0, 1],
-                  [-ph.k / ph.J_m, ph.k / ph.J_m, -ph.G / ph.J_m, 0], [ph.k / ph.J_l, -ph.k / ph.J_l, 0, 0]])
+    A = np.array(
+        [
+            [0, 0, 1, 0],
+            [0, 0, 0, 1],
+            [-ph.k / ph.J_m, ph.k / ph.J_m, -ph.G / ph.J_m, 0],
+            [ph.k / ph.J_l, -ph.k / ph.J_l, 0, 0],
+        ]
+    )
     np.testing.assert_allclose(lf.A, A, rtol=1e-15, atol=0)
     np.testing.assert_allclose(lf.B.ravel(), [0, 0, ph.k_tau / ph.J_m, 0], rtol=1e-15)
     np.testing.assert_array_equal(lf.B_a[:, 0], [0, 0, 1, 0])
@@ -51,9 +59,9 @@ def test_plant_matches_independent_physics():
         x = rng.normal(size=4)
         u = rng.normal()
         w = rng.normal(size=8) * 0.3
-        w[5] = rng.uniform(-0.1, 0.3)           # Δk
-        w[6] = rng.uniform(-1e-3, 1e-3)          # ΔJ_m
-        w[7] = rng.uniform(-2e-3, 2e-3)          # ΔJ_l
+        w[5] = rng.uniform(-0.1, 0.3)  # Δk
+        w[6] = rng.uniform(-1e-3, 1e-3)  # ΔJ_m
+        w[7] = rng.uniform(-2e-3, 2e-3)  # ΔJ_l
         got = np.array(f(0.0, x, u, w, p).full()).ravel()
         np.testing.assert_allclose(got, plant_numpy(x, u, w, ph), rtol=1e-12, atol=1e-12)
 
@@ -82,7 +90,9 @@ def test_delta_f_is_remainder_and_gravity_split():
         np.testing.assert_allclose(g, [0, 0, 0, -3.33 * np.sin(x[1])], atol=1e-15)
     w0 = np.zeros(8)
     _, _, dfu0, _ = fun(rng.normal(size=4), 0.3, w0, preset("classic").vector())
-    np.testing.assert_allclose(np.array(dfu0.full()).ravel(), 0, atol=1e-13)  # no uncertainty: observer knows all of delta f
+    np.testing.assert_allclose(
+        np.array(dfu0.full()).ravel(), 0, atol=1e-13
+    )  # no uncertainty: observer knows all of delta f
 
 
 def _delta_f_numeric(expr, m, s, ph, x, u, w):
@@ -99,7 +109,8 @@ def test_delta_f_corrected_reproduces_eq2_printed_does_not():
     w = np.array([0.2, 0.0, 0.0, 0.0, 0.0, 0.05, 4e-4, -1e-3])
     r = _delta_f_numeric(rem, m, s, ph, x, u, w)
     # independent: eq (2) minus the nominal linear part, in numpy
-    lin_w = w.copy(); lin_w[5:] = 0
+    lin_w = w.copy()
+    lin_w[5:] = 0
     nominal_lin = plant_numpy(x, u, lin_w, ph) - np.array([0, 0, 0, -ph.m * ph.g * ph.q / ph.J_l * np.sin(x[1])])
     np.testing.assert_allclose(r, plant_numpy(x, u, w, ph) - nominal_lin, rtol=1e-10, atol=1e-10)
     corrected = _delta_f_numeric(delta_f_corrected(m.x, m.u, m.w, s), m, s, ph, x, u, w)

@@ -4,13 +4,17 @@ import numpy as np
 import pytest
 import scipy.linalg as sla
 
-from sfjm_sym.errors import SfjmError
-from sfjm_sym.observer_impl import (
-    decay_lmi_normalized_max_eig, design_implementable, impl_matrices,
-    implementable_observer_function, open_loop_run, zero_limit,
+from sfjm_sym.control.tuning import tuning_for
+from sfjm_sym.core.errors import SfjmError
+from sfjm_sym.model.params import preset
+from sfjm_sym.observers.implementable import (
+    decay_lmi_normalized_max_eig,
+    design_implementable,
+    impl_matrices,
+    implementable_observer_function,
+    open_loop_run,
+    zero_limit,
 )
-from sfjm_sym.params import preset
-from sfjm_sym.tuning import tuning_for
 
 
 @pytest.mark.parametrize("name", ["printed", "classic"])
@@ -55,7 +59,7 @@ def test_interpolation_independent_of_gain():
     p = preset("classic")
     m = impl_matrices(p)
     z = zero_limit(p, q_grid=())
-    from sfjm_sym.diagnose import invariant_zeros, unknown_input_system
+    from sfjm_sym.structure.diagnose import invariant_zeros, unknown_input_system
 
     zz = [q for q in invariant_zeros(unknown_input_system(p, virtual=True)) if q["re"] > 0][0]
     w0 = np.array([zz["w0"][k] for k in ("v", "d_l", "u_s", "d_s")])

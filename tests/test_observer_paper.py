@@ -4,17 +4,18 @@ import casadi as cs
 import numpy as np
 import pytest
 
-from sfjm_sym.augmented import augmented_system
-from sfjm_sym.errors import SfjmError
-from sfjm_sym.lmi import PRINTED_GAINS as G
-from sfjm_sym.observer_paper import PaperObserverGains, paper_observer
-from sfjm_sym.params import preset
+from sfjm_sym.core.errors import SfjmError
+from sfjm_sym.design.lmi import PRINTED_GAINS as G
+from sfjm_sym.model.params import preset
+from sfjm_sym.observers.paper import PaperObserverGains, paper_observer
+from sfjm_sym.structure.augmented import augmented_system
 
 
 @pytest.fixture(scope="module")
 def obs():
-    return paper_observer(PaperObserverGains(G["H1"], G["H2"], G["L"], G["P_a"], G["P_w"], f_star=15.0, d_star=10.0,
-                                             alpha_c=0.05))
+    return paper_observer(
+        PaperObserverGains(G["H1"], G["H2"], G["L"], G["P_a"], G["P_w"], f_star=15.0, d_star=10.0, alpha_c=0.05)
+    )
 
 
 def test_signature_names_oracle(obs):
@@ -38,7 +39,13 @@ def _numpy_observer(b, xo, sp, sq, u, zq_true, dp_true, p, gains, fs=15.0, ds=10
     de = Pw.T @ ew / (np.linalg.norm(Pw.T @ ew) + ac) * (ds + wd)
     zpd = b["A_p"] @ zp + b["A_2p"] @ zq + b["E_p"] @ dph + b["M2_bar"] @ grav + H1 @ (sp - b["C_p"] @ zp)
     LC = L @ b["C_p"]
-    gd = -LC @ b["E_p"] @ g - LC @ b["E_p"] @ L @ sp - LC @ b["A_p"] @ zp - LC @ (b["A_2p"] @ zq + b["M2_bar"] @ grav) + de
+    gd = (
+        -LC @ b["E_p"] @ g
+        - LC @ b["E_p"] @ L @ sp
+        - LC @ b["A_p"] @ zp
+        - LC @ (b["A_2p"] @ zq + b["M2_bar"] @ grav)
+        + de
+    )
     zqd = b["A_q"] @ zq + b["A_1q"] @ zp + b["B_f"] @ fq + H2 @ (sq - b["C_q"] @ zq) + b["B_q"] @ u + b["M1_bar"] @ grav
     return np.concatenate([zpd, gd, zqd]), fq, dph
 
@@ -80,7 +87,10 @@ def test_error_dynamics_27_29(obs):
         dph = np.array(o[2]).ravel()
         delta = np.array(o[4]).ravel()
         ep, eq, ew = zp - xo[:2], zq - xo[4:], dp - dph
-        x, xh = np.array(aug.x_of_xi(cs.DM(xi))).ravel(), np.array(aug.x_of_xi(cs.DM(np.concatenate([xo[:2], xo[4:]])))).ravel()
+        x, xh = (
+            np.array(aug.x_of_xi(cs.DM(xi))).ravel(),
+            np.array(aug.x_of_xi(cs.DM(np.concatenate([xo[:2], xo[4:]])))).ravel(),
+        )
         dft = np.array([0, 0, 0, -p[4] * (np.sin(x[1]) - np.sin(xh[1]))])
         rhs27 = (b["A_p"] - H1 @ b["C_p"]) @ ep + b["A_2p"] @ eq + b["E_p"] @ ew + b["M2_bar"] @ dft
         np.testing.assert_allclose(xi_dot[:2] - xo_dot[:2], rhs27, atol=1e-10)
@@ -90,8 +100,9 @@ def test_error_dynamics_27_29(obs):
 
 
 def test_discontinuous_variant_zero_at_zero():
-    o = paper_observer(PaperObserverGains(G["H1"], G["H2"], G["L"], G["P_a"], G["P_w"], f_star=15.0, d_star=10.0,
-                                         alpha_c=0.0))
+    o = paper_observer(
+        PaperObserverGains(G["H1"], G["H2"], G["L"], G["P_a"], G["P_w"], f_star=15.0, d_star=10.0, alpha_c=0.0)
+    )
     p = preset("printed").vector()
     xo = np.zeros(10)
     r = o.function(0.0, xo, 0.0, np.zeros(3), 0.0, p, np.zeros(6), np.zeros(2))

@@ -5,8 +5,8 @@ import math
 
 import pytest
 
-from sfjm_sym.errors import ParameterError
-from sfjm_sym.params import PARAM_NAMES, PRESETS, Params, PhysicalParams, load_params, preset
+from sfjm_sym.core.errors import ParameterError
+from sfjm_sym.model.params import PARAM_NAMES, PRESETS, Params, PhysicalParams, load_params, preset
 
 
 def test_presets_values():
@@ -68,7 +68,7 @@ def test_files(tmp_path):
     bad.write_text("a31 = 1.0\n")
     with pytest.raises(ParameterError, match="missing key"):
         load_params(bad)
-    bad.write_text('[physical]\nJ_m = 1.0\n')
+    bad.write_text("[physical]\nJ_m = 1.0\n")
     with pytest.raises(ParameterError, match=r"missing key\(s\) \['J_l'"):
         load_params(bad)
     with pytest.raises(ParameterError, match="does not exist"):
@@ -90,8 +90,8 @@ def test_frozen():
 def test_parameter_files_keep_their_base_tuning_and_a_path_free_name(tmp_path):
     """A file with base = "printed" uses printed's tuning (not classic's, which would diverge on a soft
     spring); a [physical] file may name one; the default name is the file's stem, however the path is spelled."""
-    from sfjm_sym.params import PRESET_NAMES
-    from sfjm_sym.tuning import TUNINGS, tuning_for
+    from sfjm_sym.control.tuning import TUNINGS, tuning_for
+    from sfjm_sym.model.params import PRESET_NAMES
 
     assert set(PRESET_NAMES) == set(PRESETS) == set(TUNINGS)
     f = tmp_path / "soft.toml"
@@ -101,8 +101,10 @@ def test_parameter_files_keep_their_base_tuning_and_a_path_free_name(tmp_path):
     assert tuning_for(p) is TUNINGS["printed"] and tuning_for(p) != TUNINGS["classic"]
     assert load_params(str(tmp_path / "." / "soft.toml")) == p  # spelling of the path does not matter
     g = tmp_path / "heavy.toml"
-    g.write_text('tuning_base = "table1"\n[physical]\nJ_m = 3.7e-3\nJ_l = 9.3e-3\nm = 0.21\nq = 0.155\nk = 0.18\n'
-                 'G = 4.6e-3\nk_tau = 0.08\n')
+    g.write_text(
+        'tuning_base = "table1"\n[physical]\nJ_m = 3.7e-3\nJ_l = 9.3e-3\nm = 0.21\nq = 0.155\nk = 0.18\n'
+        "G = 4.6e-3\nk_tau = 0.08\n"
+    )
     assert tuning_for(load_params(g)) is TUNINGS["table1"]
     g.write_text('base = "classic"\ntuning_base = "stiff"\n')
     with pytest.raises(ParameterError, match=r"tuning_base='stiff'; valid: printed, classic, table1"):

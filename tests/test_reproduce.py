@@ -6,9 +6,9 @@ import math
 import numpy as np
 import pytest
 
-from sfjm_sym.held_out import case1_at
-from sfjm_sym.params import preset
-from sfjm_sym.scenarios import ScenarioError, load_scenario
+from sfjm_sym.analysis.held_out import case1_at
+from sfjm_sym.model.params import preset
+from sfjm_sym.scenarios.scenario import ScenarioError, load_scenario
 
 
 def test_case1_at_half_pi_is_case1_corrected():
@@ -25,14 +25,19 @@ def test_case1_at_half_pi_is_case1_corrected():
 def test_held_out_verdicts_loss_tie_win_and_divergence():
     """Angle by angle against the better baseline: worse by > 0.1 % is lost, within 0.1 % a tie, a diverged
     baseline is left out, a diverged own run has no comparison."""
-    from sfjm_sym.held_out import held_out_verdicts
+    from sfjm_sym.analysis.held_out import held_out_verdicts
 
     def row(scheme, m, l, omega=1.0, status="ok"):
         return {"preset": "p", "omega": omega, "scheme": scheme, "status": status, "theta_m_rms": m, "theta_l_rms": l}
 
-    rows = [row("implementable", 0.20, 0.10005), row("lqr", 0.15, 0.10), row("smc", 0.30, 0.12),
-            row("lqr", 0.01, 0.01, status="diverged"),  # never the "best"
-            row("implementable", 0.1, 0.1, omega=2.0, status="diverged"), row("lqr", 0.2, 0.2, omega=2.0)]
+    rows = [
+        row("implementable", 0.20, 0.10005),
+        row("lqr", 0.15, 0.10),
+        row("smc", 0.30, 0.12),
+        row("lqr", 0.01, 0.01, status="diverged"),  # never the "best"
+        row("implementable", 0.1, 0.1, omega=2.0, status="diverged"),
+        row("lqr", 0.2, 0.2, omega=2.0),
+    ]
     v1, v2 = held_out_verdicts(rows)
     assert v1["lost"] == ["theta_m_rms"] and v1["best"]["theta_m_rms"] == (0.15, "lqr")
     assert set(v1["ties"]) == {"theta_l_rms"} and v1["ties"]["theta_l_rms"] == pytest.approx(5e-4)
@@ -45,15 +50,25 @@ def test_held_out_verdicts_loss_tie_win_and_divergence():
 def test_reproduce_end_to_end(tmp_path, capsys):
     """Exit 0; every stage's data, figures and report; the report's verdicts are the issue's acceptance
     (implementable beats both baselines in all 16 comparisons) and it reports the held-out check."""
-    from sfjm_sym.reproduce import PRESET_ORDER, SCENARIOS, SCHEME_ORDER, reproduce
+    from sfjm_sym.report.reproduce import PRESET_ORDER, SCENARIOS, SCHEME_ORDER, reproduce
 
     assert reproduce(tmp_path) == 0
     report = (tmp_path / "report.md").read_text()
-    for section in ("## verify", "## diagnose", "## design", "## embedded C", "## FMUs",
-                    "## closed-loop simulations", "## held-out reference frequencies"):
+    for section in (
+        "## verify",
+        "## diagnose",
+        "## design",
+        "## embedded C",
+        "## FMUs",
+        "## closed-loop simulations",
+        "## held-out reference frequencies",
+    ):
         assert section in report, section
-    verdicts = [line for line in report.splitlines() if line.startswith("| case") and "vs" not in line
-                and ("beats" in line or "loses" in line or "diverged" in line)]
+    verdicts = [
+        line
+        for line in report.splitlines()
+        if line.startswith("| case") and "vs" not in line and ("beats" in line or "loses" in line or "diverged" in line)
+    ]
     assert len(verdicts) == len(SCENARIOS) * len(PRESET_ORDER)
     assert all(line.count("beats on θ_m and θ_l") == 2 for line in verdicts), verdicts
     summary = json.loads((tmp_path / "summary.json").read_text())
@@ -63,20 +78,25 @@ def test_reproduce_end_to_end(tmp_path, capsys):
     assert (tmp_path / "held_out" / "held_out.png").stat().st_size > 10_000
     figs = list((tmp_path / "figures").rglob("*.png"))
     assert len(figs) == len(PRESET_ORDER) * (2 * 5 + 2 * 11)  # Figs 2-5 + u per Case 1 scenario, 6-15 + v per Case 2
-    n = (len(summary["stages"]) - 2  # verify .. fmu (simulate and held_out are counted per run)
-         + len(SCENARIOS) * len(SCHEME_ORDER) * len(PRESET_ORDER) + 2 * len(PRESET_ORDER)  # runs + Case 1 optima
-         + len(summary["stages"]["held_out"]["result"]["rows"]) + 1)  # held-out runs + the report
+    n = (
+        len(summary["stages"])
+        - 2  # verify .. fmu (simulate and held_out are counted per run)
+        + len(SCENARIOS) * len(SCHEME_ORDER) * len(PRESET_ORDER)
+        + 2 * len(PRESET_ORDER)  # runs + Case 1 optima
+        + len(summary["stages"]["held_out"]["result"]["rows"])
+        + 1
+    )  # held-out runs + the report
     assert f"[{n}/{n}] report" in capsys.readouterr().out  # progress reached the end
 
 
 def test_reproduce_reports_divergence_and_other_failures_apart(tmp_path, monkeypatch):
     """A run that diverges (SimulationError) is 'diverged'; any other sfjm error (e.g. a design that cannot be
     made) is 'failed', not passed off as a divergence; the tables and the report list both with their errors."""
-    import sfjm_sym.consistency as consistency
-    import sfjm_sym.schemes as schemes
-    from sfjm_sym import reproduce as rp
-    from sfjm_sym.errors import ParameterError
-    from sfjm_sym.simulate import SimulationError
+    import sfjm_sym.analysis.best_possible as consistency
+    import sfjm_sym.simulation.schemes as schemes
+    from sfjm_sym.core.errors import ParameterError
+    from sfjm_sym.report import reproduce as rp
+    from sfjm_sym.simulation.simulate import SimulationError
 
     def fake_run(sc, name, params, **kw):
         if name == "implementable":

@@ -1,4 +1,4 @@
-"""Scenarios as data (sfjm_sym.scenarios): built-ins vs the paper, E17/E18, loading and errors."""
+"""Scenarios as data (sfjm_sym.scenarios.scenario): built-ins vs the paper, E17/E18, loading and errors."""
 
 from __future__ import annotations
 
@@ -9,9 +9,9 @@ import casadi as cs
 import numpy as np
 import pytest
 
-from sfjm_sym.model import EXO_NAMES, default_model
-from sfjm_sym.params import preset
-from sfjm_sym.scenarios import (
+from sfjm_sym.model.params import preset
+from sfjm_sym.model.plant import EXO_NAMES, default_model
+from sfjm_sym.scenarios.scenario import (
     REFERENCE_NAMES,
     ExplicitReferences,
     InverseDynamicsReferences,
@@ -22,7 +22,7 @@ from sfjm_sym.scenarios import (
     load_scenario,
     scenario_from_dict,
 )
-from sfjm_sym.signals import Constant, Segment, Signal, Sin
+from sfjm_sym.scenarios.signals import Constant, Segment, Signal, Sin
 
 BUILTINS = ("case1-printed", "case1-corrected", "case2-printed", "case2-consistent")
 PI = math.pi
@@ -38,13 +38,24 @@ def pw(t: float, pieces) -> float:
 
 
 PAPER_CASE2 = {
-    "u_f": [(0, 2, lambda t: 0.0), (2, 3, lambda t: 0.6 * math.sin(PI * t)), (3, 14, lambda t: 0.0),
-            (14, 20, lambda t: 0.6 * math.sin(PI * t))],
+    "u_f": [
+        (0, 2, lambda t: 0.0),
+        (2, 3, lambda t: 0.6 * math.sin(PI * t)),
+        (3, 14, lambda t: 0.0),
+        (14, 20, lambda t: 0.6 * math.sin(PI * t)),
+    ],
     "u_s": [(0, 4, lambda t: 0.0), (4, 10, lambda t: 2 * math.cos(3 * t)), (10, 20, lambda t: 1.0)],
-    "d_m": [(0, 8, lambda t: 2 * math.sin(3 * t) + math.exp(0.1 * t)), (8, 10, lambda t: math.exp(0.1 * t)),
-            (10, 20, lambda t: 2.0)],
-    "d_l": [(0, 8, lambda t: 5 * math.sin(2 * t)), (8, 13, lambda t: 0.6 * math.sin(t)),
-            (13, 15, lambda t: 0.002 * t), (15, 20, lambda t: 0.0)],
+    "d_m": [
+        (0, 8, lambda t: 2 * math.sin(3 * t) + math.exp(0.1 * t)),
+        (8, 10, lambda t: math.exp(0.1 * t)),
+        (10, 20, lambda t: 2.0),
+    ],
+    "d_l": [
+        (0, 8, lambda t: 5 * math.sin(2 * t)),
+        (8, 13, lambda t: 0.6 * math.sin(t)),
+        (13, 15, lambda t: 0.002 * t),
+        (15, 20, lambda t: 0.0),
+    ],
     "d_s": [(0, 9, lambda t: 3 * math.sin(PI * t)), (9, 14, lambda t: t), (14, 20, lambda t: 1.0)],
     "dk": [(0, 20, lambda t: 0.25 * math.exp(-t))],
     "dJ_m": [],
@@ -300,7 +311,12 @@ def test_good_file_loads(tmp_path):
 @pytest.mark.parametrize(
     "old, new, key, hint",
     [
-        ('kind = "sin"', 'kind = "sinus"', "signals.d_m[1].terms[0].kind", "valid kinds: constant, sin, cos, exp, polynomial"),
+        (
+            'kind = "sin"',
+            'kind = "sinus"',
+            "signals.d_m[1].terms[0].kind",
+            "valid kinds: constant, sin, cos, exp, polynomial",
+        ),
         ("t0 = 1.0", "t0 = 0.5", "signals.d_m[1].t0", "overlaps"),
         ("t_end = 10.0", "t_end = nan", "t_end", "finite number > 0"),
         ("t_end = 10.0", "", "t_end", "missing"),

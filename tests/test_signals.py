@@ -1,4 +1,4 @@
-"""Piecewise signals (sfjm_sym.signals): values, exact derivatives, breakpoints, data errors."""
+"""Piecewise signals (sfjm_sym.scenarios.signals): values, exact derivatives, breakpoints, data errors."""
 
 from __future__ import annotations
 
@@ -13,8 +13,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.differentiate import derivative as scipy_derivative
 
-from sfjm_sym.errors import SfjmError
-from sfjm_sym.signals import (
+from sfjm_sym.core.errors import SfjmError
+from sfjm_sym.scenarios.signals import (
     ZERO,
     Constant,
     Cos,

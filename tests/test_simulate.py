@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 
-from sfjm_sym.baselines import ConventionalSMC, LQRIntegral
-from sfjm_sym.params import preset
-from sfjm_sym.scenarios import load_scenario
-from sfjm_sym.simulate import SimulationError, closed_loop, metrics, simulate, simulate_reference
+from sfjm_sym.model.params import preset
+from sfjm_sym.scenarios.scenario import load_scenario
+from sfjm_sym.simulation.baselines import ConventionalSMC, LQRIntegral
+from sfjm_sym.simulation.simulate import SimulationError, closed_loop, metrics, simulate, simulate_reference
 
 
 def _away_from_switches(t, brk, margin):
@@ -16,11 +16,18 @@ def _away_from_switches(t, brk, margin):
     return ok
 
 
-@pytest.mark.parametrize("scen,scheme", [("case1-corrected", "lqr"), ("case2-consistent", "lqr"),
-                                         ("case2-printed", "smc"), ("case2-consistent", "implementable"),
-                                         ("case1-corrected", "implementable")])
+@pytest.mark.parametrize(
+    "scen,scheme",
+    [
+        ("case1-corrected", "lqr"),
+        ("case2-consistent", "lqr"),
+        ("case2-printed", "smc"),
+        ("case2-consistent", "implementable"),
+        ("case1-corrected", "implementable"),
+    ],
+)
 def test_rk4_matches_variable_step_reference(scen, scheme):
-    from sfjm_sym.schemes import make_scheme
+    from sfjm_sym.simulation.schemes import make_scheme
 
     p = preset("classic")
     sc = load_scenario(scen)

@@ -1,4 +1,4 @@
-"""`sfjm tune-surface` / :func:`sfjm_sym.surface_search.search_surface`: the zero-dynamics search of docs/tuning.md."""
+"""`sfjm tune-surface` / :func:`sfjm_sym.analysis.surface_search.search_surface`: the zero-dynamics search of docs/tuning.md."""
 
 import json
 import subprocess
@@ -7,14 +7,14 @@ import sys
 import numpy as np
 import pytest
 
-from sfjm_sym.controller import zero_dynamics_check, zero_dynamics_gains
-from sfjm_sym.errors import ParameterError
-from sfjm_sym.params import preset
-from sfjm_sym.scenarios import load_scenario
-from sfjm_sym.schemes import run_scheme
-from sfjm_sym.simulate import metrics
-from sfjm_sym.surface_search import search_surface, with_surface, write_tuning_file
-from sfjm_sym.tuning import load_tuning, tuning_for
+from sfjm_sym.analysis.surface_search import search_surface, with_surface, write_tuning_file
+from sfjm_sym.control.sliding_mode import zero_dynamics_check, zero_dynamics_gains
+from sfjm_sym.control.tuning import load_tuning, tuning_for
+from sfjm_sym.core.errors import ParameterError
+from sfjm_sym.model.params import preset
+from sfjm_sym.scenarios.scenario import load_scenario
+from sfjm_sym.simulation.schemes import run_scheme
+from sfjm_sym.simulation.simulate import metrics
 
 P = preset("printed")
 
@@ -53,8 +53,8 @@ def test_budget_start_and_robustness_with_a_fake_objective(monkeypatch):
     never simulated; diverged candidates (inf) are skipped, and if every one diverges the search says so."""
     import math
 
-    import sfjm_sym.surface_search as ss
-    from sfjm_sym.errors import SfjmError
+    import sfjm_sym.analysis.surface_search as ss
+    from sfjm_sym.core.errors import SfjmError
 
     calls = []
     monkeypatch.setattr(ss, "_references", lambda params, names, limits: {n: [1.0, 1.0] for n in names})
@@ -86,33 +86,55 @@ def test_search_rejects_bad_input():
         search_surface(P, limits={"case1-printed": (float("inf"), 1.0)})
     with pytest.raises(ParameterError, match=r"\['case1-corrected'\] given both"):
         search_surface(P, ["case1-corrected"], limits={"case1-corrected": (0.2, 0.1)})
-    from sfjm_sym.scenarios import ScenarioError
+    from sfjm_sym.scenarios.scenario import ScenarioError
 
     with pytest.raises(ScenarioError, match="unknown scenario 'nosuch'"):
         search_surface(P, ["case1-corrected"], limits={"nosuch": (1.0, 2.0)})
 
 
 def test_cli_start_and_limit_errors_are_one_line():
-    for args, needle in ((["--start", "1,2"], "give omega (one number) or a2,a1,a0"),
-                         (["--start", "x"], "give omega (e.g. 12)"),
-                         (["--limit", "case2-consistent=0.06"], "SCENARIO=THETA_M_CAP,THETA_L_CAP"),
-                         (["--limit", "x=1,2"], "unknown scenario 'x'"),
-                         (["-o", "/nonexistent/dir/t.toml"], "does not exist")):
-        r = subprocess.run([sys.executable, "-m", "sfjm_sym", "tune-surface", *args, "--evals", "1"],
-                           capture_output=True, text=True)
+    for args, needle in (
+        (["--start", "1,2"], "give omega (one number) or a2,a1,a0"),
+        (["--start", "x"], "give omega (e.g. 12)"),
+        (["--limit", "case2-consistent=0.06"], "SCENARIO=THETA_M_CAP,THETA_L_CAP"),
+        (["--limit", "x=1,2"], "unknown scenario 'x'"),
+        (["-o", "/nonexistent/dir/t.toml"], "does not exist"),
+    ):
+        r = subprocess.run(
+            [sys.executable, "-m", "sfjm_sym", "tune-surface", *args, "--evals", "1"], capture_output=True, text=True
+        )
         assert r.returncode == 2 and needle in r.stderr and "Traceback" not in r.stderr, r.stderr
 
 
 @pytest.mark.slow
 def test_cli_json_with_a_cap():
     """--limit holds a scenario to absolute caps: its reference is the cap, and it is part of the ratio."""
-    r = subprocess.run([sys.executable, "-m", "sfjm_sym", "tune-surface", "--params", "printed", "--evals", "1",
-                        "--scenario", "case1-corrected", "--limit", "case2-consistent=2.0,1.5", "--json"],
-                       capture_output=True, text=True)
+    r = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "sfjm_sym",
+            "tune-surface",
+            "--params",
+            "printed",
+            "--evals",
+            "1",
+            "--scenario",
+            "case1-corrected",
+            "--limit",
+            "case2-consistent=2.0,1.5",
+            "--json",
+        ],
+        capture_output=True,
+        text=True,
+    )
     assert r.returncode == 0, r.stderr
     d = json.loads(r.stdout)
     assert d["reference"]["case2-consistent"] == [2.0, 1.5] and d["evaluations"] == 1
     own = d["rms"]
-    ratio = max(own["case2-consistent"][0] / 2.0, own["case2-consistent"][1] / 1.5,
-                *(own["case1-corrected"][i] / d["reference"]["case1-corrected"][i] for i in range(2)))
+    ratio = max(
+        own["case2-consistent"][0] / 2.0,
+        own["case2-consistent"][1] / 1.5,
+        *(own["case1-corrected"][i] / d["reference"]["case1-corrected"][i] for i in range(2)),
+    )
     assert d["worst_ratio"] == pytest.approx(ratio, rel=1e-12)

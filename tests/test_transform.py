@@ -6,8 +6,8 @@ import pytest
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
-from sfjm_sym.errors import RankConditionError, ShapeError
-from sfjm_sym.transform import theorem1
+from sfjm_sym.core.errors import RankConditionError, ShapeError
+from sfjm_sym.structure.transform import theorem1
 
 _counter = {"n": 0}
 
@@ -43,7 +43,9 @@ def _theorem1_random_structures(case):
     D_N = np.vstack([K @ D_delta, D_delta])
     D_s = np.vstack([rng.normal(size=(p - q, r_s)), np.zeros((q, r_s))])
     th = theorem1(E_l, C, D_s, D_N)
-    scale = max(1.0, np.abs(E_l).max(), np.abs(C).max()) * max(np.linalg.cond(np.array(th.E2)), np.linalg.cond(np.array(th.C22)))
+    scale = max(1.0, np.abs(E_l).max(), np.abs(C).max()) * max(
+        np.linalg.cond(np.array(th.E2)), np.linalg.cond(np.array(th.C22))
+    )
     res = th.residuals()
     for key, r in res.items():
         assert r <= 1e-10 * scale, (key, r)

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="sfjm_closed_loop" description="SFJM plant + implementable observer/sliding-mode controller, Case 2 built in (scenario case2-consistent; switch times are parameters), sampled at 0.001 s" generationTool="sfjm-sym codegen.fmu (CasADi 3.8.2)" variableNamingConvention="structured" guid="{1dc70c30-fdc0-8dea-a264-7514e598fcd0}" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="sfjm_closed_loop" description="SFJM plant + implementable observer/sliding-mode controller, Case 2 built in (scenario case2-consistent; switch times are parameters), sampled at 0.001 s" generationTool="sfjm-sym sfjm_codegen.fmu (CasADi 3.8.2)" variableNamingConvention="structured" guid="{0bad563e-43f9-8481-65fc-3cb845f5440a}" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="sfjm_closed_loop" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false">
     <SourceFiles>
       <File name="sfjm_closed_loop.c"/>

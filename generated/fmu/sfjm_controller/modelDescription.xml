@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="sfjm_controller" description="Implementable observer + sliding-mode controller (scheme implementable), sampled at 0.001 s; gains compiled in (gains hash 164518420fc01e73)" generationTool="sfjm-sym codegen.fmu (CasADi 3.8.2)" variableNamingConvention="structured" guid="{b338ac16-cd73-1b5e-cb68-69ce4ce31e2e}" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="sfjm_controller" description="Implementable observer + sliding-mode controller (scheme implementable), sampled at 0.001 s; gains compiled in (gains hash 164518420fc01e73)" generationTool="sfjm-sym sfjm_codegen.fmu (CasADi 3.8.2)" variableNamingConvention="structured" guid="{9bc140ee-1aec-69e2-f2e0-ee7ea8177950}" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="sfjm_controller" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false">
     <SourceFiles>
       <File name="sfjm_controller.c"/>

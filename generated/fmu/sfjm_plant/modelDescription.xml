@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="sfjm_plant" description="SFJM plant eq (2)/(3), preset classic: fixed RK4 step of 0.001 s with the exogenous signals sampled at t, t+dt/2, t+dt inside the FMU (built-in Case 2) plus held w inputs" generationTool="sfjm-sym codegen.fmu (CasADi 3.8.2)" variableNamingConvention="structured" guid="{eb6b3f92-b502-9daf-e037-ae6cd7706878}" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="sfjm_plant" description="SFJM plant eq (2)/(3), preset classic: fixed RK4 step of 0.001 s with the exogenous signals sampled at t, t+dt/2, t+dt inside the FMU (built-in Case 2) plus held w inputs" generationTool="sfjm-sym sfjm_codegen.fmu (CasADi 3.8.2)" variableNamingConvention="structured" guid="{49acd245-6864-259a-065f-44535fc2aebf}" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="sfjm_plant" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false">
     <SourceFiles>
       <File name="sfjm_plant.c"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="sfjm_plant_me" description="SFJM plant eq (2)/(3) in continuous time (sfjm_plant_rhs), parameters settable; built-in Case 2 signals with time events at their switch times, plus w inputs" generationTool="sfjm-sym codegen.fmu (CasADi 3.8.2)" variableNamingConvention="structured" instantiationToken="{0629a5bf-7a4f-803f-1e22-0958491aba58}">
+<fmiModelDescription fmiVersion="3.0" modelName="sfjm_plant_me" description="SFJM plant eq (2)/(3) in continuous time (sfjm_plant_rhs), parameters settable; built-in Case 2 signals with time events at their switch times, plus w inputs" generationTool="sfjm-sym sfjm_codegen.fmu (CasADi 3.8.2)" variableNamingConvention="structured" instantiationToken="{77655160-4dd3-0cd6-b022-ffc6f2e98dcc}">
   <ModelExchange modelIdentifier="sfjm_plant_me" canGetAndSetFMUState="false" canSerializeFMUState="false" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" needsCompletedIntegratorStep="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>

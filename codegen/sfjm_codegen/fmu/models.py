@@ -1,0 +1,580 @@
+"""The four sfjm FMUs as :class:`~sfjm_codegen.fmu.spec.FmuSpec` objects, built from the registry.
+
+* ``sfjm_plant``      FMI 2.0 CS: the plant, one RK4 step of ``sfjm_plant_step`` per 1 ms.
+* ``sfjm_plant_me``   FMI 3.0 ME: the continuous plant ``sfjm_plant_rhs`` with time events.
+* ``sfjm_controller`` FMI 2.0 CS: ``sfjm_ctrl_step`` sampled at 1 ms.
+* ``sfjm_closed_loop`` FMI 2.0 CS: plant + controller with Case 2 built in (the loop of
+  :func:`sfjm_sym.embedded.sampled.sampled_closed_loop`).
+
+Every CasADi function emitted here is a composition of registry / model functions called
+symbolically (no math is rewritten); the only new construction is the switch-time gating of
+:mod:`sfjm_codegen.fmu.switches`.  Output dependencies are read from CasADi sparsity.
+"""
+
+from __future__ import annotations
+
+import casadi as cs
+import numpy as np
+
+from sfjm_sym.embedded.registry import EmbeddedSet, embedded_set
+from sfjm_sym.embedded.sampled import closed_loop_initial_state, closed_loop_sample
+from sfjm_sym.model.params import PARAM_NAMES, PARAM_UNITS
+from sfjm_sym.model.plant import EXO_NAMES, EXO_UNITS, OUTPUT_NAMES, STATE_NAMES, STATE_UNITS, default_model
+
+from ..c_emit import R_NAMES
+from .spec import FmuSpec, SpecError, Var
+from .switches import SwitchTable, check_against_registry, exo_gated, switch_table
+
+__all__ = ["REF_NAMES", "Z_NAMES", "all_specs"]
+
+NX = len(STATE_NAMES)  #: plant states (θ_m, θ_l, w_m, w_l); also the number of outputs y
+NW = len(EXO_NAMES)  #: exogenous signals w of the model
+REF_NAMES = R_NAMES  #: the reference sample r = [x_r; ẋ_r], names as the C macros SFJM_R_*
+REF_UNITS = ("rad", "rad", "rad/s", "rad/s", "rad/s", "rad/s", "rad/s2", "rad/s2")
+Z_NAMES = (
+    "xhat_theta_m",
+    "xhat_theta_l",
+    "xhat_w_m",
+    "xhat_w_l",
+    "vhat",
+    "dhat_l",
+    "uhat_s",
+    "dhat_s",
+    "int_s",
+    "u_n",
+    "k_xi_hat",
+    "phi",
+)
+Z_UNITS = ("rad", "rad", "rad/s", "rad/s", "rad/s2", "rad/s2", "1", "1", "rad", "V", "V/s", "rad/s")
+Z_DESC = (
+    "observer estimate of theta_m",
+    "observer estimate of theta_l",
+    "observer estimate of w_m",
+    "observer estimate of w_l",
+    "estimate of the virtual fault v = d_m + b u_f",
+    "estimate of the link disturbance d_l",
+    "estimate of the sensor fault u_s",
+    "estimate of the output disturbance d_s",
+    "integral of the sliding variable s",
+    "u_n of (52)",
+    "adaptive gain k_xi of (53)",
+    "sliding-surface offset phi = s(0) exp(-c t) (erratum E21)",
+)
+EXO_DESC = {
+    "u_f": "actuator fault",
+    "d_m": "motor-side disturbance",
+    "d_l": "link-side disturbance",
+    "u_s": "sensor fault",
+    "d_s": "output disturbance",
+    "dk": "stiffness uncertainty Delta k",
+    "dJ_m": "motor inertia uncertainty Delta J_m",
+    "dJ_l": "link inertia uncertainty Delta J_l",
+}
+STATE_DESC = ("motor angle", "link angle", "motor speed", "link speed")
+
+
+# ------------------------------------------------------------------ variable helpers
+def _states(x0) -> list[Var]:
+    return [
+        Var(n, "output", "continuous", f"plant state: {d} (start value settable)", u, float(x), initial="exact")
+        for n, u, d, x in zip(STATE_NAMES, STATE_UNITS, STATE_DESC, x0)
+    ]
+
+
+def _outputs_y() -> list[Var]:
+    return [
+        Var(n, "output", "continuous", f"measured output y = x + D_s u_s + D_N d_s: {d}", u)
+        for n, u, d in zip(OUTPUT_NAMES, STATE_UNITS, STATE_DESC)
+    ]
+
+
+def _exo_inputs(what: str) -> list[Var]:
+    return [Var(n, "input", "continuous", f"{EXO_DESC[n]} {n}, {what}", u, 0.0) for n, u in zip(EXO_NAMES, EXO_UNITS)]
+
+
+def _switch_params(table: SwitchTable) -> list[Var]:
+    return [Var(p.name, "parameter", "fixed", p.description, "s", p.value) for p in table.params]
+
+
+def _scenario_flag() -> Var:
+    return Var(
+        "scenario",
+        "parameter",
+        "fixed",
+        "true: add the built-in Case 2 signals w(t) (with the switch times below) to the w inputs",
+        None,
+        True,
+        type="Boolean",
+    )
+
+
+def _deps(expr: cs.SX, inputs: dict[str, cs.SX]) -> list[str]:
+    """Names of the scalar inputs ``expr`` (scalar SX) structurally depends on."""
+    return [n for n, s in inputs.items() if cs.depends_on(expr, s)]
+
+
+def _scalars(names, sym: cs.SX) -> dict[str, cs.SX]:
+    return {n: sym[i] for i, n in enumerate(names)}
+
+
+def _check_switches_c(table: SwitchTable, first_vr_name: str) -> str:
+    """C body validating that every signal's boundaries stay strictly increasing."""
+    lines = [
+        "static Status check_switches(ModelInstance *m) {",
+        f"    const double *T = &m->v[VR_{first_vr_name}];",
+        "    (void)T;",
+    ]
+    for sig, chain in table.chains.items():
+        for a, b in zip(chain, chain[1:]):
+            ea = f"T[{int(a[1])}]" if a[0] == "param" else repr(a[1])
+            eb = f"T[{int(b[1])}]" if b[0] == "param" else repr(b[1])
+            na = table.params[int(a[1])].name if a[0] == "param" else repr(a[1])
+            nb = table.params[int(b[1])].name if b[0] == "param" else repr(b[1])
+            lines.append(
+                f'    if (!({ea} < {eb})) {{ logError(m, "switch times of {sig} must increase: '
+                f'{na} = %g, {nb} = %g", {ea}, {eb}); return Error; }}'
+            )
+    lines += ["    return OK;", "}", ""]
+    return "\n".join(lines)
+
+
+def _exo_function(es: EmbeddedSet, table: SwitchTable):
+    """(t, tg, T, on, w_in) -> w = (on ? exo_gated(t, tg, T) : 0) + w_in as a callable on SX."""
+
+    def w(t, tg, T, on, w_in):
+        return cs.if_else(on, exo_gated(es.scenario, table, t, tg, T), cs.SX.zeros(NW)) + w_in
+
+    return w
+
+
+# ------------------------------------------------------------------ sfjm_plant (FMI 2.0 CS)
+def plant_cs(es: EmbeddedSet, table: SwitchTable) -> FmuSpec:
+    plant = es.functions["sfjm_plant_step"]
+    dt = es.dt
+    W = _exo_function(es, table)
+    t, on = cs.SX.sym("t"), cs.SX.sym("on")
+    x, u = cs.SX.sym("x", NX), cs.SX.sym("u")
+    w_in, T = cs.SX.sym("w_in", NW), cs.SX.sym("T", table.n)
+    w0 = W(t, t, T, on, w_in)
+    x_next = plant(t, x, u, w0, W(t + dt / 2, t + dt / 2, T, on, w_in), W(t + dt, t + dt, T, on, w_in))[0]
+    y = plant(t, x, 0, w0, w0, w0)[1]
+    step = cs.Function(
+        "sfjm_fmu_plant_step", [t, x, u, w_in, T, on], [x_next], ["t", "x", "u", "w_in", "T", "on"], ["x_next"]
+    )
+    out = cs.Function("sfjm_fmu_plant_output", [t, x, w_in, T, on], [y], ["t", "x", "w_in", "T", "on"], ["y"])
+    variables = (
+        _states(es.scenario.x0)
+        + _outputs_y()
+        + [Var("u", "input", "continuous", "motor command (held over the communication step)", "V", 0.0)]
+        + _exo_inputs("added to the built-in Case 2 value if scenario = true (held over the step)")
+        + [_scenario_flag()]
+        + _switch_params(table)
+    )
+    inputs = {"u": u, **_scalars(EXO_NAMES, w_in)}
+    deps = {n: [] for n in STATE_NAMES}
+    deps.update({n: _deps(y[i], inputs) for i, n in enumerate(OUTPUT_NAMES)})
+    model_c = (
+        _check_switches_c(table, table.params[0].name)
+        + f"""
+static Status model_initialize(ModelInstance *m) {{ return check_switches(m); }}
+
+/* y(t) = sfjm_plant_step(t, x, ., w(t), w(t), w(t)).y with w = scenario(t) + w_in */
+static Status model_update(ModelInstance *m) {{
+    m->arg[0] = &m->time;
+    m->arg[1] = &m->v[VR_theta_m];
+    m->arg[2] = &m->v[VR_u_f];
+    m->arg[3] = &m->v[VR_{table.params[0].name}];
+    m->arg[4] = &m->v[VR_scenario];
+    m->res[0] = &m->v[VR_y_theta_m];
+    return callCasadi(m, sfjm_fmu_plant_output, "sfjm_fmu_plant_output");
+}}
+
+/* x <- RK4 step of sfjm_plant_step over FIXED_SOLVER_STEP from m->time, u and w_in held */
+static Status model_step(ModelInstance *m) {{
+    double x_next[{NX}];
+    int i;
+    m->arg[0] = &m->time;
+    m->arg[1] = &m->v[VR_theta_m];
+    m->arg[2] = &m->v[VR_u];
+    m->arg[3] = &m->v[VR_u_f];
+    m->arg[4] = &m->v[VR_{table.params[0].name}];
+    m->arg[5] = &m->v[VR_scenario];
+    m->res[0] = x_next;
+    if (callCasadi(m, sfjm_fmu_plant_step, "sfjm_fmu_plant_step") != OK) return Error;
+    for (i = 0; i < {NX}; i++) {{
+        if (!isfinite(x_next[i])) {{ logError(m, "plant state %d is not finite at t = %g", i, m->time); return Error; }}
+        m->v[VR_theta_m + i] = x_next[i];
+    }}
+    return OK;
+}}
+"""
+    )
+    return FmuSpec(
+        identifier="sfjm_plant",
+        kind="fmi2-cs",
+        description=(
+            f"SFJM plant eq (2)/(3), preset {es.params.name}: fixed RK4 step of {dt!r} s with the "
+            "exogenous signals sampled at t, t+dt/2, t+dt inside the FMU (built-in Case 2) plus held w inputs"
+        ),
+        variables=variables,
+        functions=[step, out],
+        model_c=model_c,
+        stop_time=es.scenario.t_end,
+        step=dt,
+        dependencies=deps,
+        provenance=f"scenario {es.scenario.name}, dt = {dt!r} s",
+    )
+
+
+# ------------------------------------------------------------------ sfjm_controller (FMI 2.0 CS)
+def controller_cs(es: EmbeddedSet) -> FmuSpec:
+    ctrl, init = es.functions["sfjm_ctrl_step"], es.functions["sfjm_ctrl_init"]
+    z_start = np.array(init(np.zeros(NX), np.zeros(es.nr)).full()).ravel()
+    variables = (
+        [
+            Var(n, "input", "continuous", f"measured output {n} (held over the sample)", u, 0.0)
+            for n, u in zip(OUTPUT_NAMES, STATE_UNITS)
+        ]
+        + [
+            Var(n, "input", "continuous", f"reference {n} (r = [x_r; dx_r/dt], held over the sample)", u, 0.0)
+            for n, u in zip(REF_NAMES, REF_UNITS)
+        ]
+        + [Var("u", "output", "continuous", "motor command u_k = u(z_k, y_k, r_k) of (51), zero-order hold", "V")]
+        + [Var(n, "output", "continuous", f"controller state: {d}", u) for n, u, d in zip(Z_NAMES, Z_UNITS, Z_DESC)]
+        + [
+            Var(
+                "init_from_y",
+                "parameter",
+                "fixed",
+                "true: z(0) = sfjm_ctrl_init(y(0), r(0)) (x_hat(0) = y(0), the paper's initialisation); "
+                "false: z(0) = the *_start parameters",
+                None,
+                True,
+                type="Boolean",
+            )
+        ]
+        + [
+            Var(n + "_start", "parameter", "fixed", f"start value of {n} if init_from_y = false", u, float(z))
+            for n, u, z in zip(Z_NAMES, Z_UNITS, z_start)
+        ]
+    )
+    t, z, y, r = (cs.SX.sym("t"), cs.SX.sym("z", es.nz), cs.SX.sym("y", NX), cs.SX.sym("r", es.nr))
+    u = ctrl(t, z, y, r)[0]
+    deps = {"u": _deps(u, {**_scalars(OUTPUT_NAMES, y), **_scalars(REF_NAMES, r)})}
+    deps.update({n: [] for n in Z_NAMES})
+    model_c = f"""
+static Status model_initialize(ModelInstance *m) {{
+    int i;
+    if (m->v[VR_init_from_y] != 0.0) {{
+        double z0[{es.nz}];
+        m->arg[0] = &m->v[VR_y_theta_m];
+        m->arg[1] = &m->v[VR_theta_m_ref];
+        m->res[0] = z0;
+        if (callCasadi(m, sfjm_ctrl_init, "sfjm_ctrl_init") != OK) return Error;
+        for (i = 0; i < {es.nz}; i++) m->v[VR_xhat_theta_m + i] = z0[i];
+    }} else {{
+        for (i = 0; i < {es.nz}; i++) m->v[VR_xhat_theta_m + i] = m->v[VR_xhat_theta_m_start + i];
+    }}
+    return OK;
+}}
+
+/* u = sfjm_ctrl_step(t, z, y, r).u with the current inputs */
+static Status model_update(ModelInstance *m) {{
+    m->arg[0] = &m->time;
+    m->arg[1] = &m->v[VR_xhat_theta_m];
+    m->arg[2] = &m->v[VR_y_theta_m];
+    m->arg[3] = &m->v[VR_theta_m_ref];
+    m->res[0] = &m->v[VR_u];
+    m->res[1] = NULL;
+    return callCasadi(m, sfjm_ctrl_step, "sfjm_ctrl_step");
+}}
+
+/* one sample: (u_k, z_k+1) = sfjm_ctrl_step(t_k, z_k, y_k, r_k) */
+static Status model_step(ModelInstance *m) {{
+    double z_next[{es.nz}];
+    int i;
+    m->arg[0] = &m->time;
+    m->arg[1] = &m->v[VR_xhat_theta_m];
+    m->arg[2] = &m->v[VR_y_theta_m];
+    m->arg[3] = &m->v[VR_theta_m_ref];
+    m->res[0] = &m->v[VR_u];
+    m->res[1] = z_next;
+    if (callCasadi(m, sfjm_ctrl_step, "sfjm_ctrl_step") != OK) return Error;
+    for (i = 0; i < {es.nz}; i++) {{
+        if (!isfinite(z_next[i])) {{ logError(m, "controller state %d is not finite at t = %g", i, m->time); return Error; }}
+        m->v[VR_xhat_theta_m + i] = z_next[i];
+    }}
+    return OK;
+}}
+"""
+    return FmuSpec(
+        identifier="sfjm_controller",
+        kind="fmi2-cs",
+        description=(
+            "Implementable observer + sliding-mode controller (scheme implementable), sampled at "
+            f"{es.dt!r} s; gains compiled in (gains hash {es.gains_hash()[:16]})"
+        ),
+        variables=variables,
+        functions=[ctrl, init],
+        model_c=model_c,
+        stop_time=es.scenario.t_end,
+        step=es.dt,
+        dependencies=deps,
+        provenance=f"gains sha256 {es.gains_hash()}, dt = {es.dt!r} s",
+    )
+
+
+# ------------------------------------------------------------------ sfjm_closed_loop (FMI 2.0 CS)
+def closed_loop_cs(es: EmbeddedSet, table: SwitchTable) -> FmuSpec:
+    plant, ctrl, init = (es.functions[k] for k in ("sfjm_plant_step", "sfjm_ctrl_step", "sfjm_ctrl_init"))
+    ref = es.functions["sfjm_sil_ref"]
+    dt = es.dt
+    t, x, z, T = cs.SX.sym("t"), cs.SX.sym("x", NX), cs.SX.sym("z", es.nz), cs.SX.sym("T", table.n)
+    w = lambda tt: exo_gated(es.scenario, table, tt, tt, T)  # noqa: E731
+    r = ref(t)
+    x_next, z_next, u, y = closed_loop_sample(ctrl, plant, dt, t, x, z, w, r)  # as sampled_closed_loop
+    step = cs.Function("sfjm_fmu_cl_step", [t, x, z, T], [x_next, z_next], ["t", "x", "z", "T"], ["x_next", "z_next"])
+    outs = cs.Function(
+        "sfjm_fmu_cl_outputs", [t, x, z, T], [u, y, r[:NX], w(t)], ["t", "x", "z", "T"], ["u", "y", "x_ref", "w"]
+    )
+    z0 = cs.Function(
+        "sfjm_fmu_cl_init", [t, x, T], [closed_loop_initial_state(init, plant, t, x, w, r)], ["t", "x", "T"], ["z0"]
+    )
+    variables = (
+        _states(es.scenario.x0)
+        + [Var("u", "output", "continuous", "motor command u_k applied over [t_k, t_k + dt)", "V")]
+        + _outputs_y()
+        + [Var(n, "output", "continuous", f"reference {n}", un) for n, un in zip(REF_NAMES[:NX], REF_UNITS[:NX])]
+        + [Var(n, "output", "continuous", f"Case 2 {EXO_DESC[n]} {n}(t)", un) for n, un in zip(EXO_NAMES, EXO_UNITS)]
+        + [Var(n, "output", "continuous", f"controller state: {d}", un) for n, un, d in zip(Z_NAMES, Z_UNITS, Z_DESC)]
+        + _switch_params(table)
+    )
+    deps = {v.name: [] for v in variables if v.causality == "output"}  # no inputs
+    model_c = (
+        _check_switches_c(table, table.params[0].name)
+        + f"""
+/* z(0) = sfjm_ctrl_init(y(0), r(0)), y(0) the plant output at the start time and state */
+static Status model_initialize(ModelInstance *m) {{
+    if (check_switches(m) != OK) return Error;
+    m->arg[0] = &m->time;
+    m->arg[1] = &m->v[VR_theta_m];
+    m->arg[2] = &m->v[VR_{table.params[0].name}];
+    m->res[0] = &m->v[VR_xhat_theta_m];
+    return callCasadi(m, sfjm_fmu_cl_init, "sfjm_fmu_cl_init");
+}}
+
+static Status model_update(ModelInstance *m) {{
+    m->arg[0] = &m->time;
+    m->arg[1] = &m->v[VR_theta_m];
+    m->arg[2] = &m->v[VR_xhat_theta_m];
+    m->arg[3] = &m->v[VR_{table.params[0].name}];
+    m->res[0] = &m->v[VR_u];
+    m->res[1] = &m->v[VR_y_theta_m];
+    m->res[2] = &m->v[VR_theta_m_ref];
+    m->res[3] = &m->v[VR_u_f];
+    return callCasadi(m, sfjm_fmu_cl_outputs, "sfjm_fmu_cl_outputs");
+}}
+
+static Status model_step(ModelInstance *m) {{
+    double x_next[{NX}], z_next[{es.nz}];
+    int i;
+    m->arg[0] = &m->time;
+    m->arg[1] = &m->v[VR_theta_m];
+    m->arg[2] = &m->v[VR_xhat_theta_m];
+    m->arg[3] = &m->v[VR_{table.params[0].name}];
+    m->res[0] = x_next;
+    m->res[1] = z_next;
+    if (callCasadi(m, sfjm_fmu_cl_step, "sfjm_fmu_cl_step") != OK) return Error;
+    for (i = 0; i < {NX}; i++) {{
+        if (!isfinite(x_next[i])) {{ logError(m, "plant state %d is not finite at t = %g", i, m->time); return Error; }}
+        m->v[VR_theta_m + i] = x_next[i];
+    }}
+    for (i = 0; i < {es.nz}; i++) {{
+        if (!isfinite(z_next[i])) {{ logError(m, "controller state %d is not finite at t = %g", i, m->time); return Error; }}
+        m->v[VR_xhat_theta_m + i] = z_next[i];
+    }}
+    return OK;
+}}
+"""
+    )
+    return FmuSpec(
+        identifier="sfjm_closed_loop",
+        kind="fmi2-cs",
+        description=(
+            "SFJM plant + implementable observer/sliding-mode controller, Case 2 built in "
+            f"(scenario {es.scenario.name}; switch times are parameters), sampled at {dt!r} s"
+        ),
+        variables=variables,
+        functions=[step, outs, z0],
+        model_c=model_c,
+        stop_time=es.scenario.t_end,
+        step=dt,
+        dependencies=deps,
+        provenance=f"scenario {es.scenario.name}, gains sha256 {es.gains_hash()}, dt = {dt!r} s",
+    )
+
+
+# ------------------------------------------------------------------ sfjm_plant_me (FMI 3.0 ME)
+def plant_me(es: EmbeddedSet, table: SwitchTable) -> FmuSpec:
+    from sfjm_sym.model.params import _NON_NEGATIVE, _STRICTLY_POSITIVE  # the same validity rules as Params
+
+    model = default_model()
+    W = _exo_function(es, table)
+    t, tg, on = cs.SX.sym("t"), cs.SX.sym("tg"), cs.SX.sym("on")
+    x, u = cs.SX.sym("x", NX), cs.SX.sym("u")
+    w_in, p, T = cs.SX.sym("w_in", NW), cs.SX.sym("p", len(PARAM_NAMES)), cs.SX.sym("T", table.n)
+    w = W(t, tg, T, on, w_in)
+    xdot = model.rhs_function(t, x, u, w, p)
+    y = model.output_function(t, x, u, w, p)
+    ev = cs.Function(
+        "sfjm_fmu_plant_me_eval",
+        [t, tg, x, u, w_in, p, T, on],
+        [xdot, y],
+        ["t", "tg", "x", "u", "w_in", "p", "T", "on"],
+        ["xdot", "y"],
+    )
+    pv = es.params.vector()
+    variables = (
+        _states(es.scenario.x0)
+        + [
+            Var(f"der({n})", "local", "continuous", f"time derivative of {n}", du, derivative_of=n)
+            for n, du in zip(STATE_NAMES, ("rad/s", "rad/s", "rad/s2", "rad/s2"))
+        ]
+        + _outputs_y()
+        + [Var("u", "input", "continuous", "motor command", "V", 0.0)]
+        + _exo_inputs("added to the built-in Case 2 value if scenario = true")
+        + [_scenario_flag()]
+        + [
+            Var(n, "parameter", "fixed", f"plant parameter {n} (preset {es.params.name})", PARAM_UNITS[n], float(v))
+            for n, v in zip(PARAM_NAMES, pv)
+        ]
+        + _switch_params(table)
+    )
+    knowns = {**_scalars(STATE_NAMES, x), "u": u, **_scalars(EXO_NAMES, w_in)}
+    deps = {n: None for n in STATE_NAMES}  # a state output: conservative (all knowns)
+    deps.update({n: _deps(y[i], knowns) for i, n in enumerate(OUTPUT_NAMES)})
+    dder = {f"der({n})": _deps(xdot[i], knowns) for i, n in enumerate(STATE_NAMES)}
+    first_sw = table.params[0].name
+    checks = "\n".join(
+        f'    if (!(m->v[VR_{n}] {">" if n in _STRICTLY_POSITIVE else ">="} 0.0)) {{ logError(m, "parameter {n} = %g '
+        f'must be {"> 0" if n in _STRICTLY_POSITIVE else ">= 0"}", m->v[VR_{n}]); return Error; }}'
+        for n in PARAM_NAMES
+        if n in _STRICTLY_POSITIVE or n in _NON_NEGATIVE
+    )
+    model_c = (
+        _check_switches_c(table, first_sw)
+        + f"""
+static Status model_initialize(ModelInstance *m) {{
+{checks}
+    return check_switches(m);
+}}
+
+/* der(x), y from sfjm_plant_rhs / sfjm_plant_output at (t, x, u, w, p); the scenario segments
+   are those active at gateTime (the last event), their terms are evaluated at t */
+static Status model_update(ModelInstance *m) {{
+    m->arg[0] = &m->time;
+    m->arg[1] = &m->gateTime;
+    m->arg[2] = &m->v[VR_theta_m];
+    m->arg[3] = &m->v[VR_u];
+    m->arg[4] = &m->v[VR_u_f];
+    m->arg[5] = &m->v[VR_{PARAM_NAMES[0]}];
+    m->arg[6] = &m->v[VR_{first_sw}];
+    m->arg[7] = &m->v[VR_scenario];
+    m->res[0] = &m->v[VR_der_theta_m_];
+    m->res[1] = &m->v[VR_y_theta_m];
+    return callCasadi(m, sfjm_fmu_plant_me_eval, "sfjm_fmu_plant_me_eval");
+}}
+
+/* the first switch time strictly after `after` (INFINITY if none or the scenario is off) */
+static double model_next_event(ModelInstance *m, double after) {{
+    double next = INFINITY;
+    int i;
+    if (m->v[VR_scenario] == 0.0) return INFINITY;
+    for (i = 0; i < {table.n}; i++) {{
+        double T = m->v[VR_{first_sw} + i];
+        if (T > after && T < next) next = T;
+    }}
+    return next;
+}}
+
+/* event at m->time: select the segments of [time, next event); 1 if a switch time was crossed */
+static int model_event(ModelInstance *m) {{
+    int i, changed = 0;
+    if (m->v[VR_scenario] != 0.0) {{
+        for (i = 0; i < {table.n}; i++) {{
+            double T = m->v[VR_{first_sw} + i];
+            if (T > m->gateTime && T <= m->time) changed = 1;
+        }}
+    }}
+    m->gateTime = m->time;
+    return changed;
+}}
+"""
+    )
+    return FmuSpec(
+        identifier="sfjm_plant_me",
+        kind="fmi3-me",
+        description=(
+            "SFJM plant eq (2)/(3) in continuous time (sfjm_plant_rhs), parameters settable; built-in "
+            "Case 2 signals with time events at their switch times, plus w inputs"
+        ),
+        variables=variables,
+        functions=[ev],
+        model_c=model_c,
+        stop_time=es.scenario.t_end,
+        dependencies=deps,
+        derivative_dependencies=dder,
+        tolerance=1e-8,
+        provenance=f"scenario {es.scenario.name}",
+    )
+
+
+def all_specs(es: EmbeddedSet | None = None) -> list[FmuSpec]:
+    """The four FMU specs (checks the switch-time gating against ``sfjm_sil_exo`` first)."""
+    es = es or embedded_set()
+    if not isinstance(es, EmbeddedSet):
+        raise SpecError(
+            f"es must be an EmbeddedSet (sfjm_sym.embedded.registry.embedded_set()), got {type(es).__name__}"
+        )
+    if not len(Z_NAMES) == len(Z_UNITS) == len(Z_DESC) == es.nz or len(REF_NAMES) != es.nr:
+        raise SpecError(
+            f"the FMU variable layout ({len(Z_NAMES)} controller states, {len(REF_NAMES)} references) "
+            f"does not match the registry ({es.nz}, {es.nr}): update Z_NAMES/Z_UNITS/Z_DESC"
+        )
+    table = switch_table(es.scenario)
+    if table.n == 0:
+        raise SpecError(
+            f"scenario {es.scenario.name!r} has no signal switch times; the FMUs parameterise the "
+            "switch times of a scenario with switching signals (the registry uses case2-consistent)"
+        )
+    check_against_registry(es.scenario, table, es.functions["sfjm_sil_exo"], es.scenario.t_end)
+    specs = [plant_cs(es, table), controller_cs(es), closed_loop_cs(es, table), plant_me(es, table)]
+    blocks = [
+        STATE_NAMES,
+        OUTPUT_NAMES,
+        REF_NAMES,
+        EXO_NAMES,
+        Z_NAMES,
+        tuple(n + "_start" for n in Z_NAMES),
+        tuple(f"der({n})" for n in STATE_NAMES),
+        tuple(q.name for q in table.params),
+    ]
+    for spec in specs:
+        _check_contiguous(spec, blocks)
+    return specs
+
+
+def _check_contiguous(spec: FmuSpec, blocks: list[tuple[str, ...]]) -> None:
+    """The hand-written model C addresses each block as ``&m->v[VR_first]`` + offset: check that every
+    block the spec has is a leading run of consecutive value references, in order."""
+    have = {v.name for v in spec.variables}
+    for names in blocks:
+        present = [n for n in names if n in have]
+        if not present:
+            continue
+        vrs = [spec.vr(n) for n in present]
+        if present != list(names[: len(present)]) or vrs != list(range(vrs[0], vrs[0] + len(vrs))):
+            raise SpecError(
+                f"{spec.identifier}: variables {present} must be consecutive value references in this "
+                f"order (the model C indexes them from {present[0]!r}); got {vrs}"
+            )

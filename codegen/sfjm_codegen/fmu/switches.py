@@ -1,0 +1,120 @@
+"""Scenario switch times as FMU parameters.
+
+The registry's ``sfjm_sil_exo(t)`` has the switch times of the Case 2 signals baked in as
+constants.  To expose them as parameters, :func:`exo_gated` rebuilds only the *gating*
+of :meth:`sfjm_sym.scenarios.signals.Signal.expr` through its ``gate`` / ``boundary`` arguments, with
+the boundaries taken from a symbolic vector ``T``; everything else is the scenario's own expression.
+``exo_gated(t, t, T0)`` with the
+default switch times ``T0`` is bitwise equal to ``sfjm_sil_exo(t)`` (checked by
+:func:`check_against_registry` before anything is emitted, and by the tests).
+
+The separate gate time ``tg`` lets the Model Exchange FMU keep the segment selection
+fixed between time events (``tg`` = time of the last event), so an integrator that
+evaluates the right-hand side exactly at a switch time, from the left, still sees the
+left segment.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import casadi as cs
+import numpy as np
+
+from sfjm_sym.model.plant import EXO_NAMES
+from sfjm_sym.scenarios.scenario import Scenario
+
+from .spec import SpecError
+
+__all__ = ["SwitchParam", "SwitchTable", "check_against_registry", "exo_gated", "switch_table"]
+
+
+@dataclass(frozen=True)
+class SwitchParam:
+    """One switch time parameter: ``name`` (FMU variable), ``signal``, default ``value`` (s)."""
+
+    name: str
+    signal: str
+    value: float
+    description: str
+
+
+@dataclass(frozen=True)
+class SwitchTable:
+    """The switch time parameters and, per signal, its ordered boundaries (parameter index or constant)."""
+
+    params: tuple[SwitchParam, ...]
+    #: signal -> boundaries in segment order: ("param", index) or ("const", value)
+    chains: dict[str, tuple[tuple[str, float], ...]]
+
+    @property
+    def n(self) -> int:
+        return len(self.params)
+
+    def defaults(self) -> np.ndarray:
+        return np.array([p.value for p in self.params], dtype=float)
+
+
+def switch_table(sc: Scenario) -> SwitchTable:
+    """One parameter per distinct finite boundary > 0 of each exogenous signal (shared by adjacent segments)."""
+    params: list[SwitchParam] = []
+    chains: dict[str, tuple[tuple[str, float], ...]] = {}
+    for name, sig in sc.exo_signals().items():
+        index: dict[float, int] = {}
+        chain: list[tuple[str, float]] = []
+        for seg in sig.segments:
+            for b in (seg.t0, seg.t1):
+                if not math.isfinite(b):
+                    continue
+                if b <= 0.0:
+                    ref: tuple[str, float] = ("const", float(b))
+                else:
+                    if b not in index:
+                        k = sum(1 for p in params if p.signal == name) + 1
+                        index[b] = len(params)
+                        params.append(
+                            SwitchParam(
+                                f"switch_{name}_{k}",
+                                name,
+                                float(b),
+                                f"switch time {k} of {name} (s), Case 2 value {b!r}",
+                            )
+                        )
+                    ref = ("param", index[b])
+                if not chain or chain[-1] != ref:
+                    chain.append(ref)
+        chains[name] = tuple(chain)
+    return SwitchTable(tuple(params), chains)
+
+
+def exo_gated(sc: Scenario, table: SwitchTable, t: cs.SX, tg: cs.SX, T: cs.SX) -> cs.SX:
+    """``w`` (8×1, EXO_NAMES order): segment bodies at ``t``, segment selection at ``tg`` with boundaries ``T``."""
+    lookup = {(p.signal, p.value): i for i, p in enumerate(table.params)}
+
+    def bound(name: str, b: float):
+        return b if b <= 0.0 else T[lookup[(name, b)]]
+
+    out = [sig.expr(t, gate=tg, boundary=lambda b, name=name: bound(name, b)) for name, sig in sc.exo_signals().items()]
+    if [n for n in sc.exo_signals()] != list(EXO_NAMES):
+        raise SpecError("scenario signals are not in EXO_NAMES order")
+    return cs.vertcat(*out)
+
+
+def check_against_registry(sc: Scenario, table: SwitchTable, exo: cs.Function, t_end: float) -> float:
+    """Max |exo_gated(t, t, T0) − sfjm_sil_exo(t)| on a grid with every switch time and its neighbours.
+
+    Raises SpecError unless the two are bitwise equal.
+    """
+    t = cs.SX.sym("t")
+    T = cs.SX.sym("T", table.n)
+    f = cs.Function("g", [t, T], [exo_gated(sc, table, t, t, T)])
+    grid = list(np.linspace(0.0, t_end, 4001))
+    for b in sc.breakpoints():
+        grid += [b, np.nextafter(b, -np.inf), np.nextafter(b, np.inf), b - 5e-4, b + 5e-4]
+    grid = np.array(sorted(grid))
+    a = np.array(f.map(grid.size)(grid.reshape(1, -1), np.tile(table.defaults().reshape(-1, 1), (1, grid.size))))
+    b = np.array(exo.map(grid.size)(grid.reshape(1, -1)))
+    if not np.array_equal(a, b):
+        raise SpecError(f"switch-parameterised exo differs from sfjm_sil_exo by {np.max(np.abs(a - b))}")
+    return float(np.max(np.abs(a - b)))

@@ -1,0 +1,66 @@
+"""Compile a CasADi function to a shared library (C code generation + the system C compiler), cached.
+
+Used by the simulation (``compiled=True``) to run the closed loop as native code.
+The cache key is the SHA-256 of the generated C source, so a changed expression
+never reuses a stale library.  Cache folder: ``$SFJM_CACHE`` or ``~/.cache/sfjm-sym``.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import shutil
+import subprocess
+import tempfile
+from pathlib import Path
+
+import casadi as cs
+
+from sfjm_sym.core.errors import SfjmError
+
+__all__ = ["cache_dir", "compile_function"]
+
+
+def cache_dir() -> Path:
+    """Folder of the compiled libraries."""
+    d = Path(os.environ.get("SFJM_CACHE", Path.home() / ".cache" / "sfjm-sym"))
+    d.mkdir(parents=True, exist_ok=True)
+    return d
+
+
+def _compiler() -> str:
+    for cc in (os.environ.get("CC"), "cc", "gcc", "clang"):
+        if cc and shutil.which(cc):
+            return cc
+    raise SfjmError("no C compiler found (set CC, or install gcc/clang); run without compilation instead")
+
+
+def compile_function(fun: cs.Function, flags: tuple[str, ...] = ("-O2",)) -> cs.Function:
+    """Return ``fun`` as native code loaded with ``casadi.external`` (same inputs and outputs)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        src = Path(tmp) / f"{fun.name()}.c"
+        cg = cs.CodeGenerator(src.name, {"with_header": False})
+        cg.add(fun)
+        cwd = os.getcwd()
+        try:
+            os.chdir(tmp)
+            cg.generate()
+        finally:
+            os.chdir(cwd)
+        code = src.read_bytes()
+    key = hashlib.sha256(code + " ".join(flags).encode()).hexdigest()[:20]
+    lib = cache_dir() / f"{fun.name()}_{key}.so"
+    if not lib.exists():
+        work = cache_dir() / f".{key}.c"
+        work.write_bytes(code)
+        tmp_lib = lib.with_suffix(f".{os.getpid()}.tmp")
+        r = subprocess.run(
+            [_compiler(), *flags, "-fPIC", "-shared", str(work), "-o", str(tmp_lib), "-lm"],
+            capture_output=True,
+            text=True,
+        )
+        work.unlink(missing_ok=True)
+        if r.returncode != 0:
+            raise SfjmError(f"compiling {fun.name()} failed: {r.stderr.strip().splitlines()[:1]}")
+        tmp_lib.replace(lib)
+    return cs.external(fun.name(), str(lib))

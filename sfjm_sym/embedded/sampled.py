@@ -1,0 +1,206 @@
+"""Sampled (fixed-period) forms of the implementable controller and of the plant, for C and FMUs.
+
+* ``sfjm_ctrl_step(t, z, y, r) -> (u, z_next)``: one sample of the implementable observer +
+  sliding-mode controller at period ``dt``: u_k = u(z_k, y_k, r_k) of (51), held over the
+  period (zero-order hold), and z_{k+1} from the observer/controller ODE with y_k, r_k and u_k
+  frozen, by the explicit midpoint rule (RK2, default) or RK4.  ``r = [x_r; ẋ_r]`` (8 values:
+  θ_mr, θ_lr, w_mr, w_lr and their rates).
+
+  Why RK2: the fastest error pole of the implementable observer is −1620 rad/s (classic), so
+  λ·dt = −1.62 at 1 kHz, inside the midpoint rule's stability region (|R| = 0.69); on Case 2 the
+  closed loop's RMS errors equal RK4's to 3e-5 rad (θ_m 0.038958 vs 0.038969, θ_l 0.104826 vs
+  0.104804) at half the operations (427 vs 841 after CSE), which is what the embedded step costs.
+* ``sfjm_ctrl_delta(t, z, y, r) -> (u, dz)``: the same sample as an increment (z_next = z + dz),
+  for compensated summation in single precision.
+* ``sfjm_ctrl_init(y0, r0) -> z0``: x̂(0) = y(0), estimates and ∫s̃ zero, u_n(0), k̂(0) from the
+  config, φ(0) = λ·(y(0) − x_r(0)) if the surface offset is on (E21), else 0; ``r0`` is the
+  reference sample at the start time (only its first 4 entries, x_r(0), are used).
+* ``sfjm_plant_step(t, x, u, w0, wh, w1) -> (x_next, y)``: RK4 of eq (2) over one period with
+  the exogenous signals sampled at t, t + dt/2, t + dt; y = output at (x, w0).
+
+:func:`sampled_closed_loop` runs exactly these functions in a loop (CasADi ``mapaccum``),
+which is the Python reference of the software-in-the-loop tests.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import casadi as cs
+import numpy as np
+
+from sfjm_sym.core.errors import SfjmError
+from sfjm_sym.model.params import Params
+from sfjm_sym.model.plant import STATE_NAMES, default_model
+from sfjm_sym.scenarios.scenario import Scenario
+from sfjm_sym.simulation.observer_schemes import ImplementableScheme
+from sfjm_sym.simulation.simulate import steps_of
+
+__all__ = [
+    "NR",
+    "NZ",
+    "SampledRun",
+    "closed_loop_initial_state",
+    "closed_loop_sample",
+    "controller_delta_function",
+    "controller_init_function",
+    "controller_step_function",
+    "plant_step_function",
+    "sampled_closed_loop",
+]
+
+NR = 8  #: reference sample size [x_r; ẋ_r]
+NZ = ImplementableScheme.nz  #: controller state size [x̂ (4); v̂, d̂_l, û_s, d̂_s; ∫s̃, u_n, k̂_ξ, φ]
+
+
+def _check_dt(dt: float) -> float:
+    if isinstance(dt, bool) or not isinstance(dt, (int, float)) or not np.isfinite(dt) or dt <= 0:
+        raise SfjmError(f"sample period dt={dt!r} must be a positive number of seconds")
+    return float(dt)
+
+
+def _controller_parts(scheme: ImplementableScheme, dt: float, method: str):
+    """Symbols (t, z, y, r) and the CSE'd (u, dz) of one sample, z_next = z + dz."""
+    dt = _check_dt(dt)
+    if method not in ("rk2", "rk4"):
+        raise SfjmError(f"method={method!r}; valid: 'rk2' (explicit midpoint), 'rk4'")
+    t = cs.SX.sym("t")
+    z = cs.SX.sym("z", scheme.nz)
+    y = cs.SX.sym("y", 4)
+    r = cs.SX.sym("r", NR)
+    refs = (r[:4], r[4:])
+    u = scheme.control(t, z, y, refs)
+    f = lambda tt, zz: scheme.state_derivative(tt, zz, y, refs, u)  # noqa: E731
+    k1 = f(t, z)
+    k2 = f(t + dt / 2, z + dt / 2 * k1)
+    if method == "rk2":
+        dz = dt * k2
+    else:
+        k3 = f(t + dt / 2, z + dt / 2 * k2)
+        k4 = f(t + dt, z + dt * k3)
+        dz = dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    # common-subexpression elimination on the graph itself (the stages share most of their
+    # work): the Python reference and the emitted C then run the same, smaller graph
+    u, dz = cs.cse([u, dz])
+    return t, z, y, r, u, dz
+
+
+def controller_step_function(scheme: ImplementableScheme, dt: float = 1e-3, method: str = "rk2") -> cs.Function:
+    """``sfjm_ctrl_step(t, z, y, r) -> (u, z_next)`` (see module docstring); ``method`` is "rk2" or "rk4"."""
+    t, z, y, r, u, dz = _controller_parts(scheme, dt, method)
+    return cs.Function("sfjm_ctrl_step", [t, z, y, r], [u, z + dz], ["t", "z", "y", "r"], ["u", "z_next"])
+
+
+def controller_delta_function(scheme: ImplementableScheme, dt: float = 1e-3, method: str = "rk2") -> cs.Function:
+    """``sfjm_ctrl_delta(t, z, y, r) -> (u, dz)``: the same sample as the increment z_next − z.
+
+    The single-precision embedded controller adds ``dz`` to its state with compensated
+    (Kahan) summation, so that the rounding of z + dz does not accumulate in the slow
+    observer modes (docs/embedded.md); ``sfjm_ctrl_step`` is ``z + dz`` of the same graph.
+    """
+    t, z, y, r, u, dz = _controller_parts(scheme, dt, method)
+    return cs.Function("sfjm_ctrl_delta", [t, z, y, r], [u, dz], ["t", "z", "y", "r"], ["u", "dz"])
+
+
+def controller_init_function(scheme: ImplementableScheme) -> cs.Function:
+    """``sfjm_ctrl_init(y0, r0) -> z0``: :meth:`ImplementableScheme.initial_state` (as the simulation's z0)."""
+    y0 = cs.SX.sym("y0", 4)
+    r0 = cs.SX.sym("r0", NR)
+    return cs.Function("sfjm_ctrl_init", [y0, r0], [scheme.initial_state(y0, r0[:4])], ["y0", "r0"], ["z0"])
+
+
+def plant_step_function(params: Params, dt: float = 1e-3) -> cs.Function:
+    """``sfjm_plant_step(t, x, u, w0, wh, w1) -> (x_next, y)``: RK4 of eq (2), parameters embedded."""
+    dt = _check_dt(dt)
+    m = default_model()
+    p = cs.DM(params.vector())
+    t = cs.SX.sym("t")
+    x = cs.SX.sym("x", 4)
+    u = cs.SX.sym("u")
+    w0, wh, w1 = (cs.SX.sym(n, m.nw) for n in ("w0", "wh", "w1"))
+    f = lambda xx, ww: m.rhs_expr(xx, u, ww, p)  # noqa: E731
+    k1 = f(x, w0)
+    k2 = f(x + dt / 2 * k1, wh)
+    k3 = f(x + dt / 2 * k2, wh)
+    k4 = f(x + dt * k3, w1)
+    x_next = x + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    x_next, y = cs.cse([x_next, m.output_expr(x, w0)])
+    return cs.Function(
+        "sfjm_plant_step", [t, x, u, w0, wh, w1], [x_next, y], ["t", "x", "u", "w0", "wh", "w1"], ["x_next", "y"]
+    )
+
+
+@dataclass
+class SampledRun:
+    """Result of :func:`sampled_closed_loop`: t_k, x_k, u_k, z_k (k = 0..N-1) and refs."""
+
+    t: np.ndarray
+    x: np.ndarray
+    u: np.ndarray
+    z: np.ndarray
+    x_ref: np.ndarray
+
+    def rms(self) -> dict[str, float]:
+        """RMS tracking error per state."""
+        e = self.x - self.x_ref
+        return {n: float(np.sqrt(np.mean(e[:, i] ** 2))) for i, n in enumerate(STATE_NAMES)}
+
+
+def closed_loop_sample(
+    ctrl: cs.Function,
+    plant: cs.Function,
+    dt: float,
+    t: cs.SX,
+    x: cs.SX,
+    z: cs.SX,
+    w: Callable[[cs.SX], cs.SX],
+    r: cs.SX,
+) -> tuple[cs.SX, cs.SX, cs.SX, cs.SX]:
+    """One sample of the sampled closed loop, the one definition used by :func:`sampled_closed_loop`
+    and the closed-loop FMU: y_k = output at (x_k, w(t_k)); (u_k, z_{k+1}) = ``ctrl(t_k, z_k, y_k, r_k)``;
+    x_{k+1} = ``plant`` (RK4 over [t_k, t_k + dt] with w at t_k, t_k + dt/2, t_k + dt, u_k held).
+
+    Returns ``(x_next, z_next, u, y)``.
+    """
+    y = plant(t, x, 0, w(t), w(t), w(t))[1]
+    u, z_next = ctrl(t, z, y, r)
+    x_next = plant(t, x, u, w(t), w(t + dt / 2), w(t + dt))[0]
+    return x_next, z_next, u, y
+
+
+def closed_loop_initial_state(
+    init: cs.Function, plant: cs.Function, t: cs.SX, x: cs.SX, w: Callable[[cs.SX], cs.SX], r: cs.SX
+) -> cs.SX:
+    """z(t_0) = ``init(y(t_0), r(t_0))`` with y the plant output at (x(t_0), w(t_0)) (as the C SIL starts)."""
+    return init(plant(t, x, 0, w(t), w(t), w(t))[1], r)
+
+
+def sampled_closed_loop(
+    scenario: Scenario, params: Params, scheme: ImplementableScheme, dt: float = 1e-3, t_end: float | None = None
+) -> SampledRun:
+    """Plant step + controller step in a loop: the reference of the SIL tests (same functions as the C)."""
+    dt = _check_dt(dt)
+    t_end = scenario.t_end if t_end is None else t_end
+    n = steps_of(t_end, dt)
+    ctrl = controller_step_function(scheme, dt)
+    init = controller_init_function(scheme)
+    plant = plant_step_function(params, dt)
+    T = cs.SX.sym("T")
+    x = cs.SX.sym("x", 4)
+    z = cs.SX.sym("z", scheme.nz)
+    refs = scenario.reference_expr(T, params, order=1)
+    r = cs.vertcat(refs[0], refs[1])
+    x_next, z_next, u, _y = closed_loop_sample(ctrl, plant, dt, T, x, z, scenario.exo_expr, r)
+    S = cs.vertcat(T, x, z)
+    step = cs.Function("sfjm_sampled_step", [S], [cs.vertcat(T + dt, x_next, z_next), cs.vertcat(u, refs[0])])
+    sim = step.mapaccum("sfjm_sampled_sim", n)
+    x0 = np.asarray(scenario.x0, dtype=float)
+    z0f = cs.Function("sfjm_sampled_z0", [T, x], [closed_loop_initial_state(init, plant, T, x, scenario.exo_expr, r)])
+    z0 = np.array(z0f(0.0, x0).full()).ravel()
+    S0 = np.concatenate([[0.0], x0, z0])
+    states, outs = sim(S0)
+    states = np.array(states.full()).T
+    outs = np.array(outs.full()).T
+    X = np.vstack([S0, states[:-1]])
+    return SampledRun(t=X[:, 0], x=X[:, 1:5], u=outs[:, 0], z=X[:, 5:], x_ref=outs[:, 1:5])

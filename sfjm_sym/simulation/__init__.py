@@ -1,0 +1,1 @@
+"""Stage 6, simulation: the schemes (implementable, paper, baselines) in closed loop and the fixed-step simulator."""

@@ -1,0 +1,250 @@
+"""Closed-loop simulation: plant (2) + a scheme (observer + controller), as one CasADi function.
+
+The closed loop is ``Ẋ = F(t, X)`` with ``X = [x; z]`` (plant state, scheme state).
+:func:`simulate` integrates it with fixed-step RK4 (default 1 kHz) as one
+``mapaccum`` CasADi function; :func:`simulate_reference` integrates the same
+right-hand side with a variable-step scipy integrator restarted at every
+segment switch of the scenario, used by the tests to bound the fixed-step error.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Protocol
+
+import casadi as cs
+import numpy as np
+
+from sfjm_sym.core.errors import SfjmError
+from sfjm_sym.model.params import Params
+from sfjm_sym.model.plant import EXO_NAMES, STATE_NAMES, SFJMModel, default_model
+from sfjm_sym.scenarios.scenario import Scenario
+
+__all__ = [
+    "ClosedLoop",
+    "Scheme",
+    "SchemeTerms",
+    "SimulationError",
+    "Trajectory",
+    "closed_loop",
+    "metrics",
+    "simulate",
+    "simulate_reference",
+    "steps_of",
+]
+
+
+class SimulationError(SfjmError):
+    """A run produced NaN, diverged or left its state bound (names time and signal)."""
+
+
+@dataclass
+class SchemeTerms:
+    """What a scheme contributes to the closed loop at one time (SX expressions).
+
+    ``u``: the input; ``dz``: derivative of the scheme state; ``estimates``: name → estimate
+    (compared with the truths of the same name in :func:`metrics`); ``extras``: more signals to log.
+    """
+
+    u: cs.SX
+    dz: cs.SX
+    estimates: dict[str, cs.SX] = field(default_factory=dict)
+    extras: dict[str, cs.SX] = field(default_factory=dict)
+
+
+class Scheme(Protocol):
+    """An observer + controller: measured y and references in, u out."""
+
+    name: str
+    nz: int
+
+    def z0(self, scenario: Scenario, params: Params) -> np.ndarray:
+        """Initial scheme state."""
+
+    def terms(self, t: cs.SX, z: cs.SX, y: cs.SX, refs: tuple[cs.SX, ...], oracle: dict[str, cs.SX]) -> SchemeTerms:
+        """Closed-loop contribution; ``oracle`` holds the true x and w, for ``paper``-scheme oracle inputs only."""
+
+
+@dataclass
+class ClosedLoop:
+    """The closed loop of one scenario, parameter set and scheme, as CasADi functions."""
+
+    scenario: Scenario
+    params: Params
+    scheme: Scheme
+    rhs: cs.Function  # (t, X) -> Xdot
+    outputs: cs.Function  # (t, X) -> logged signals (stacked)
+    names: list[str]
+    X0: np.ndarray
+
+
+def _truths(model: SFJMModel, x: cs.SX, w: cs.SX, p: cs.DM) -> dict[str, cs.SX]:
+    ex = {n: w[i] for i, n in enumerate(EXO_NAMES)}
+    truths: dict[str, cs.SX] = {n: x[i] for i, n in enumerate(STATE_NAMES)}
+    truths.update(ex)
+    truths["v"] = model.virtual_fault_expr(w, p)
+    return truths
+
+
+def closed_loop(scenario: Scenario, params: Params, scheme: Scheme, model: SFJMModel | None = None) -> ClosedLoop:
+    """Assemble ``Ẋ = F(t, X)`` and the logged outputs."""
+    model = model or default_model()
+    t = cs.SX.sym("t")
+    x = cs.SX.sym("x", model.nx)
+    z = cs.SX.sym("z", scheme.nz)
+    p = cs.DM(params.vector())
+    w = scenario.exo_expr(t)
+    refs = scenario.reference_expr(t, params, order=3)
+    y = model.output_expr(x, w)
+    truths = _truths(model, x, w, p)
+    terms = scheme.terms(t, z, y, refs, {"x": x, "w": w})
+    xdot = model.rhs_expr(x, terms.u, w, p)
+    X = cs.vertcat(x, z)
+    rhs = cs.Function("sfjm_closed_loop_rhs", [t, X], [cs.vertcat(xdot, terms.dz)], ["t", "X"], ["Xdot"])
+    logged: dict[str, cs.SX] = {}
+    for i, n in enumerate(STATE_NAMES):
+        logged[n] = x[i]
+        logged[n + "_ref"] = refs[0][i]
+        logged["y_" + n] = y[i]
+    logged["u"] = terms.u
+    for n, e in terms.estimates.items():
+        logged[n + "_hat"] = e
+        if n in truths:
+            logged[n] = truths[n]
+    for n, i in ((n, i) for i, n in enumerate(EXO_NAMES)):
+        logged.setdefault(n, w[i])
+    logged["v"] = truths["v"]
+    logged.update(terms.extras)
+    names = list(logged)
+    outputs = cs.Function("sfjm_closed_loop_outputs", [t, X], [cs.vertcat(*logged.values())], ["t", "X"], ["out"])
+    X0 = np.concatenate([np.asarray(scenario.x0, dtype=float), scheme.z0(scenario, params)])
+    return ClosedLoop(scenario, params, scheme, rhs, outputs, names, X0)
+
+
+@dataclass
+class Trajectory:
+    """A simulated run: time grid, logged signals (name → array) and the final state."""
+
+    t: np.ndarray
+    data: dict[str, np.ndarray]
+    scheme: str
+    scenario: str
+    params: str
+
+    def to_csv(self, path: Any) -> None:
+        """Write ``t`` and every logged signal as CSV columns."""
+        cols = ["t", *self.data]
+        arr = np.column_stack([self.t, *self.data.values()])
+        np.savetxt(path, arr, delimiter=",", header=",".join(cols), comments="", fmt="%.10g")
+
+
+def _rk4_step(cl: ClosedLoop, dt: float) -> cs.Function:
+    TX = cs.SX.sym("TX", 1 + cl.X0.size)
+    t, X = TX[0], TX[1:]
+    f = cl.rhs
+    k1 = f(t, X)
+    k2 = f(t + dt / 2, X + dt / 2 * k1)
+    k3 = f(t + dt / 2, X + dt / 2 * k2)
+    k4 = f(t + dt, X + dt * k3)
+    Xn = X + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    return cs.Function("sfjm_rk4_step", [TX], [cs.vertcat(t + dt, Xn), cl.outputs(t, X)])
+
+
+def _check(traj: np.ndarray, t: np.ndarray, names: list[str], bound: float) -> None:
+    bad = ~np.isfinite(traj) | (np.abs(traj) > bound)
+    if bad.any():
+        k, j = np.argwhere(bad)[0]
+        val = traj[k, j]
+        what = "NaN" if np.isnan(val) else ("inf" if not np.isfinite(val) else f"{val:.3g} beyond the bound {bound:g}")
+        raise SimulationError(f"simulation stopped at t = {t[k]:.4f} s: {names[j]} is {what}")
+
+
+def steps_of(t_end: float, dt: float) -> int:
+    """Number of fixed steps of length ``dt`` over [0, t_end]; at least one, else a clear error."""
+    n = int(round(t_end / dt)) if np.isfinite(t_end) else 0
+    if n < 1:
+        raise SfjmError(f"horizon t_end={t_end!r} s is shorter than one step dt={dt!r} s; use t_end >= dt")
+    return n
+
+
+def simulate(
+    cl: ClosedLoop, dt: float = 1e-3, t_end: float | None = None, bound: float = 1e6, compiled: bool = False
+) -> Trajectory:
+    """Fixed-step RK4 of the closed loop as one ``mapaccum`` CasADi function.
+
+    With ``compiled=True`` that function is generated as C, compiled and loaded back
+    (:func:`sfjm_sym.core.jit.compile_function`); the result is the same to rounding.
+
+    Raises
+    ------
+    SimulationError
+        If a logged signal becomes NaN/inf or exceeds ``bound`` (naming time and signal).
+    """
+    if not (dt > 0 and np.isfinite(dt)):
+        raise SfjmError(f"step dt={dt!r} must be a positive number")
+    t_end = cl.scenario.t_end if t_end is None else t_end
+    n = steps_of(t_end, dt)
+    step = _rk4_step(cl, dt)
+    sim = step.mapaccum("sfjm_rk4_sim", n)
+    if compiled:
+        from sfjm_sym.core.jit import compile_function
+
+        sim = compile_function(sim)
+    TXn, outs = sim(np.concatenate([[0.0], cl.X0]))
+    outs = np.array(outs.full()).T  # (n, nsignals) at t_k = k dt, k = 0..n-1
+    t = np.arange(n) * dt
+    _check(outs, t, cl.names, bound)
+    final = np.array(TXn.full())[:, -1]
+    last = np.array(cl.outputs(final[0], final[1:]).full()).ravel()
+    outs = np.vstack([outs, last])
+    t = np.append(t, final[0])
+    _check(outs, t, cl.names, bound)
+    return Trajectory(
+        t, {nm: outs[:, i] for i, nm in enumerate(cl.names)}, cl.scheme.name, cl.scenario.name, cl.params.name
+    )
+
+
+def simulate_reference(
+    cl: ClosedLoop, t_eval: np.ndarray, rtol: float = 1e-11, atol: float = 1e-12, method: str = "DOP853"
+) -> np.ndarray:
+    """Variable-step scipy integration restarted at every segment switch; returns X at ``t_eval``."""
+    from scipy.integrate import solve_ivp
+
+    rhs = cl.rhs
+    f = lambda t, X: np.array(rhs(t, X).full()).ravel()  # noqa: E731
+    t_end = float(t_eval[-1])
+    brk = sorted({0.0, t_end, *(b for b in cl.scenario.breakpoints() if b < t_end)})
+    X = cl.X0.copy()
+    out = np.empty((len(t_eval), X.size))
+    for a, b in zip(brk[:-1], brk[1:]):
+        last = b == t_end
+        mask = (t_eval >= a) & ((t_eval <= b) if last else (t_eval < b))
+        te = np.unique(np.append(t_eval[mask], b))
+        sol = solve_ivp(f, (a, b), X, method=method, rtol=rtol, atol=atol, t_eval=te)
+        if not sol.success:
+            raise SimulationError(f"reference integration failed on [{a}, {b}]: {sol.message}")
+        out[mask] = sol.y.T[np.searchsorted(te, t_eval[mask])]
+        X = sol.y[:, -1]
+    return out
+
+
+def metrics(traj: Trajectory) -> dict[str, Any]:
+    """Tracking (RMS, max), estimation RMS per estimated signal, max |u| and a chattering index.
+
+    The chattering index is the total variation of u per second, Σ|u_{k+1} − u_k| / T.
+    """
+    d = traj.data
+    out: dict[str, Any] = {}
+    for n in STATE_NAMES:
+        e = d[n] - d[n + "_ref"]
+        out[f"{n}_rms"] = float(np.sqrt(np.mean(e**2)))
+        out[f"{n}_max"] = float(np.max(np.abs(e)))
+    out["u_max"] = float(np.max(np.abs(d["u"])))
+    T = traj.t[-1] - traj.t[0]
+    out["chattering"] = float(np.sum(np.abs(np.diff(d["u"]))) / T) if T > 0 else 0.0
+    est = {}
+    for n in d:
+        if n.endswith("_hat") and n[:-4] in d:
+            est[n[:-4]] = float(np.sqrt(np.mean((d[n] - d[n[:-4]]) ** 2)))
+    out["estimation_rms"] = est
+    return out
