@@ -4,7 +4,7 @@
    k/J_l = 2.5 instead of 1.95 (``base = "printed"``, so the printed preset's tuning is the start).
 2. ``search_surface`` (what ``sfjm tune-surface`` runs) re-tunes the sliding surface's zero dynamics
    against LQR-I and SMC on Case 1, with a short budget, and writes a tuning file.
-3. ``sfjm codegen`` and ``sfjm fmu`` with ``--params``/``--tuning`` emit the C controller and the FMUs
+3. ``sj.codegen`` and ``sj.build_fmus`` (``sfjm codegen`` / ``sfjm fmu`` with ``--params``/``--tuning``) emit the C controller and the FMUs
    for that arm and tuning (into their own folder: ``generated/`` stays the default build).
 
 Shell equivalent::
@@ -20,10 +20,8 @@ Run: ``python examples/07_own_arm_to_c_and_fmu.py``; output goes to ``$SFJM_EXAM
 import os
 from pathlib import Path
 
-from sfjm_codegen.cli import cmd_codegen
-from sfjm_codegen.fmu.cli import cmd_fmu
+import sfjm_sym as sj
 from sfjm_sym.analysis.surface_search import search_surface, write_tuning_file
-from sfjm_sym.model.params import load_params
 
 
 def main() -> None:
@@ -31,15 +29,17 @@ def main() -> None:
     out.mkdir(parents=True, exist_ok=True)
     pfile = out / "soft.toml"
     pfile.write_text('# the printed soft-spring arm with a stiffer spring\nbase = "printed"\na41 = 2.5\n')
-    params = load_params(pfile)
+    params = sj.load_params(pfile)
     print(f"arm {params.name!r}: a41 = {params.a41}, c_g = {params.c_g}; tuning of preset {params.tuning_base!r}")
 
     res = search_surface(params, max_evals=6, progress=print)
     tfile = write_tuning_file(out / "soft-tuning.toml", res, params)
     print(f"worst ratio against the best baseline: {res.worst_ratio:.4f} (start {res.start_ratio:.4f}); wrote {tfile}")
 
-    assert cmd_codegen(str(out / "soft-c"), False, str(pfile), str(tfile)) == 0
-    assert cmd_fmu(str(out / "soft-fmu"), str(pfile), str(tfile)) == 0  # needs fmpy (the 'fmu' extra)
+    files = sj.codegen(params, out=out / "soft-c", tuning=tfile)
+    print(f"wrote {len(files)} C files to {out / 'soft-c'}")
+    fmus = sj.build_fmus(params, out=out / "soft-fmu", tuning=tfile)  # needs fmpy (the 'fmu' extra)
+    print("built " + ", ".join(f.name for f in fmus))
 
 
 if __name__ == "__main__":

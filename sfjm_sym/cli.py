@@ -1,181 +1,276 @@
-"""Command-line interface: ``sfjm verify | diagnose | design | reproduce``.
+"""The ``sfjm`` command line: each command is one call of :mod:`sfjm_sym.api` (or of a stage
+module) plus printing.  Nothing in the library imports this module.
 
-User errors (bad parameters, malformed files, failing rank conditions) print one
-line ``sfjm: error: ...`` on stderr and exit with status 2.
+User errors (bad parameters, malformed files, bad options) print one line ``sfjm: error: ...`` on
+stderr and exit with status 2; output piped into a program that closes early ends quietly.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 import time
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Any
+from typing import Any, NoReturn
 
+from sfjm_sym import __version__
 from sfjm_sym.core.errors import SfjmError
+from sfjm_sym.core.extras import as_missing_extra
 from sfjm_sym.core.jsonutil import to_jsonable
 from sfjm_sym.model.params import PRESETS, load_params
 
-__all__ = ["build_parser", "main"]
+__all__ = ["DEFAULT_PARAMS", "build_parser", "main"]
+
+#: the one default parameter set of every command
+DEFAULT_PARAMS = "classic"
+
+_DESCRIPTION = """\
+sfjm: the observer-based sliding-mode fault-tolerant tracking controller of a single-link
+flexible-joint manipulator (Chen & Guo, IEEE Access) as CasADi expressions, with its checks,
+designs, simulations, embedded C and FMUs.
+
+Every command runs on the parameter set "classic" unless --params names another: classic is the
+benchmark plant (a41 = 19.5) the shipped tuning and the generated C are made for; "printed" is
+the paper's Sec. IV matrix (a41 = 1.95, the soft spring), "table1" its Table 1 physics.
+Run `sfjm COMMAND --help` for a command's options."""
+
+_PARAMS_HELP = (
+    f"parameter preset ({', '.join(PRESETS)}) or a .toml/.json parameter file (default: {DEFAULT_PARAMS}; "
+    "see `sfjm --help`)"
+)
+_TUNING_HELP = "TOML tuning file over the plant's default tuning (docs/tuning.md)"
 
 
-def _print_checks(checks: list, as_json: bool) -> None:
+class _Parser(argparse.ArgumentParser):
+    """argparse with one-line errors: ``sfjm: error: ...``, exit 2 (no usage block)."""
+
+    def error(self, message: str) -> NoReturn:
+        self.exit(2, f"sfjm: error: {self.prog}: {message}\n")
+
+
+def _out(text: str = "") -> None:
+    print(text)
+
+
+# ------------------------------------------------------------------------------------------- verify
+_TAGS = {"holds": "holds  ", "erratum-confirmed": "erratum", "fails": "FAILS  "}
+
+
+def _print_checks(checks: list[Any], as_json: bool) -> None:
     if as_json:
-        print(json.dumps([c.as_dict() for c in checks], indent=2))
+        _out(json.dumps([c.as_dict() for c in checks], indent=2))
         return
     width = max(len(c.id) for c in checks)
     for c in checks:
-        tag = {"holds": "ok  ", "erratum-confirmed": "ERR ", "fails": "FAIL"}[c.status]
-        extra = f" [{c.erratum}]" if c.erratum else ""
-        print(f"{tag} {c.id:<{width}}  {c.equation:<22} {c.claim}{extra}")
-    counts = {s: sum(c.status == s for c in checks) for s in ("holds", "erratum-confirmed", "fails")}
-    print(
-        f"{len(checks)} checks: {counts['holds']} hold, {counts['erratum-confirmed']} errata confirmed, "
-        f"{counts['fails']} fail"
+        extra = f" [{c.erratum}: the paper is wrong here, as docs/errata.md records]" if c.erratum else ""
+        _out(f"{_TAGS[c.status]} {c.id:<{width}}  {c.equation:<22} {c.claim}{extra}")
+    counts = {s: sum(c.status == s for c in checks) for s in _TAGS}
+    _out(
+        f"{len(checks)} checks: {counts['holds']} hold, {counts['erratum-confirmed']} confirm an erratum "
+        f"(expected), {counts['fails']} fail"
     )
 
 
 def cmd_verify(ns: argparse.Namespace) -> int:
-    """`sfjm verify`: exit 0 iff no check fails."""
-    from sfjm_sym.structure.verify import run_checks
+    """``sfjm verify``: exit 0 iff no check fails."""
+    from sfjm_sym.api import verify
 
-    checks = run_checks(load_params(ns.params))
+    checks = verify(load_params(ns.params))
     _print_checks(checks, ns.json)
     return 1 if any(c.status == "fails" for c in checks) else 0
 
 
+# ----------------------------------------------------------------------------------------- diagnose
 def _print_diagnosis(d: dict[str, Any]) -> None:
     zs = ", ".join(f"{z['re']:+.6g}{z['im']:+.3g}j" for z in d["invariant_zeros"]) or "none"
-    print(f"unknown inputs      : {', '.join(d['unknown_inputs'])} ({d['n_unknown_inputs']})")
-    print(f"normal rank         : {d['normal_rank']}")
-    print(f"invariant zeros     : {zs}")
-    print(f"minimum phase       : {d['minimum_phase']}")
-    print(f"identifiable        : {'; '.join(d['identifiable'])}")
-    print(f"not separately      : {', '.join(d['not_separately_identifiable']) or '-'}")
+    _out(f"unknown inputs      : {', '.join(d['unknown_inputs'])} ({d['n_unknown_inputs']})")
+    _out(f"normal rank         : {d['normal_rank']}")
+    _out(f"invariant zeros     : {zs}")
+    _out(f"minimum phase       : {d['minimum_phase']}")
+    _out(f"identifiable        : {'; '.join(d['identifiable'])}")
+    _out(f"not separately      : {', '.join(d['not_separately_identifiable']) or '-'}")
     v = d["virtual_fault"]
-    print(
+    _out(
         f"with {v['definition']}: normal rank {v['normal_rank']} of {v['n_unknown_inputs']}, "
         f"left invertible {v['left_invertible']}"
     )
-    print(f"rank B_a = {d['rank_B_a']}, rank B_f = {d['rank_B_f']} of {d['cols_B_f']} columns")
+    _out(f"rank B_a = {d['rank_B_a']}, rank B_f = {d['rank_B_f']} of {d['cols_B_f']} columns")
     for name, o in d["observability"].items():
         um = ", ".join(f"{m['re']:+.3g}" for m in o["unobservable_modes"])
-        print(f"observable {name:<44}: {o['observable']}" + (f" (unobservable modes {um})" if um else ""))
+        _out(f"observable {name:<44}: {o['observable']}" + (f" (unobservable modes {um})" if um else ""))
 
 
 def cmd_diagnose(ns: argparse.Namespace) -> int:
-    """`sfjm diagnose`."""
-    from sfjm_sym.structure.diagnose import diagnose
+    """``sfjm diagnose``."""
+    from sfjm_sym.api import diagnose
 
     d = diagnose(load_params(ns.params))
     if ns.json:
-        print(json.dumps(to_jsonable(d), indent=2))
+        _out(json.dumps(to_jsonable(d), indent=2))
     else:
         _print_diagnosis(d)
     return 0
 
 
+# ------------------------------------------------------------------------------------------- design
+def _design_summary(scheme: str, params: str, payload: dict[str, Any]) -> list[str]:
+    import numpy as np
+
+    c = payload["certificate"]
+    norms = ", ".join(f"|{k}| = {np.linalg.norm(np.asarray(v), 2):.4g}" for k, v in payload["gains"].items())
+    return [
+        f"scheme {scheme} params={params}: {c['status']} ({c['solver']['name']} {c['solver'].get('clarabel', '')})",
+        f"  LMI max eig {c['lmi_max_eig']:.4g} <= -margin {-c['margin']:.3g}; P min eig {c['P_min_eig']:.4g}, "
+        f"cond(P) {c['cond_P']:.3g}",
+        f"  error dynamics max Re {c['error_max_re']:.4g} (decay {c['decay']:g}); {norms}",
+        f"  model hash {payload['model_hash'][:16]}...",
+    ]
+
+
+def _check_gains(path: str, as_json: bool) -> int:
+    from sfjm_sym.design.gains import check_gains_file
+
+    problems = check_gains_file(path)
+    if as_json:
+        _out(json.dumps({"file": path, "holds": not problems, "problems": problems}))
+    else:
+        _out(f"{path}: " + ("holds" if not problems else "DOES NOT HOLD"))
+        for p in problems:
+            _out(f"  - {p}")
+    return 0 if not problems else 1
+
+
 def cmd_design(ns: argparse.Namespace) -> int:
-    """`sfjm design` (observer gains, Theorem 2 / implementable observer)."""
-    try:
-        from sfjm_sym.design.payload import cmd_design as run
-    except ImportError as exc:
-        raise SfjmError(f"sfjm design needs the 'design' extra (cvxpy, clarabel): {exc}") from None
+    """``sfjm design``: 0 designed (or a checked file holds), 1 a checked file does not hold, 3 infeasible."""
+    if ns.check is not None:
+        return _check_gains(ns.check, ns.json)
+    from sfjm_sym.api import design
+    from sfjm_sym.design.lmi import InfeasibleDesign
+
     params = load_params(ns.params)
-    return run(ns.scheme, params, ns.decay, ns.output, ns.check, ns.json)
+    if ns.output is not None and not Path(ns.output).resolve().parent.is_dir():
+        raise SfjmError(f"-o {ns.output!r}: the folder {str(Path(ns.output).parent)!r} does not exist")
+    try:
+        g = design(params, ns.scheme, decay=ns.decay, tuning=ns.tuning)
+    except InfeasibleDesign as exc:
+        lmi31 = exc.certificate.get("lmi31_corrected")
+        if ns.json:
+            _out(
+                json.dumps(
+                    to_jsonable(
+                        {
+                            "scheme": ns.scheme,
+                            "feasible": False,
+                            "message": str(exc),
+                            "certificate": exc.certificate,
+                            "lmi31": lmi31,
+                        }
+                    )
+                )
+            )
+        else:
+            _out(f"INFEASIBLE: {exc}")
+            if lmi31:
+                _out(f"  LMI (31) corrected: t* = {lmi31['t_star']:.4f}")
+        return 3
+    if ns.output is not None:
+        g.save(ns.output)
+    lmi31 = g.payload["certificate"].get("lmi31_corrected")
+    if ns.json:
+        _out(
+            json.dumps(
+                to_jsonable(
+                    {
+                        "scheme": ns.scheme,
+                        "feasible": True,
+                        "out": ns.output,
+                        "certificate": g.payload["certificate"],
+                        "gains": g.payload["gains"],
+                        "model_hash": g.payload["model_hash"],
+                        "lmi31": lmi31,
+                    }
+                )
+            )
+        )
+        return 0
+    if lmi31:
+        _out(
+            f"LMI (31) corrected (E10, E13): infeasible, t* = {lmi31['t_star']:.4f} < 0 (E11: a diagonal entry "
+            "of the e_w block is identically 0); using the salvage design"
+        )
+    for line in _design_summary(ns.scheme, params.name, g.payload):
+        _out(line)
+    if ns.output is not None:
+        _out(f"  wrote {ns.output}")
+    return 0
 
 
+# ---------------------------------------------------------------------------------------- scenarios
 def cmd_scenarios(ns: argparse.Namespace) -> int:
-    """`sfjm scenarios`: list the built-in scenarios."""
+    """``sfjm scenarios``: list the built-in scenarios."""
     from sfjm_sym.scenarios.scenario import list_scenarios
 
     infos = list_scenarios()
     if ns.json:
-        print(json.dumps([{"name": i.name, "summary": i.summary, "path": str(i.path)} for i in infos], indent=2))
+        _out(json.dumps([{"name": i.name, "summary": i.summary, "path": str(i.path)} for i in infos], indent=2))
         return 0
     width = max(len(i.name) for i in infos)
     for i in infos:
-        print(f"{i.name:<{width}}  {i.summary}")
+        _out(f"{i.name:<{width}}  {i.summary}")
     return 0
 
 
+# ----------------------------------------------------------------------------------------- simulate
 def _file_part(name: str) -> str:
-    """``name`` usable inside a file name: a params file's stem, other characters than [A-Za-z0-9._-] as '_'."""
+    """``name`` usable in a file name: a params file's stem, other characters than [A-Za-z0-9._-] as '_'."""
     if "/" in name or "\\" in name or name.endswith((".toml", ".json")):
         name = Path(name).stem
     return "".join(c if c.isalnum() or c in "._-" else "_" for c in name) or "unnamed"
 
 
-def run_one(
-    scenario: str,
-    scheme: str,
-    params: Any,
-    out: Path | None,
-    gains: str | None = None,
-    compiled: bool = True,
-    figures: bool = True,
-    tuning: str | None = None,
-) -> dict[str, Any]:
-    """Simulate one scenario with one scheme; write CSV, metrics JSON and figures into ``out``."""
-    from sfjm_sym.scenarios.scenario import load_scenario
-    from sfjm_sym.simulation.schemes import run_scheme
-    from sfjm_sym.simulation.simulate import metrics
+def _write_run(res: Any, out: Path, figures: bool) -> dict[str, Path]:
+    """CSV, metrics JSON and figures of one run into ``out``; returns what was written."""
+    out.mkdir(parents=True, exist_ok=True)
+    stem = "_".join(_file_part(v) for v in (res.scenario, res.scheme, res.params))
+    written = {"csv": res.to_csv(out / f"{stem}.csv"), "json": out / f"{stem}.json"}
+    written["json"].write_text(json.dumps(res.summary(), indent=2))
+    if figures:
+        from sfjm_sym.report.figures import case_number, plot_case
 
-    sc = load_scenario(scenario)
-    t0 = time.perf_counter()
-    kw: dict[str, Any] = {"gains": gains}
-    if tuning is not None:
-        from sfjm_sym.control.tuning import load_tuning, tuning_for
-
-        kw["tuning"] = load_tuning(tuning, base=tuning_for(params), params=params)
-    tr = run_scheme(sc, scheme, params, compiled=compiled, **kw)
-    result = {
-        "scenario": sc.name,
-        "scheme": scheme,
-        "params": params.name,
-        "metrics": metrics(tr),
-        "wall_s": time.perf_counter() - t0,
-    }
-    if out is not None:
-        out.mkdir(parents=True, exist_ok=True)
-        stem = "_".join(_file_part(v) for v in (sc.name, scheme, params.name))
-        tr.to_csv(out / f"{stem}.csv")
-        (out / f"{stem}.json").write_text(json.dumps(result, indent=2))
-        if figures:
-            from sfjm_sym.report.figures import case_number, plot_case
-
-            plot_case([tr], out, case_number(sc.name), prefix=f"{stem}_")
-    result["trajectory"] = tr
-    return result
+        plot_case([res], out, case_number(res.scenario), prefix=f"{stem}_")
+    return written
 
 
 def cmd_simulate(ns: argparse.Namespace) -> int:
-    """`sfjm simulate`."""
-    res = run_one(
-        ns.scenario,
-        ns.scheme,
-        load_params(ns.params),
-        Path(ns.out) if ns.out else None,
-        ns.gains,
-        compiled=not ns.no_compile,
-        tuning=ns.tuning,
-    )
-    res.pop("trajectory")
+    """``sfjm simulate``."""
+    from sfjm_sym.api import simulate
+
+    params = load_params(ns.params)
+    t0 = time.perf_counter()
+    res = simulate(ns.scenario, params, ns.scheme, gains=ns.gains, tuning=ns.tuning, compiled=not ns.no_compile)
+    wall = time.perf_counter() - t0
+    written = _write_run(res, Path(ns.out), figures=True) if ns.out else {}
     if ns.json:
-        print(json.dumps(to_jsonable(res), indent=2))
+        _out(json.dumps({**res.summary(), "wall_s": wall, "files": {k: str(v) for k, v in written.items()}}, indent=2))
+        return 0
+    m = res.metrics
+    _out(
+        f"{res.scenario} / {res.scheme} / {res.params}: theta_m RMS {m['theta_m_rms']:.4g} rad, "
+        f"theta_l RMS {m['theta_l_rms']:.4g} rad, max|u| {m['u_max']:.4g} V ({wall:.2f} s)"
+    )
+    for k, v in m["estimation_rms"].items():
+        _out(f"  estimation RMS {k}: {v:.4g}")
+    if written:
+        _out(f"wrote {written['csv']} (signals), {written['json']} (metrics) and figures into {ns.out}")
     else:
-        m = res["metrics"]
-        print(
-            f"{res['scenario']} / {res['scheme']} / {res['params']}: theta_m RMS {m['theta_m_rms']:.4g} rad, "
-            f"theta_l RMS {m['theta_l_rms']:.4g} rad, max|u| {m['u_max']:.4g} V ({res['wall_s']:.2f} s)"
-        )
-        for k, v in m["estimation_rms"].items():
-            print(f"  estimation RMS {k}: {v:.4g}")
+        _out("(no files written; give --out DIR for the CSV, metrics JSON and figures)")
     return 0
 
 
+# ------------------------------------------------------------------------------------- tune-surface
 def _parse_start(text: str | None) -> Any:
     if text is None:
         return None
@@ -203,12 +298,12 @@ def _parse_limits(items: Sequence[str]) -> dict[str, tuple[float, float]]:
 
 
 def cmd_tune_surface(ns: argparse.Namespace) -> int:
-    """`sfjm tune-surface`: search the zero-dynamics cubic against the baselines (:mod:`sfjm_sym.analysis.surface_search`)."""
+    """``sfjm tune-surface``: search the zero-dynamics cubic (:mod:`sfjm_sym.analysis.surface_search`)."""
     from sfjm_sym.analysis.surface_search import search_surface, write_tuning_file
-    from sfjm_sym.control.tuning import load_tuning, tuning_for
+    from sfjm_sym.api import resolve_tuning
 
     params = load_params(ns.params)
-    base = tuning_for(params) if ns.tuning is None else load_tuning(ns.tuning, base=tuning_for(params), params=params)
+    base = resolve_tuning(params, ns.tuning)
     if ns.output is not None and not Path(ns.output).resolve().parent.is_dir():  # before a search of minutes
         raise SfjmError(f"-o {ns.output!r}: the folder {str(Path(ns.output).parent)!r} does not exist")
     res = search_surface(
@@ -234,109 +329,146 @@ def cmd_tune_surface(ns: argparse.Namespace) -> int:
         "tuning_file": ns.output,
     }
     if ns.json:
-        print(json.dumps(to_jsonable(out), indent=2))
-    else:
-        a2, a1, a0 = res.coefficients
-        print(
-            f"best zero dynamics s^3 + {a2:.6g} s^2 + {a1:.6g} s + {a0:.6g}: worst ratio {res.worst_ratio:.4f} "
-            f"(start {res.start_ratio:.4f}, {res.evaluations} evaluations; < 1 beats the best baseline everywhere)"
-        )
-        for name, r in res.rms.items():
-            print(
-                f"  {name}: theta_m / theta_l RMS {r[0]:.4g} / {r[1]:.4g} (reference {res.reference[name][0]:.4g} / "
-                f"{res.reference[name][1]:.4g})"
-            )
-        if ns.output:
-            print(f"wrote {ns.output} (use it with --tuning)")
+        _out(json.dumps(to_jsonable(out), indent=2))
+        return 0
+    a2, a1, a0 = res.coefficients
+    _out(
+        f"best zero dynamics s^3 + {a2:.6g} s^2 + {a1:.6g} s + {a0:.6g}: worst ratio {res.worst_ratio:.4f} "
+        f"(start {res.start_ratio:.4f}, {res.evaluations} evaluations; < 1 beats the best baseline everywhere)"
+    )
+    for name, r in res.rms.items():
+        ref = res.reference[name]
+        _out(f"  {name}: theta_m / theta_l RMS {r[0]:.4g} / {r[1]:.4g} (reference {ref[0]:.4g} / {ref[1]:.4g})")
+    if ns.output:
+        _out(f"wrote {ns.output} (use it with --tuning)")
     return 0
 
 
+# ------------------------------------------------------------------------------------ codegen, fmu
+def cmd_codegen(ns: argparse.Namespace) -> int:
+    """``sfjm codegen``: emit the embedded C or (``--check``) list the files that are out of date."""
+    from sfjm_codegen.build import check_c, registry_for, write_c
+
+    es = registry_for(ns.params, ns.tuning)
+    if ns.check:
+        target, problems = check_c(ns.out, es)
+        if problems:
+            again = "".join(
+                f" {opt} {v}"
+                for opt, v in (("--params", ns.params), ("--tuning", ns.tuning), ("--out", ns.out))
+                if v is not None
+            )
+            print(
+                f"sfjm codegen --check: {target} is out of date ({len(problems)} file(s)); run `sfjm codegen{again}`:",
+                file=sys.stderr,
+            )
+            for p in problems:
+                print(f"  {p}", file=sys.stderr)
+            return 1
+        _out(f"sfjm codegen --check: {target} is up to date")
+        return 0
+    files = write_c(ns.out, es)
+    _out(f"sfjm codegen: wrote {len(files)} files to {files[0].parent if files else ns.out}")
+    return 0
+
+
+def cmd_fmu(ns: argparse.Namespace) -> int:
+    """``sfjm fmu``: build the FMUs; 1 if the C build fails (compiler output on stderr)."""
+    from sfjm_codegen.build import registry_for
+    from sfjm_codegen.fmu.build import build_fmus
+    from sfjm_codegen.fmu.emit import BuildError
+
+    es = registry_for(ns.params, ns.tuning)
+    t0 = time.perf_counter()
+    try:
+        built = build_fmus(ns.out, es)
+    except BuildError as e:
+        print(f"sfjm fmu: C build failed:\n{e}", file=sys.stderr)
+        return 1
+    for b in built:
+        _out(
+            f"built {b.archive} (FMI {b.fmi_version} {b.interface}, {b.n_variables} variables, "
+            f"{b.archive.stat().st_size} bytes); sources in {b.sources}"
+        )
+    _out(f"sfjm fmu: {len(built)} FMUs in {time.perf_counter() - t0:.1f} s")
+    return 0
+
+
+# ---------------------------------------------------------------------------------------- reproduce
 def cmd_reproduce(ns: argparse.Namespace) -> int:
-    """`sfjm reproduce`: the main job (see :mod:`sfjm_sym.report.reproduce`)."""
+    """``sfjm reproduce``: the main job (:mod:`sfjm_sym.report.reproduce`)."""
     from sfjm_sym.report.reproduce import reproduce
 
     return reproduce(Path(ns.out), compiled=not ns.no_compile)
 
 
-def cmd_codegen(ns: argparse.Namespace) -> int:
-    """`sfjm codegen`: emit the embedded C (``generated/c``) or check that it is up to date."""
-    from sfjm_codegen.cli import cmd_codegen as run
+# ------------------------------------------------------------------------------------------- parser
+def _scheme_names() -> list[str]:
+    from sfjm_sym.simulation.schemes import SCHEMES
 
-    return run(ns.out, ns.check, ns.params, ns.tuning)
-
-
-def cmd_fmu(ns: argparse.Namespace) -> int:
-    """`sfjm fmu`: build the FMUs (``generated/fmu``)."""
-    from sfjm_codegen.fmu.cli import cmd_fmu as run  # raises SfjmError itself when fmpy is missing
-
-    return run(ns.out, ns.params, ns.tuning)
-
-
-def _add_build_options(p: argparse.ArgumentParser, params_help: str) -> None:
-    """--params / --tuning of `sfjm codegen` and `sfjm fmu` (a non-default build needs --out)."""
-    p.add_argument(
-        "--params",
-        default=None,
-        help=params_help.replace("(default: printed)", "(default: the registry's, classic); needs --out"),
-    )
-    p.add_argument(
-        "--tuning", default=None, help="TOML file overriding sfjm_sym.control.tuning (docs/tuning.md); needs --out"
-    )
+    return SCHEMES()
 
 
 def build_parser() -> argparse.ArgumentParser:
-    """The argument parser of ``sfjm``."""
-    ap = argparse.ArgumentParser(prog="sfjm", description=__doc__.splitlines()[0])
-    sub = ap.add_subparsers(dest="command", required=True)
-    params_help = f"parameter preset ({', '.join(PRESETS)}) or a .toml/.json parameter file (default: printed)"
+    """The argument parser of ``sfjm`` (plain-text help; one-line errors)."""
+    ap = _Parser(prog="sfjm", description=_DESCRIPTION, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--version", action="version", version=f"sfjm-sym {__version__}")
+    sub = ap.add_subparsers(dest="command", required=True, metavar="COMMAND", parser_class=_Parser)
 
-    p = sub.add_parser("verify", help="check every printed matrix and structural claim of the paper")
-    p.add_argument("--params", default="printed", help=params_help)
+    def command(name: str, help_: str) -> argparse.ArgumentParser:
+        return sub.add_parser(name, help=help_, description=help_)
+
+    p = command("verify", "check every printed matrix and structural claim of the paper")
+    p.add_argument("--params", default=DEFAULT_PARAMS, help=_PARAMS_HELP)
     p.add_argument("--json", action="store_true", help="print a JSON list of checks")
     p.set_defaults(func=cmd_verify)
 
-    p = sub.add_parser("diagnose", help="solvability of the fault/disturbance estimation problem")
-    p.add_argument("--params", default="printed", help=params_help)
+    p = command("diagnose", "solvability of the fault/disturbance estimation problem")
+    p.add_argument("--params", default=DEFAULT_PARAMS, help=_PARAMS_HELP)
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_diagnose)
 
-    p = sub.add_parser("design", help="observer design (LMI of Theorem 2, implementable observer)")
-    p.add_argument("--scheme", choices=("paper", "implementable"), default="implementable")
-    p.add_argument("--params", default="printed", help=params_help)
-    p.add_argument("--decay", type=float, default=None, help="decay rate alpha of the error dynamics")
+    p = command("design", "observer design (LMI of Theorem 2, implementable observer)")
+    p.add_argument("--scheme", choices=("implementable", "paper"), default="implementable")
+    p.add_argument("--params", default=DEFAULT_PARAMS, help=_PARAMS_HELP)
+    p.add_argument("--tuning", default=None, help=_TUNING_HELP)
+    p.add_argument("--decay", type=float, default=None, help="decay rate alpha of the error dynamics (default: tuning)")
     p.add_argument("-o", "--output", default=None, help="write the gains file (JSON)")
     p.add_argument("--check", default=None, metavar="GAINS_JSON", help="re-verify a gains file (numpy only)")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_design)
 
-    p = sub.add_parser("simulate", help="simulate a scenario in closed loop")
+    p = command("simulate", "simulate a scenario in closed loop")
     p.add_argument("scenario", help="built-in scenario name (see `sfjm scenarios`) or a .toml file")
-    p.add_argument("--scheme", default="implementable", help="implementable, paper, lqr or smc")
-    p.add_argument("--params", default="classic", help=params_help.replace("printed)", "classic)"))
+    p.add_argument("--scheme", default="implementable", choices=_scheme_names(), help="default: implementable")
+    p.add_argument("--params", default=DEFAULT_PARAMS, help=_PARAMS_HELP)
     p.add_argument("--gains", default=None, help="gains file written by `sfjm design -o`")
+    p.add_argument("--tuning", default=None, help=_TUNING_HELP)
     p.add_argument("--out", default=None, help="write CSV, metrics JSON and figures here")
-    p.add_argument("--tuning", default=None, help="TOML file overriding sfjm_sym.control.tuning (docs/tuning.md)")
     p.add_argument("--no-compile", action="store_true", help="evaluate in CasADi's VM instead of compiled C")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_simulate)
 
-    p = sub.add_parser("scenarios", help="list the built-in scenarios (TOML data files)")
+    p = command("scenarios", "list the built-in scenarios (TOML data files)")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_scenarios)
 
-    p = sub.add_parser("codegen", help="emit the embedded C of the implementable controller and the plant")
-    p.add_argument("--out", default=None, help="output folder (default: generated/c)")
+    build_help = "needs --out (generated/ holds the default build)"
+    p = command("codegen", "emit the embedded C of the implementable controller and the plant")
+    p.add_argument("--out", default=None, help="output folder (default in a source checkout: generated/c)")
     p.add_argument("--check", action="store_true", help="regenerate into a temporary folder and list differences")
-    _add_build_options(p, params_help)
+    p.add_argument("--params", default=None, help=f"{_PARAMS_HELP}; {build_help}")
+    p.add_argument("--tuning", default=None, help=f"{_TUNING_HELP}; {build_help}")
     p.set_defaults(func=cmd_codegen)
 
-    p = sub.add_parser("fmu", help="build the FMUs (plant, controller, closed loop)")
-    p.add_argument("--out", default=None, help="output folder (default: generated/fmu)")
-    _add_build_options(p, params_help)
+    p = command("fmu", "build the FMUs (plant, controller, closed loop)")
+    p.add_argument("--out", default=None, help="output folder (default in a source checkout: generated/fmu, build/fmu)")
+    p.add_argument("--params", default=None, help=f"{_PARAMS_HELP}; {build_help}")
+    p.add_argument("--tuning", default=None, help=f"{_TUNING_HELP}; {build_help}")
     p.set_defaults(func=cmd_fmu)
 
-    p = sub.add_parser("tune-surface", help="search the sliding surface's zero dynamics against the baselines")
-    p.add_argument("--params", default="classic", help=params_help.replace("printed)", "classic)"))
+    p = command("tune-surface", "search the sliding surface's zero dynamics against the baselines")
+    p.add_argument("--params", default=DEFAULT_PARAMS, help=_PARAMS_HELP)
     p.add_argument("--tuning", default=None, help="TOML file with the rest of the tuning (docs/tuning.md)")
     p.add_argument(
         "--scenario",
@@ -353,30 +485,41 @@ def build_parser() -> argparse.ArgumentParser:
         "e.g. case2-consistent=0.06,0.12",
     )
     p.add_argument("--start", default=None, help="omega of (s + omega)^3 or a2,a1,a0 (default: the tuning's surface)")
-    p.add_argument(
-        "--evals", type=int, default=60, help="closed-loop evaluations (default 60; each about 0.5-2 s per scenario)"
-    )
-    p.add_argument(
-        "-o", "--output", default=None, help="write a tuning file (TOML): the whole tuning with the best surface"
-    )
+    p.add_argument("--evals", type=int, default=60, help="closed-loop evaluations (default 60; 0.5-2 s each)")
+    p.add_argument("-o", "--output", default=None, help="write a tuning file (TOML): the whole tuning, best surface")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_tune_surface)
 
-    p = sub.add_parser("reproduce", help="the main job: reproduce the paper end to end")
+    p = command("reproduce", "the main job: reproduce the paper end to end")
     p.add_argument("--out", default="out/reproduce", help="output folder (default: out/reproduce)")
     p.add_argument("--no-compile", action="store_true", help="evaluate in CasADi's VM instead of compiled C")
     p.set_defaults(func=cmd_reproduce)
     return ap
 
 
+def _quiet_broken_pipe() -> int:
+    """The reader of stdout went away (``sfjm verify | head``): stop quietly."""
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(devnull, sys.stdout.fileno())  # Python's flush at exit must not raise again
+    return 1
+
+
 def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point of the ``sfjm`` console script."""
-    ns = build_parser().parse_args(argv)
+    """Entry point of the ``sfjm`` console script; returns the exit status."""
     try:
+        ns = build_parser().parse_args(argv)
         return int(ns.func(ns))
+    except BrokenPipeError:
+        return _quiet_broken_pipe()
     except SfjmError as exc:
         msg = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
         print(f"sfjm: error: {msg}", file=sys.stderr)
+        return 2
+    except ModuleNotFoundError as exc:
+        err = as_missing_extra(exc)
+        if err is None:
+            raise
+        print(f"sfjm: error: {err}", file=sys.stderr)
         return 2
 
 

@@ -1,4 +1,4 @@
-"""Gains files: write, numpy-only --check round trip, malformed and mismatched files, cmd_design."""
+"""Gains files: write, numpy-only --check round trip, malformed and mismatched files, `sfjm design`."""
 
 import json
 import subprocess
@@ -7,9 +7,10 @@ import sys
 import numpy as np
 import pytest
 
+from sfjm_sym.cli import main
+from sfjm_sym.design.checks import design_checks
 from sfjm_sym.design.gains import GainsFileError, check_gains_file, impl_payload, model_hash, paper_payload, write_gains
 from sfjm_sym.design.lmi import salvage_design
-from sfjm_sym.design.payload import cmd_design, design_checks
 from sfjm_sym.model.params import preset
 from sfjm_sym.observers.implementable import design_implementable
 
@@ -96,29 +97,28 @@ def test_not_json(tmp_path):
         check_gains_file(tmp_path / "missing.json")
 
 
-def test_cmd_design_exit_codes(tmp_path, capsys):
+def test_design_command_exit_codes(tmp_path, capsys):
     out = tmp_path / "g.json"
-    assert cmd_design("paper", preset("printed"), None, str(out), None, False) == 0
+    assert main(["design", "--scheme", "paper", "--params", "printed", "-o", str(out)]) == 0
     text = capsys.readouterr().out
     assert "t* = -0.85" in text and "infeasible" in text
-    assert cmd_design("paper", preset("printed"), None, None, str(out), False) == 0
-    assert cmd_design("paper", preset("printed"), 100.0, None, None, True) == 3
+    assert main(["design", "--check", str(out)]) == 0
+    assert main(["design", "--scheme", "paper", "--params", "printed", "--decay", "100", "--json"]) == 3
     assert json.loads(capsys.readouterr().out.strip().splitlines()[-1])["feasible"] is False
-    assert cmd_design("implementable", preset("classic"), None, None, None, True) == 0
-    from sfjm_sym.core.errors import SfjmError
+    assert main(["design", "--json"]) == 0
+    with pytest.raises(SystemExit) as exc:
+        main(["design", "--scheme", "magic"])
+    assert exc.value.code == 2 and "invalid choice: 'magic'" in capsys.readouterr().err
+    assert main(["design", "--scheme", "paper", "--decay", "-2"]) == 2
+    assert "decay" in capsys.readouterr().err
 
-    with pytest.raises(SfjmError, match="scheme"):
-        cmd_design("magic", preset("printed"), None, None, None, False)
-    with pytest.raises(SfjmError, match="decay"):
-        cmd_design("paper", preset("printed"), -2.0, None, None, False)
 
-
-def test_cmd_design_check_failing_file(files, tmp_path, capsys):
+def test_design_check_failing_file(files, tmp_path, capsys):
     def bump(d):
         d["gains"]["L"][0][0] = 0.0
 
     bad = _edit(files[1], tmp_path, bump)
-    assert cmd_design("implementable", preset("classic"), None, None, str(bad), False) == 1
+    assert main(["design", "--check", str(bad)]) == 1
     assert "DOES NOT HOLD" in capsys.readouterr().out
 
 

@@ -24,7 +24,7 @@ from sfjm_sym.control.sliding_mode import ControllerConfig, surface_weights
 from sfjm_sym.core.errors import ParameterError
 from sfjm_sym.model.params import Params
 
-__all__ = ["TUNINGS", "Tuning", "load_tuning", "tuning_for"]
+__all__ = ["DEFAULT_TUNING", "TUNINGS", "Tuning", "load_tuning", "tuning_for"]
 
 
 @dataclass(frozen=True)
@@ -114,12 +114,37 @@ TUNINGS: dict[str, Tuning] = {
 }
 
 
+#: the tuning of a parameter set that names none (``Params.tuning_base = None``)
+DEFAULT_TUNING = "classic"
+
+
 def tuning_for(params: Params) -> Tuning:
-    """The tuning of ``params.tuning_base`` if set (a parameter file with ``base = "printed"`` gets
-    printed's), else of ``params.name`` if it is a preset, else ``classic``'s."""
-    if params.tuning_base is not None:
-        return TUNINGS[params.tuning_base]
-    return TUNINGS.get(params.name, TUNINGS["classic"])
+    """The default tuning of ``params``: that of ``params.tuning_base``, else classic's.
+
+    The presets name their own tuning (``preset("printed").tuning_base == "printed"``), a
+    parameter file with ``base = "printed"`` gets printed's, a ``[physical]`` file may name one
+    (``tuning_base = "table1"``).  ``params.name`` is only a label: it never selects numbers.
+    Pass ``tuning=`` to the API (or ``--tuning FILE``) for any other tuning.
+
+    Parameters
+    ----------
+    params : Params
+        The plant.
+
+    Returns
+    -------
+    Tuning
+        The tuning of ``params.tuning_base`` or :data:`DEFAULT_TUNING`.
+
+    Examples
+    --------
+    >>> from sfjm_sym.model.params import Params, preset
+    >>> tuning_for(preset("printed")) is TUNINGS["printed"]
+    True
+    >>> tuning_for(preset("printed").replace(name="printed", tuning_base=None)) is TUNINGS["classic"]
+    True
+    """
+    return TUNINGS[params.tuning_base or DEFAULT_TUNING]
 
 
 def load_tuning(path: str | Path, base: Tuning | None = None, params: Params | None = None) -> Tuning:

@@ -123,11 +123,10 @@ def _c(out: Path) -> dict[str, Any]:
     import shutil
     import subprocess
 
-    from sfjm_codegen.cli import cmd_codegen
+    from sfjm_codegen.build import write_c
 
     cdir = out / "c"
-    if cmd_codegen(str(cdir), False) != 0:
-        raise SfjmError("C emission failed")
+    write_c(cdir)
     res: dict[str, Any] = {"dir": str(cdir), "files": len(list(cdir.iterdir()))}
     if not (shutil.which("make") and (shutil.which("cc") or shutil.which("gcc"))):
         res["sil"] = "not run: make or a C compiler is missing"
@@ -153,11 +152,10 @@ def _c(out: Path) -> dict[str, Any]:
 
 def _fmu(out: Path) -> dict[str, Any]:
     """Build the FMUs, validate them with fmpy and co-simulate the closed-loop FMU against Python."""
-    from sfjm_codegen.fmu.cli import cmd_fmu
+    from sfjm_codegen.fmu.build import build_fmus
 
     fdir = out / "fmu"
-    if cmd_fmu(str(fdir)) != 0:
-        raise SfjmError("building the FMUs failed")
+    build_fmus(fdir)
     from fmpy import simulate_fmu
     from fmpy.validation import validate_fmu
 

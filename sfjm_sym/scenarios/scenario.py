@@ -31,6 +31,7 @@ from typing import Any, NamedTuple, Union
 import casadi as cs
 import numpy as np
 
+from sfjm_sym.core.limits import MAX_T_END
 from sfjm_sym.model.params import PARAM_NAMES, Params
 from sfjm_sym.model.plant import EXO_NAMES
 from sfjm_sym.scenarios.signals import (
@@ -241,6 +242,11 @@ class Scenario:
             or not (math.isfinite(self.t_end) and self.t_end > 0)
         ):
             raise ScenarioError(f"{who}: t_end: expected a finite number > 0, got {self.t_end!r}")
+        if self.t_end > MAX_T_END:
+            raise ScenarioError(
+                f"{who}: t_end = {self.t_end!r} s exceeds the limit MAX_T_END = {MAX_T_END:g} s "
+                "(sfjm_sym.core.limits; split a longer study into runs)"
+            )
         object.__setattr__(self, "t_end", float(self.t_end))
         x0 = tuple(self.x0) if isinstance(self.x0, (list, tuple, np.ndarray)) else None
         if (
@@ -436,6 +442,10 @@ def scenario_from_dict(data: Mapping[str, Any], source: str = "<dict>") -> Scena
     t_end = data["t_end"]
     if isinstance(t_end, bool) or not isinstance(t_end, (int, float)) or not (math.isfinite(t_end) and t_end > 0):
         raise ScenarioError(f"{_w(source, 't_end')}: expected a finite number > 0, got {t_end!r}")
+    if t_end > MAX_T_END:
+        raise ScenarioError(
+            f"{_w(source, 't_end')}: {t_end!r} s exceeds the limit MAX_T_END = {MAX_T_END:g} s (sfjm_sym.core.limits)"
+        )
     x0 = data.get("x0", [0.0, 0.0, 0.0, 0.0])
     if not isinstance(x0, list) or len(x0) != 4:
         raise ScenarioError(

@@ -53,6 +53,7 @@ import casadi as cs
 import numpy as np
 
 from sfjm_sym.core.errors import SfjmError
+from sfjm_sym.core.limits import MAX_SEGMENTS_PER_SIGNAL, MAX_TERMS_PER_SEGMENT
 
 __all__ = [
     "TERM_KINDS",
@@ -339,6 +340,11 @@ class Segment:
         if not t1 > t0:
             raise ScenarioError(f"segment [t0, t1) = [{t0}, {t1}): t1 must be > t0")
         terms = tuple(self.terms)
+        if len(terms) > MAX_TERMS_PER_SEGMENT:
+            raise ScenarioError(
+                f"segment [{t0}, {t1}): {len(terms)} terms exceed the limit MAX_TERMS_PER_SEGMENT = "
+                f"{MAX_TERMS_PER_SEGMENT} (sfjm_sym.core.limits)"
+            )
         for i, term in enumerate(terms):
             if not isinstance(term, tuple(TERM_KINDS.values())):
                 raise ScenarioError(f"segment.terms[{i}]: {term!r} is not a term; valid: {', '.join(TERM_KINDS)}")
@@ -412,6 +418,11 @@ class Signal:
 
     def __post_init__(self) -> None:
         segs = tuple(self.segments)
+        if len(segs) > MAX_SEGMENTS_PER_SIGNAL:
+            raise ScenarioError(
+                f"signal {self.name or '?'}: {len(segs)} segments exceed the limit MAX_SEGMENTS_PER_SIGNAL = "
+                f"{MAX_SEGMENTS_PER_SIGNAL} (sfjm_sym.core.limits)"
+            )
         for i, seg in enumerate(segs):
             if not isinstance(seg, Segment):
                 raise ScenarioError(f"signal {self.name or '?'}: segments[{i}] is not a Segment: {seg!r}")

@@ -4,9 +4,5 @@ Stages (each runnable alone): :func:`sfjm_codegen.fmu.models.all_specs` derives 
 descriptions from the registry (fails early: switch-time gating checked bitwise against
 ``sfjm_sil_exo``); :func:`sfjm_codegen.fmu.emit.emit_fmu` writes ``modelDescription.xml`` and
 ``sources/``; :func:`sfjm_codegen.fmu.emit.build_fmu` compiles and zips the archive.
-:func:`sfjm_codegen.fmu.cli.cmd_fmu` runs all of them (``sfjm fmu``).  See ``docs/fmu.md``.
+:func:`sfjm_codegen.fmu.build.build_fmus` runs all of them (``sfjm fmu`` prints what it returns).  See ``docs/fmu.md``.
 """
-
-from .cli import build_all, cmd_fmu
-
-__all__ = ["build_all", "cmd_fmu"]

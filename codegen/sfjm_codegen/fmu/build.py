@@ -1,0 +1,100 @@
+"""Emit the sources of every FMU and build the archives (the library call behind ``sfjm fmu``).
+
+Output folders: in a source checkout the defaults are the committed ``generated/fmu`` (sources)
+and ``build/fmu`` (archives, git-ignored); an installed copy needs an output folder (sources and
+archives both go there), never site-packages.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+__all__ = ["BuiltFmu", "build_all", "build_fmus"]
+
+
+@dataclass(frozen=True)
+class BuiltFmu:
+    """One built FMU: its archive, its sources and what its model description says."""
+
+    archive: Path
+    sources: Path
+    fmi_version: str
+    interface: str  #: "CS" or "ME"
+    n_variables: int
+
+
+def build_all(sources: str | Path, archives: str | Path, es: Any = None) -> list[Path]:
+    """Emit every FMU's sources into ``sources`` and build ``<archives>/<id>.fmu``.
+
+    Parameters
+    ----------
+    sources, archives : str or Path
+        Output folders.
+    es : EmbeddedSet or None
+        The registry to wrap (None: the default build).
+
+    Returns
+    -------
+    list of Path
+        The archives.
+    """
+    from .emit import build_fmu, emit_fmu
+    from .models import all_specs
+
+    out = []
+    for spec in all_specs(es):
+        emitted = emit_fmu(spec, sources)
+        out.append(build_fmu(emitted, archives))
+    return out
+
+
+def build_fmus(out: str | Path | None = None, es: Any = None, command: str = "sfjm fmu") -> list[BuiltFmu]:
+    """Build all FMUs of ``es``: sources and archives into ``out``.
+
+    Parameters
+    ----------
+    out : str, Path or None
+        Output folder for sources and archives; None: ``generated/fmu`` and ``build/fmu`` of a
+        source checkout (the default build only).
+    es : EmbeddedSet or None
+        From :func:`sfjm_codegen.build.registry_for`; None: the default build.
+    command : str
+        Named in error messages.
+
+    Returns
+    -------
+    list of BuiltFmu
+        One per FMU, in build order.
+
+    Raises
+    ------
+    CodegenError
+        Bad ``out``, a non-default build without ``out``, no ``out`` in an installed copy.
+    BuildError
+        The C compiler failed (its output in the message).
+    """
+    from fmpy import read_model_description
+
+    from ..build import default_out
+    from ..options import CodegenError, output_dir
+
+    if out is not None and not str(out).strip():
+        raise CodegenError(f"{command}: --out is empty; give a folder")
+    if out is None:
+        if es is not None:
+            raise CodegenError(
+                f"{command}: --params/--tuning need --out DIR (the committed generated/ sources are the default build)"
+            )
+        sources = default_out("fmu", command)
+        archives = sources.parent.parent / "build" / "fmu"
+    else:
+        sources = archives = output_dir(out, command)
+    built = []
+    for f in build_all(sources, archives, es):
+        md = read_model_description(str(f))
+        built.append(
+            BuiltFmu(f, sources / f.stem, md.fmiVersion, "CS" if md.coSimulation else "ME", len(md.modelVariables))
+        )
+    return built

@@ -1,0 +1,523 @@
+"""The public API: one call per task of the pipeline (the command line is a thin layer over it).
+
+>>> import sfjm_sym as sj
+>>> p = sj.preset("classic")
+>>> r = sj.simulate("case2-consistent", p, t_end=0.05)
+>>> r["theta_l"].shape, round(float(r.t[-1]), 3)
+((51,), 0.05)
+
+Every function takes the plant as a :class:`~sfjm_sym.model.params.Params`, a preset name or a
+parameter file, and the tuning explicitly (``tuning=``: a :class:`~sfjm_sym.control.tuning.Tuning`
+or a TOML file; None: the plant's default, :func:`~sfjm_sym.control.tuning.tuning_for`).  Bad
+input raises an :class:`~sfjm_sym.core.errors.SfjmError` whose message is one line naming the
+value and what would be valid; a missing optional package raises
+:class:`~sfjm_sym.core.extras.MissingExtraError` naming the extra to install.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Iterator, Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from sfjm_sym.control.tuning import Tuning, load_tuning, tuning_for
+from sfjm_sym.core.errors import SfjmError
+from sfjm_sym.core.extras import names_extra
+from sfjm_sym.core.jsonutil import to_jsonable
+from sfjm_sym.model.params import Params, load_params
+from sfjm_sym.scenarios.scenario import Scenario, load_scenario
+from sfjm_sym.structure.checks import Check
+
+__all__ = [
+    "Gains",
+    "SimulationResult",
+    "build_fmus",
+    "check_codegen",
+    "codegen",
+    "design",
+    "diagnose",
+    "resolve_tuning",
+    "simulate",
+    "verify",
+]
+
+ParamsLike = Params | str | Path
+TuningLike = Tuning | str | Path | None
+
+
+def resolve_tuning(params: ParamsLike, tuning: TuningLike = None) -> Tuning:
+    """The tuning to use with ``params``: ``tuning`` itself, a tuning file over the plant's default, or the default.
+
+    Parameters
+    ----------
+    params : Params, str or Path
+        The plant (a preset, a parameter file or a :class:`Params`).
+    tuning : Tuning, str, Path or None
+        A :class:`Tuning`; a TOML tuning file (read over the plant's default tuning and checked
+        against the plant); None: :func:`~sfjm_sym.control.tuning.tuning_for` the plant.
+
+    Returns
+    -------
+    Tuning
+        The tuning.
+
+    Raises
+    ------
+    ParameterError
+        Unknown file, bad TOML, an unstable sliding surface for this plant.
+
+    Examples
+    --------
+    >>> resolve_tuning("printed").controller.zero_dynamics
+    (21.6, 74.05, 166.5)
+    """
+    p = load_params(params)
+    if isinstance(tuning, Tuning):
+        return tuning
+    if tuning is None:
+        return tuning_for(p)
+    if not isinstance(tuning, (str, Path)):
+        raise SfjmError(f"tuning={tuning!r}: give a Tuning, a TOML tuning file or None")
+    return load_tuning(tuning, base=tuning_for(p), params=p)
+
+
+# ---------------------------------------------------------------------------------------------- design
+@dataclass(frozen=True)
+class Gains:
+    """Observer gains of one scheme for one plant, with their certificate (a gains file in memory).
+
+    Parameters
+    ----------
+    scheme : {"paper", "implementable"}
+        The scheme designed for.
+    payload : dict
+        The gains-file content (:mod:`sfjm_sym.design.gains`): gains, certified matrices, the
+        certificate (solver, LMI eigenvalues, decay) and the model hash.
+    """
+
+    scheme: str
+    payload: dict[str, Any] = field(repr=False)
+
+    @property
+    def certificate(self) -> dict[str, Any]:
+        """The design's certificate (status, solver, LMI maximum eigenvalue, decay)."""
+        return dict(self.payload["certificate"])
+
+    @property
+    def matrices(self) -> dict[str, np.ndarray]:
+        """The gain matrices by name (``L`` for implementable; ``H1``, ``H2``, ``L``, ``P_w`` for paper)."""
+        return {k: np.asarray(v, dtype=float) for k, v in self.payload["gains"].items()}
+
+    def save(self, path: str | Path) -> Path:
+        """Write the gains file (JSON), readable by ``sfjm design --check`` and ``simulate(gains=path)``.
+
+        Parameters
+        ----------
+        path : str or Path
+            Where to write.
+
+        Returns
+        -------
+        Path
+            ``path``.
+
+        Examples
+        --------
+        >>> import tempfile, sfjm_sym as sj
+        >>> g = sj.design("classic", scheme="implementable")
+        >>> with tempfile.TemporaryDirectory() as d:
+        ...     f = g.save(Path(d) / "g.json")
+        ...     sj.Gains.load(f).scheme
+        'implementable'
+        """
+        from sfjm_sym.design.gains import write_gains
+
+        return write_gains(self.payload, path)
+
+    @classmethod
+    def load(cls, path: str | Path) -> Gains:
+        """Read a gains file (structurally validated; every problem named).
+
+        Parameters
+        ----------
+        path : str or Path
+            A file written by :meth:`save` or ``sfjm design -o``.
+
+        Returns
+        -------
+        Gains
+            The gains.
+        """
+        from sfjm_sym.design.gains import read_gains
+
+        data = read_gains(path)  # validates (a GainsFileError names the field)
+        return cls(str(data["scheme"]), json.loads(Path(path).read_text()))
+
+    def check(self) -> list[str]:
+        """Re-verify the certificate with numpy only.
+
+        Returns
+        -------
+        list of str
+            The problems found; empty when the gains hold.
+        """
+        import tempfile
+
+        from sfjm_sym.design.gains import check_gains_file
+
+        with tempfile.TemporaryDirectory() as d:
+            return check_gains_file(self.save(Path(d) / "gains.json"))
+
+
+@names_extra
+def design(
+    params: ParamsLike, scheme: str = "implementable", *, decay: float | None = None, tuning: TuningLike = None
+) -> Gains:
+    """Design the observer of ``scheme`` for ``params``.
+
+    Parameters
+    ----------
+    params : Params, str or Path
+        The plant.
+    scheme : {"implementable", "paper"}
+        ``implementable``: the Riccati-LMI observer of measured signals; ``paper``: the salvage
+        design of LMI (31) (the corrected (31) itself is infeasible, E11/E13; its certificate is in
+        ``certificate["lmi31_corrected"]``).
+    decay : float, optional
+        Certified decay rate α (default: the tuning's ``observer_decay`` / ``paper_decay``).
+    tuning : Tuning, str, Path or None
+        See :func:`resolve_tuning`.
+
+    Returns
+    -------
+    Gains
+        Gains and certificate.
+
+    Raises
+    ------
+    InfeasibleDesign
+        If the design LMI has no solution (its certificate is attached).
+    MissingExtraError
+        Without the ``design`` extra (cvxpy, clarabel).
+
+    Examples
+    --------
+    >>> import sfjm_sym as sj
+    >>> g = sj.design("classic")
+    >>> g.matrices["L"].shape, g.certificate["status"]
+    ((8, 4), 'certified')
+    """
+    from sfjm_sym.core.validation import finite_number
+    from sfjm_sym.design.payload import design_payload
+
+    p = load_params(params)
+    if scheme not in ("paper", "implementable"):
+        raise SfjmError(f"scheme={scheme!r}; valid for a design: implementable, paper")
+    tn = resolve_tuning(p, tuning)
+    alpha = (tn.paper_decay if scheme == "paper" else tn.observer_decay) if decay is None else decay
+    alpha = finite_number(alpha, "decay", positive=True)
+    _design, payload = design_payload(scheme, p, alpha)
+    return Gains(scheme, payload)
+
+
+# ------------------------------------------------------------------------------------------ simulation
+@dataclass(frozen=True)
+class SimulationResult:
+    """One closed-loop run: the time grid, every logged signal, its metrics.
+
+    Signals are looked up by name (``r["theta_l"]``, ``r["v_hat"]``, ``r["u"]``; the names of
+    :mod:`sfjm_sym.core.layout`, references ``<x>_ref``, measurements ``y_<x>``).
+
+    Parameters
+    ----------
+    t : ndarray
+        Sample times, s (``k·dt``).
+    data : dict of str to ndarray
+        Logged signals by name.
+    scheme, scenario, params : str
+        What ran.
+    metrics : dict
+        Tracking, effort, chattering and estimation metrics (:func:`sfjm_sym.simulation.simulate.metrics`).
+    """
+
+    t: np.ndarray
+    data: Mapping[str, np.ndarray] = field(repr=False)
+    scheme: str
+    scenario: str
+    params: str
+    metrics: dict[str, Any] = field(repr=False)
+
+    @property
+    def names(self) -> list[str]:
+        """The logged signals' names (the CSV columns after ``t``)."""
+        return list(self.data)
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        try:
+            return self.data[name]
+        except KeyError:
+            raise KeyError(f"no signal {name!r} in this run; logged: {', '.join(self.data)}") from None
+
+    def __contains__(self, name: object) -> bool:
+        return name in self.data
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self.data)
+
+    def to_csv(self, path: str | Path) -> Path:
+        """Write ``t`` and every signal as CSV columns (header = names).
+
+        Parameters
+        ----------
+        path : str or Path
+            Output file.
+
+        Returns
+        -------
+        Path
+            ``path``.
+        """
+        cols = ["t", *self.data]
+        arr = np.column_stack([self.t, *self.data.values()])
+        np.savetxt(path, arr, delimiter=",", header=",".join(cols), comments="", fmt="%.10g")
+        return Path(path)
+
+    def summary(self) -> dict[str, Any]:
+        """What ran and its metrics, as JSON-ready data (the ``--json`` of ``sfjm simulate``)."""
+        return to_jsonable(
+            {"scenario": self.scenario, "scheme": self.scheme, "params": self.params, "metrics": self.metrics}
+        )
+
+
+def _gains_arg(gains: Gains | str | Path | None) -> Any:
+    if gains is None or isinstance(gains, (str, Path)):
+        return None if gains is None else str(gains)
+    if isinstance(gains, Gains):
+        return gains.payload
+    raise SfjmError(f"gains={gains!r}: give a Gains (from design), a gains file or None")
+
+
+@names_extra
+def simulate(
+    scenario: Scenario | str | Path,
+    params: ParamsLike = "classic",
+    scheme: str = "implementable",
+    *,
+    gains: Gains | str | Path | None = None,
+    tuning: TuningLike = None,
+    t_end: float | None = None,
+    dt: float = 1e-3,
+    compiled: bool = False,
+) -> SimulationResult:
+    """Simulate ``scenario`` in closed loop with ``scheme`` on ``params`` (fixed-step RK4).
+
+    Parameters
+    ----------
+    scenario : Scenario, str or Path
+        A built-in name (``sfjm scenarios``), a TOML file or a :class:`Scenario`.
+    params : Params, str or Path
+        The plant.
+    scheme : str
+        ``implementable``, ``paper`` (oracle inputs from the simulation) or a baseline (``lqr``, ``smc``).
+    gains : Gains, str, Path or None
+        Observer gains (from :func:`design` or a gains file); None: designed on the fly.
+    tuning : Tuning, str, Path or None
+        See :func:`resolve_tuning` (observer schemes only).
+    t_end : float, optional
+        Horizon, s (default: the scenario's).
+    dt : float
+        Step, s.
+    compiled : bool
+        Generate and compile the whole run as C (faster for long runs; same result to rounding).
+
+    Returns
+    -------
+    SimulationResult
+        Signals and metrics.
+
+    Raises
+    ------
+    SimulationError
+        The run diverged or produced NaN (the message names the time and signal).
+
+    Examples
+    --------
+    >>> import sfjm_sym as sj
+    >>> r = sj.simulate("case1-printed", "classic", "lqr", t_end=0.01)
+    >>> sorted(k for k in r.metrics if k.startswith("theta"))
+    ['theta_l_max', 'theta_l_rms', 'theta_m_max', 'theta_m_rms']
+    """
+    from sfjm_sym.simulation.schemes import make_scheme
+    from sfjm_sym.simulation.simulate import closed_loop, metrics
+    from sfjm_sym.simulation.simulate import simulate as run
+
+    p = load_params(params)
+    sc = load_scenario(scenario)
+    kw: dict[str, Any] = {}
+    if gains is not None:
+        kw["gains"] = _gains_arg(gains)
+    if tuning is not None:
+        kw["tuning"] = resolve_tuning(p, tuning)
+    traj = run(closed_loop(sc, p, make_scheme(scheme, p, **kw)), dt=dt, t_end=t_end, compiled=compiled)
+    return SimulationResult(traj.t, traj.data, traj.scheme, traj.scenario, traj.params, metrics(traj))
+
+
+# ----------------------------------------------------------------------------------- structure checks
+def verify(params: ParamsLike = "classic") -> list[Check]:
+    """Check every printed matrix of Sec. IV and every structural claim of the paper.
+
+    Parameters
+    ----------
+    params : Params, str or Path
+        The plant the structural checks run on (the printed-number checks always use the paper's).
+
+    Returns
+    -------
+    list of Check
+        Each ``holds``, ``erratum-confirmed`` (the paper is wrong as docs/errata.md records, id in
+        ``erratum``) or ``fails``.
+
+    Examples
+    --------
+    >>> import sfjm_sym as sj
+    >>> checks = sj.verify("classic")
+    >>> any(c.status == "fails" for c in checks)
+    False
+    """
+    from sfjm_sym.structure.verify import run_checks
+
+    return run_checks(load_params(params))
+
+
+def diagnose(params: ParamsLike = "classic") -> dict[str, Any]:
+    """Solvability of the fault/disturbance estimation problem (Remark 9, (26)).
+
+    Parameters
+    ----------
+    params : Params, str or Path
+        The plant.
+
+    Returns
+    -------
+    dict
+        Normal rank, invariant zeros (with directions), identifiable signals, observability of the
+        augmented pairs, ranks of B_a and B_f.
+
+    Examples
+    --------
+    >>> import sfjm_sym as sj
+    >>> [round(z["re"], 6) for z in sj.diagnose("printed")["invariant_zeros"]]
+    [0.5]
+    """
+    from sfjm_sym.structure.diagnose import diagnose as run
+
+    return run(load_params(params))
+
+
+# ------------------------------------------------------------------------------------- C and FMUs
+def _registry(params: ParamsLike | None, tuning: TuningLike) -> Any:
+    from sfjm_codegen.build import registry_for
+
+    if params is None and tuning is None:
+        return None
+    p = load_params("classic" if params is None else params)
+    return registry_for(p, None if tuning is None else resolve_tuning(p, tuning))
+
+
+def codegen(
+    params: ParamsLike | None = None, out: str | Path | None = None, *, tuning: TuningLike = None
+) -> list[Path]:
+    """Emit the embedded C of the implementable controller and the plant.
+
+    Parameters
+    ----------
+    params : Params, str, Path or None
+        The plant; None with ``tuning=None``: the default build (preset ``classic``).
+    out : str or Path
+        Output folder.  Only in a source checkout may it be left out for the default build (the
+        committed ``generated/c``).
+    tuning : Tuning, str, Path or None
+        See :func:`resolve_tuning`.
+
+    Returns
+    -------
+    list of Path
+        The files written.
+
+    Examples
+    --------
+    >>> import tempfile, sfjm_sym as sj
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     "sfjm.h" in {f.name for f in sj.codegen("classic", out=d)}
+    True
+    """
+    from sfjm_codegen.build import write_c
+
+    return write_c(out, _registry(params, tuning), "codegen")
+
+
+def check_codegen(
+    params: ParamsLike | None = None, out: str | Path | None = None, *, tuning: TuningLike = None
+) -> list[str]:
+    """Whether the C in ``out`` is what :func:`codegen` would write now.
+
+    Parameters
+    ----------
+    params, out, tuning
+        As for :func:`codegen`.
+
+    Returns
+    -------
+    list of str
+        One line per file that differs, is missing or is stale; empty when current.
+
+    Examples
+    --------
+    >>> import sfjm_sym as sj
+    >>> from sfjm_codegen.build import source_checkout
+    >>> source_checkout() is None or sj.check_codegen() == []
+    True
+    """
+    from sfjm_codegen.build import check_c
+
+    return check_c(out, _registry(params, tuning), "check_codegen")[1]
+
+
+@names_extra
+def build_fmus(
+    params: ParamsLike | None = None, out: str | Path | None = None, *, tuning: TuningLike = None
+) -> list[Path]:
+    """Build the FMUs: plant (CS and ME), controller, closed loop.
+
+    Parameters
+    ----------
+    params, tuning
+        As for :func:`codegen`.
+    out : str or Path
+        Folder for the sources and the ``.fmu`` archives (in a source checkout, None: the default
+        build into ``generated/fmu`` and ``build/fmu``).
+
+    Returns
+    -------
+    list of Path
+        The ``.fmu`` archives.
+
+    Raises
+    ------
+    MissingExtraError
+        Without the ``fmu`` extra (fmpy).
+
+    Examples
+    --------
+    >>> import tempfile, sfjm_sym as sj
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     sorted(f.name for f in sj.build_fmus("classic", out=d))[:2]
+    ['sfjm_closed_loop.fmu', 'sfjm_controller.fmu']
+    """
+    from sfjm_codegen.fmu.build import build_fmus as run
+
+    return [b.archive for b in run(out, _registry(params, tuning), "build_fmus")]
