@@ -34,6 +34,7 @@ import numpy as np
 from sfjm_sym.core.limits import MAX_T_END
 from sfjm_sym.model.params import PARAM_NAMES, Params
 from sfjm_sym.model.plant import EXO_NAMES
+from sfjm_sym.scenarios.sensing import Actuator, Measurement, actuator_from_data, measurement_from_data
 from sfjm_sym.scenarios.signals import (
     ZERO,
     Constant,
@@ -63,7 +64,7 @@ __all__ = [
 #: Order of the reference vector (the state order of :data:`sfjm_sym.model.plant.STATE_NAMES`).
 REFERENCE_NAMES: tuple[str, ...] = ("theta_mr", "theta_lr", "w_mr", "w_lr")
 
-_TOP_KEYS = ("name", "description", "t_end", "x0", "signals", "references")
+_TOP_KEYS = ("name", "description", "t_end", "x0", "signals", "references", "measurement", "actuator")
 _REFERENCE_KINDS = ("explicit", "inverse-dynamics")
 
 ParamsLike = Union[Params, cs.SX, Sequence[float], np.ndarray, None]
@@ -206,6 +207,10 @@ class Scenario:
         ``dJ_m``, ``dJ_l`` are ΔJ_m, ΔJ_l (kg·m²).
     references : ExplicitReferences or InverseDynamicsReferences
         The references x_r = [θ_mr, θ_lr, w_mr, w_lr].
+    measurement : Measurement
+        The sensor chain (noise, quantization, velocity by differences, delay); default ideal.
+    actuator : Actuator
+        The motor driver's voltage limit; default unlimited.
     source : str
         File the scenario came from (messages only; not compared).
 
@@ -228,6 +233,8 @@ class Scenario:
     dJ_m: Signal = ZERO
     dJ_l: Signal = ZERO
     references: References = field(default_factory=ExplicitReferences)
+    measurement: Measurement = field(default_factory=Measurement)
+    actuator: Actuator = field(default_factory=Actuator)
     source: str = field(default="", compare=False)
 
     def __post_init__(self) -> None:
@@ -262,6 +269,10 @@ class Scenario:
             if not isinstance(getattr(self, n), Signal):
                 raise ScenarioError(f"{who}: signals.{n}: expected a Signal, got {getattr(self, n)!r}")
             object.__setattr__(self, n, getattr(self, n).named(n))
+        if not isinstance(self.measurement, Measurement):
+            raise ScenarioError(f"{who}: measurement: expected a Measurement, got {self.measurement!r}")
+        if not isinstance(self.actuator, Actuator):
+            raise ScenarioError(f"{who}: actuator: expected an Actuator, got {self.actuator!r}")
         if not isinstance(self.references, (ExplicitReferences, InverseDynamicsReferences)):
             raise ScenarioError(
                 f"{who}: references: expected ExplicitReferences or InverseDynamicsReferences, got {self.references!r}"
@@ -372,6 +383,8 @@ class Scenario:
             "x0": list(self.x0),
             "signals": {n: _signal_to_data(s) for n, s in self.exo_signals().items() if s.segments},
             "references": self.references.to_data(),
+            **({"measurement": self.measurement.to_dict()} if self.measurement != Measurement() else {}),
+            **({"actuator": self.actuator.to_dict()} if self.actuator.limited else {}),
         }
 
     @classmethod
@@ -469,6 +482,11 @@ def scenario_from_dict(data: Mapping[str, Any], source: str = "<dict>") -> Scena
             )
         signals[k] = signal_from_data(v, source, f"signals.{k}", name=k)
     references = _references_from_data(data["references"], source)
+    sensing: dict[str, Any] = {}
+    if "measurement" in data:
+        sensing["measurement"] = measurement_from_data(data["measurement"], source)
+    if "actuator" in data:
+        sensing["actuator"] = actuator_from_data(data["actuator"], source)
     return Scenario(
         name=name,
         description=description,
@@ -476,6 +494,7 @@ def scenario_from_dict(data: Mapping[str, Any], source: str = "<dict>") -> Scena
         x0=tuple(float(v) for v in x0),  # type: ignore[arg-type]
         references=references,
         source=source,
+        **sensing,
         **signals,
     )
 
