@@ -49,7 +49,12 @@ def _channel_table(data: Any, where: str, valid: tuple[str, ...], *, strict: boo
     for k, v in data.items():
         if k not in valid:
             raise ScenarioError(f"{where}.{k}: unknown channel; valid: {', '.join(valid)}")
-        ok = not isinstance(v, bool) and isinstance(v, (int, float)) and math.isfinite(v) and (v > 0 if strict else v >= 0)
+        ok = (
+            not isinstance(v, bool)
+            and isinstance(v, (int, float))
+            and math.isfinite(v)
+            and (v > 0 if strict else v >= 0)
+        )
         if not ok:
             what = "a finite number > 0 (the step)" if strict else "a finite number >= 0 (the standard deviation)"
             raise ScenarioError(f"{where}.{k}: expected {what}, got {v!r}")
