@@ -26,7 +26,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
-from typing import Any, NamedTuple, Union
+from typing import Any, NamedTuple
 
 import casadi as cs
 import numpy as np
@@ -67,7 +67,7 @@ REFERENCE_NAMES: tuple[str, ...] = ("theta_mr", "theta_lr", "w_mr", "w_lr")
 _TOP_KEYS = ("name", "description", "t_end", "x0", "signals", "references", "measurement", "actuator")
 _REFERENCE_KINDS = ("explicit", "inverse-dynamics")
 
-ParamsLike = Union[Params, cs.SX, Sequence[float], np.ndarray, None]
+ParamsLike = Params | cs.SX | Sequence[float] | np.ndarray | None
 
 
 def _link_params(params: ParamsLike, who: str) -> tuple[Any, Any]:
@@ -183,7 +183,7 @@ class InverseDynamicsReferences:
         return {"kind": self.kind, "theta_lr": _signal_to_data(self.theta_lr)}
 
 
-References = Union[ExplicitReferences, InverseDynamicsReferences]
+References = ExplicitReferences | InverseDynamicsReferences
 
 
 # ---------------------------------------------------------------------------- scenario

@@ -47,7 +47,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any, Union
+from typing import Any
 
 import casadi as cs
 import numpy as np
@@ -80,7 +80,7 @@ class ScenarioError(SfjmError):
     """
 
 
-ArrayLike = Union[float, Sequence[float], np.ndarray]
+ArrayLike = float | Sequence[float] | np.ndarray
 
 
 def _finite(value: float, what: str) -> float:
@@ -277,7 +277,7 @@ class Polynomial:
         return Polynomial(tuple(i * c / self.scale for i, c in enumerate(self.coeffs) if i > 0), self.t_ref, self.scale)
 
 
-Term = Union[Constant, Sin, Cos, Exp, Polynomial]
+Term = Constant | Sin | Cos | Exp | Polynomial
 
 #: The closed vocabulary: data ``kind`` → term class.
 TERM_KINDS: dict[str, type] = {
