@@ -57,7 +57,7 @@ def test_surface_offset_removes_the_slow_reaching_phase(runs):
         closed_loop(load_scenario("case1-corrected"), CLASSIC, make_scheme("implementable", CLASSIC, tuning=off)),
         compiled=True,
     )
-    t, d = tr.t, tr.data
+    d = tr.data
     on_tr = runs["case1-corrected", "implementable"][0]
     start = lambda tr_: float(np.sqrt(np.mean((tr_.data["theta_l"] - tr_.data["theta_l_ref"])[tr_.t < 2] ** 2)))  # noqa: E731
     assert start(on_tr) < 0.85 * start(tr)
@@ -136,7 +136,7 @@ def test_best_possible_is_a_lower_bound_and_realizable(runs):
     x, xs = np.zeros(4), [np.zeros(4)]
     for k in range(len(coarse.u)):
         sol = solve_ivp(
-            lambda tt, xx: np.array(f(tt, xx, coarse.u[k], np.zeros(model.nw), CLASSIC.vector()).full()).ravel(),
+            lambda tt, xx, uk=coarse.u[k]: np.array(f(tt, xx, uk, np.zeros(model.nw), CLASSIC.vector()).full()).ravel(),
             (coarse.t[k], coarse.t[k + 1]),
             x,
             rtol=1e-9,
@@ -153,9 +153,9 @@ def test_best_possible_is_a_lower_bound_and_realizable(runs):
         bounded.u_max <= 3.0 + 1e-6
         and bounded.theta_l_rms**2 + bounded.theta_m_rms**2 >= coarse.theta_l_rms**2 + coarse.theta_m_rms**2 - 1e-9
     )
-    with pytest.raises(SfjmError, match="weight=1.5 must lie in"):
+    with pytest.raises(SfjmError, match=r"weight=1.5 must be a number in \(0, 1\)"):
         best_possible(sc, CLASSIC, 1.5)
-    with pytest.raises(SfjmError, match="u_max=-1.0 must be > 0"):
+    with pytest.raises(SfjmError, match=r"u_max=-1\.0 must be > 0"):
         best_possible(sc, CLASSIC, 0.5, u_max=-1.0)
     with pytest.raises(SfjmError, match="dt='x' must be a finite number"):
         best_possible(sc, CLASSIC, 0.5, dt="x")  # type: ignore[arg-type]

@@ -10,9 +10,9 @@ import pytest
 from sfjm_sym.cli import main
 from sfjm_sym.design.checks import design_checks
 from sfjm_sym.design.gains import GainsFileError, check_gains_file, impl_payload, model_hash, paper_payload, write_gains
+from sfjm_sym.design.implementable import design_implementable
 from sfjm_sym.design.lmi import salvage_design
 from sfjm_sym.model.params import preset
-from sfjm_sym.observers.implementable import design_implementable
 
 
 @pytest.fixture(scope="module")

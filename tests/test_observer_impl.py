@@ -6,15 +6,11 @@ import scipy.linalg as sla
 
 from sfjm_sym.control.tuning import tuning_for
 from sfjm_sym.core.errors import SfjmError
+from sfjm_sym.design.implementable import decay_lmi_normalized_max_eig, design_implementable
 from sfjm_sym.model.params import preset
-from sfjm_sym.observers.implementable import (
-    decay_lmi_normalized_max_eig,
-    design_implementable,
-    impl_matrices,
-    implementable_observer_function,
-    open_loop_run,
-    zero_limit,
-)
+from sfjm_sym.observers.implementable import impl_matrices, implementable_observer_function
+from sfjm_sym.observers.open_loop import open_loop_run
+from sfjm_sym.observers.zero_limit import zero_limit
 
 
 @pytest.mark.parametrize("name", ["printed", "classic"])
@@ -61,7 +57,7 @@ def test_interpolation_independent_of_gain():
     z = zero_limit(p, q_grid=())
     from sfjm_sym.structure.diagnose import invariant_zeros, unknown_input_system
 
-    zz = [q for q in invariant_zeros(unknown_input_system(p, virtual=True)) if q["re"] > 0][0]
+    zz = next(q for q in invariant_zeros(unknown_input_system(p, virtual=True)) if q["re"] > 0)
     w0 = np.array([zz["w0"][k] for k in ("v", "d_l", "u_s", "d_s")])
     X0 = np.concatenate([zz["x0"], w0])
     Gw = np.vstack([np.zeros((4, 4)), np.eye(4)])
@@ -86,7 +82,7 @@ def test_casadi_rhs_matches_numpy():
         g[3] = -p.c_g * np.sin(X[1])
         ref = m.A @ X + m.B @ u + g + d.L @ (y - m.C @ X)
         np.testing.assert_allclose(np.array(f(0.0, X, y, u, p.vector())[0]).ravel(), ref, rtol=1e-10, atol=1e-8)
-    with pytest.raises(SfjmError, match="8x4"):
+    with pytest.raises(SfjmError, match=r"gain L has shape \(4, 4\); expected \(8, 4\)"):
         implementable_observer_function(np.zeros((4, 4)))
 
 

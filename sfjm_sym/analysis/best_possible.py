@@ -31,6 +31,7 @@ import casadi as cs
 import numpy as np
 
 from sfjm_sym.core.errors import SfjmError
+from sfjm_sym.core.validation import finite_number
 from sfjm_sym.model.params import Params
 from sfjm_sym.model.plant import SFJMModel, default_model
 from sfjm_sym.scenarios.scenario import Scenario
@@ -114,23 +115,16 @@ def best_possible(
         Small input weight (regularisation).
     """
 
-    def _number(name: str, v: object) -> float:
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or not np.isfinite(v):
-            raise SfjmError(f"{name}={v!r} must be a finite number")
-        return float(v)
-
-    weight, dt, r = _number("weight", weight), _number("dt", dt), _number("r", r)
-    if not 0.0 < weight < 1.0:
-        raise SfjmError(f"weight={weight!r} must lie in (0, 1)")
-    if not dt > 0 or scenario.t_end / dt > 20000:
+    weight = finite_number(weight, "weight", positive=True, below=1.0, expected="a number in (0, 1)")
+    dt = finite_number(dt, "dt", positive=True)
+    if scenario.t_end / dt > 20000:
         raise SfjmError(f"dt={dt!r} must be > 0 and give at most 20000 intervals over t_end = {scenario.t_end}")
-    if r < 0:
-        raise SfjmError(f"r={r!r} must be >= 0")
-    if u_max is not None and not _number("u_max", u_max) > 0:
-        raise SfjmError(f"u_max={u_max!r} must be > 0 (or None for no bound)")
+    r = finite_number(r, "r", nonnegative=True)
+    if u_max is not None:
+        u_max = finite_number(u_max, "u_max", positive=True, expected="> 0 (or None for no bound)")
     m = model or default_model()
     f = cs.Function("sfjm_nominal", [m.x, m.u, m.p], [m.f_nominal])
-    n = int(round(scenario.t_end / dt))
+    n = round(scenario.t_end / dt)
     t = np.arange(n + 1) * dt
     ref = np.asarray(scenario.reference_values(t, params, order=1))[0]
     p = cs.DM(params.vector())

@@ -16,6 +16,7 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
+from sfjm_sym.core.validation import finite_number
 from sfjm_sym.model.params import preset
 from sfjm_sym.scenarios.scenario import Scenario, ScenarioError, load_scenario
 
@@ -33,8 +34,7 @@ def case1_at(omega: float) -> Scenario:
     θ_mr = 0.5 sin ωt; θ_lr = 0.6 sin ωt before t = 8 s and 0.4 sin ωt after; w_mr and w_lr are the
     derivatives (E18); x0 = 0, 20 s, no faults or disturbances.  At ω = π/2 this is case1-corrected.
     """
-    if isinstance(omega, bool) or not (isinstance(omega, (int, float)) and math.isfinite(omega) and omega > 0):
-        raise ScenarioError(f"omega={omega!r} must be a finite number > 0 (rad/s)")
+    finite_number(omega, "omega", positive=True, expected="a finite number > 0 (rad/s)", error=ScenarioError)
 
     def piece(kind: str, amp: float, t0: float = 0.0, t1: float = math.inf) -> dict[str, Any]:
         return {"t0": t0, "t1": t1, "terms": [{"kind": kind, "amplitude": amp, "omega": float(omega)}]}
@@ -45,7 +45,9 @@ def case1_at(omega: float) -> Scenario:
             "t_end": 20.0,
             "x0": [0.0, 0.0, 0.0, 0.0],
             "signals": {},
-            "description": f"Case 1 (corrected, E18) with every reference at {omega:.6g} rad/s (sfjm_sym.analysis.held_out)",
+            "description": (
+                f"Case 1 (corrected, E18) with every reference at {omega:.6g} rad/s (sfjm_sym.analysis.held_out)"
+            ),
             "references": {
                 "kind": "explicit",
                 "theta_mr": [piece("sin", 0.5)],

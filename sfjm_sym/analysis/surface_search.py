@@ -31,6 +31,7 @@ import numpy as np
 from sfjm_sym.control.sliding_mode import DEFAULT_OMEGA, robustness_ratios, zero_dynamics_coefficients
 from sfjm_sym.control.tuning import Tuning, tuning_for
 from sfjm_sym.core.errors import ParameterError, SfjmError
+from sfjm_sym.core.validation import finite_number, finite_numbers
 from sfjm_sym.model.params import Params
 from sfjm_sym.scenarios.scenario import load_scenario
 
@@ -114,7 +115,8 @@ def evaluate_surface(
 ) -> tuple[float, dict[str, list[float]]]:
     """(worst ratio, ``{scenario: [θ_m, θ_l] RMS}``) of the implementable scheme with this zero-dynamics cubic.
 
-    A run that diverges (:class:`~sfjm_sym.simulation.simulate.SimulationError`) gives ratio inf; any other error is raised.
+    A run that diverges (:class:`~sfjm_sym.simulation.simulate.SimulationError`) gives ratio inf; any other
+    error is raised.
     """
     from sfjm_sym.simulation.simulate import SimulationError
 
@@ -167,16 +169,21 @@ def search_surface(
         scenarios = (str(scenarios),)
     limits = dict(limits or {})
     for k, v in limits.items():
-        if len(v) != 2 or not all(isinstance(x, (int, float)) and math.isfinite(x) and x > 0 for x in v):
-            raise ParameterError(f"limits[{k!r}]={v!r} must be (theta_m cap, theta_l cap), two finite numbers > 0")
+        finite_numbers(
+            v,
+            f"limits[{k!r}]",
+            2,
+            positive=True,
+            expected="(theta_m cap, theta_l cap), two finite numbers > 0",
+            error=ParameterError,
+        )
     both = sorted(set(scenarios) & set(limits))
     if both:
         raise ParameterError(
             f"scenario(s) {both} given both to compare with the baselines and with caps (limits); "
             "give each one either way, not both"
         )
-    if not isinstance(max_evals, int) or isinstance(max_evals, bool) or max_evals < 1:
-        raise ParameterError(f"max_evals={max_evals!r} must be an integer >= 1")
+    max_evals = finite_number(max_evals, "max_evals", integer=True, minimum=1, error=ParameterError)
     names = list(dict.fromkeys([*scenarios, *limits]))
     if not names:
         raise ParameterError("search_surface needs at least one scenario")

@@ -28,7 +28,6 @@ Reading used (errata E9, E15, E16):
 
 from __future__ import annotations
 
-import numbers
 from collections.abc import Sequence
 from dataclasses import asdict, dataclass, fields
 from typing import Any, Literal
@@ -37,6 +36,7 @@ import casadi as cs
 import numpy as np
 
 from sfjm_sym.core.errors import ParameterError
+from sfjm_sym.core.validation import finite_number, finite_numbers, is_number
 from sfjm_sym.model.params import Params
 
 __all__ = [
@@ -116,13 +116,14 @@ class ControllerConfig:
                 continue
             if f.name in ("u_max", "omega") and v is None:
                 continue
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not np.isfinite(v):
-                raise ParameterError(f"controller parameter {f.name}={v!r} must be a finite number")
-            if f.name in ("beta1", "beta2", "beta3", "omega", "eps", "u_max") and v <= 0:
-                raise ParameterError(f"controller parameter {f.name}={v!r} must be > 0")
-            if f.name in ("k_a", "eta", "gamma", "rho", "k_xi0", "surface_offset_rate") and v < 0:
-                raise ParameterError(f"controller parameter {f.name}={v!r} must be >= 0")
-            object.__setattr__(self, f.name, float(v))  # 3 and 3.0 are the same controller (and gains hash)
+            v = finite_number(
+                v,
+                f"controller parameter {f.name}",
+                positive=f.name in ("beta1", "beta2", "beta3", "omega", "eps", "u_max"),
+                nonnegative=f.name in ("k_a", "eta", "gamma", "rho", "k_xi0", "surface_offset_rate"),
+                error=ParameterError,
+            )
+            object.__setattr__(self, f.name, v)  # a float: 3 and 3.0 are the same controller (and gains hash)
 
         if self.omega is not None and self.zero_dynamics is not None:
             raise ParameterError(
@@ -135,29 +136,24 @@ class ControllerConfig:
         return asdict(self)
 
 
-def _is_number(c: Any) -> bool:
-    return isinstance(c, (numbers.Real, np.floating, np.integer)) and not isinstance(c, (bool, np.bool_))
-
-
 def _coefficients(v: Any) -> tuple[float, float, float]:
     """(a2, a1, a0) as three finite floats > 0 (from any sequence or 1-D array), or a clear error."""
-    items = list(v.ravel()) if isinstance(v, np.ndarray) else v
-    if isinstance(items, (str, bytes)) or not isinstance(items, Sequence) or len(items) != 3:
-        raise ParameterError(f"zero_dynamics={v!r} must be 3 numbers (a2, a1, a0) of s^3 + a2 s^2 + a1 s + a0")
-    if any(not _is_number(c) or not np.isfinite(c) or c <= 0 for c in items):
-        raise ParameterError(
-            f"zero_dynamics={list(items)!r}: a2, a1, a0 must be finite numbers > 0 "
-            "(a Hurwitz cubic has positive coefficients)"
-        )
-    return (float(items[0]), float(items[1]), float(items[2]))
+    a2, a1, a0 = finite_numbers(
+        v,
+        "zero_dynamics",
+        3,
+        positive=True,
+        expected="3 numbers (a2, a1, a0) of s^3 + a2 s^2 + a1 s + a0, all finite numbers > 0 "
+        "(a Hurwitz cubic has positive coefficients)",
+        error=ParameterError,
+    )
+    return (a2, a1, a0)
 
 
 def zero_dynamics_coefficients(design: float | Sequence[float]) -> tuple[float, float, float]:
     """(a2, a1, a0) of s³ + a2 s² + a1 s + a0: of (s + ω)³ for a number ω, else the given triple."""
-    if _is_number(design):
-        if not design > 0:
-            raise ParameterError(f"omega={design!r} must be > 0")
-        w = float(design)
+    if is_number(design):
+        w = finite_number(design, "omega", positive=True, error=ParameterError)
         return (3 * w, 3 * w**2, w**3)
     return _coefficients(design)
 
@@ -198,7 +194,7 @@ def zero_dynamics_gains(params: Params, design: float | Sequence[float]) -> np.n
     """
     a2, a1, a0 = zero_dynamics_coefficients(design)
     cg3 = 3 * params.c_g
-    if _is_number(design) and design**2 <= cg3:
+    if is_number(design) and design**2 <= cg3:
         raise ParameterError(
             f"omega={design:g}: the zero dynamics are unstable for some cos(theta_l) in [-1, 1] unless "
             f"omega^2 > 3 c_g = {cg3:.4g}, i.e. omega > {np.sqrt(cg3):.4g}"

@@ -12,7 +12,7 @@ Format (JSON, ``"format": "sfjm-gains", "version": 1``)::
 
 :func:`check_gains_file` re-verifies a file with numpy only (no cvxpy import): the model
 hash, the LMI eigenvalues (salvage LMI of :mod:`sfjm_sym.design.lmi` for ``paper``, the
-normalized decay LMI of :mod:`sfjm_sym.observers.implementable` for ``implementable``), P ≻ 0
+normalized decay LMI of :mod:`sfjm_sym.design.implementable` for ``implementable``), P ≻ 0
 and Hurwitz error dynamics with the certified decay rate.
 
 Model hash
@@ -29,15 +29,18 @@ from __future__ import annotations
 
 import hashlib
 import json
-import math
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from sfjm_sym.core.errors import SfjmError
+from sfjm_sym.core.validation import finite_array, finite_number, finite_numbers
+from sfjm_sym.design.implementable import decay_lmi_normalized_max_eig
+from sfjm_sym.design.lmi import observer_matrices, salvage_lmi_matrix
 from sfjm_sym.model.params import PARAM_NAMES, Params
 from sfjm_sym.model.plant import default_model
+from sfjm_sym.observers.implementable import impl_matrices
 
 __all__ = [
     "SCHEMES",
@@ -61,17 +64,13 @@ class GainsFileError(SfjmError):
 
 def _scheme_matrices(scheme: str, params: Params) -> dict[str, np.ndarray]:
     if scheme == "paper":
-        from sfjm_sym.design.lmi import observer_matrices
-
-        m = observer_matrices(params)
-        out = dict(m.blocks)
-        out["Q_e"] = m.Q_e
+        om = observer_matrices(params)
+        out = dict(om.blocks)
+        out["Q_e"] = om.Q_e
         return out
     if scheme == "implementable":
-        from sfjm_sym.observers.implementable import impl_matrices
-
-        m = impl_matrices(params)
-        return {"A_X": m.A, "B_X": m.B, "C_X": m.C, "G": m.G, "M_g": m.M_g}
+        im = impl_matrices(params)
+        return {"A_X": im.A, "B_X": im.B, "C_X": im.C, "G": im.G, "M_g": im.M_g}
     raise SfjmError(f"unknown scheme {scheme!r}; valid: {', '.join(SCHEMES)}")
 
 
@@ -95,8 +94,6 @@ def _lst(a: np.ndarray) -> list:
 
 def paper_payload(design: Any) -> dict[str, Any]:
     """Gains-file dict for a :class:`sfjm_sym.design.lmi.PaperDesign` (certificate recomputed in numpy)."""
-    from sfjm_sym.design.lmi import observer_matrices, salvage_lmi_matrix
-
     mats = observer_matrices(design.params)
     lmi = salvage_lmi_matrix(mats, design.P, design.H1, design.H2, design.decay)
     Ae = design.A_e()
@@ -125,9 +122,7 @@ def paper_payload(design: Any) -> dict[str, Any]:
 
 
 def impl_payload(design: Any) -> dict[str, Any]:
-    """Gains-file dict for a :class:`sfjm_sym.observers.implementable.ImplDesign`."""
-    from sfjm_sym.observers.implementable import decay_lmi_normalized_max_eig, impl_matrices
-
+    """Gains-file dict for a :class:`sfjm_sym.design.implementable.ImplDesign`."""
     m = impl_matrices(design.params)
     worst = decay_lmi_normalized_max_eig(m, design.X, design.L, design.decay, 0.0)
     return {
@@ -199,26 +194,17 @@ def read_gains(path: str | Path) -> dict[str, Any]:
         for name, shape in spec.items():
             if name not in sec:
                 raise GainsFileError(f"{p}: missing field '{section}.{name}'")
-            try:
-                arr = np.asarray(sec[name], dtype=float)
-            except (TypeError, ValueError):
-                raise GainsFileError(f"{p}: field '{section}.{name}' is not a numeric matrix") from None
-            if arr.shape != shape:
-                raise GainsFileError(f"{p}: field '{section}.{name}' has shape {arr.shape}, expected {shape}")
-            if not np.all(np.isfinite(arr)):
-                raise GainsFileError(f"{p}: field '{section}.{name}' has non-finite entries")
-            sec[name] = arr
+            sec[name] = finite_array(
+                sec[name], f"{p}: field '{section}.{name}'", shape, kind="matrix", error=GainsFileError
+            )
     for name in ("decay", "margin"):
-        v = data["certified"].get(name)
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0:
-            raise GainsFileError(f"{p}: field 'certified.{name}' must be a number > 0, got {v!r}")
-    pv = data["param_vector"]
-    if (
-        not isinstance(pv, list)
-        or len(pv) != len(PARAM_NAMES)
-        or not all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in pv)
-    ):
-        raise GainsFileError(f"{p}: field 'param_vector' must be a list of {len(PARAM_NAMES)} numbers")
+        finite_number(
+            data["certified"].get(name), f"{p}: field 'certified.{name}'", positive=True, error=GainsFileError
+        )
+    n = len(PARAM_NAMES)
+    finite_numbers(
+        data["param_vector"], f"{p}: field 'param_vector'", n, expected=f"a list of {n} numbers", error=GainsFileError
+    )
     if not isinstance(data["params"], dict):
         raise GainsFileError(f"{p}: field 'params' must be an object")
     try:
@@ -238,9 +224,6 @@ def check_gains_file(path: str | Path) -> list[str]:
     GainsFileError
         If the file is malformed (missing field, wrong shape, bad JSON): the message names the field.
     """
-    from sfjm_sym.design.lmi import observer_matrices, salvage_lmi_matrix
-    from sfjm_sym.observers.implementable import decay_lmi_normalized_max_eig, impl_matrices
-
     d = read_gains(path)
     params: Params = d["params"]
     problems: list[str] = []

@@ -41,6 +41,7 @@ import casadi as cs
 import numpy as np
 
 from sfjm_sym.core.errors import SfjmError
+from sfjm_sym.core.validation import finite_array, finite_number
 from sfjm_sym.model.params import Params
 from sfjm_sym.model.plant import default_model
 from sfjm_sym.structure.augmented import augmented_system
@@ -63,7 +64,7 @@ __all__ = [
 ]
 
 
-class InfeasibleDesign(SfjmError):
+class InfeasibleDesign(SfjmError):  # noqa: N818  (a public name: sfjm_sym.design.lmi.InfeasibleDesign)
     """An observer LMI has no solution; ``certificate`` holds the evidence (JSON-serializable)."""
 
     def __init__(self, message: str, certificate: dict[str, Any] | None = None) -> None:
@@ -146,15 +147,7 @@ class ObserverMatrices:
 
 
 def _gain(value: Any, shape: tuple[int, int], name: str) -> np.ndarray:
-    try:
-        arr = np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        raise SfjmError(f"{name}={value!r} must be a numeric matrix of shape {shape}") from None
-    if arr.shape != shape:
-        raise SfjmError(f"{name} has shape {arr.shape}; expected {shape}")
-    if not np.all(np.isfinite(arr)):
-        raise SfjmError(f"{name} must be finite")
-    return arr
+    return finite_array(value, name, shape, kind="matrix")
 
 
 _CACHE: dict[tuple[float, ...], ObserverMatrices] = {}
@@ -529,9 +522,8 @@ def salvage_design(
     """
     import cvxpy as cp
 
-    for name, val in (("decay", decay), ("margin", margin)):
-        if isinstance(val, bool) or not isinstance(val, (int, float)) or not np.isfinite(val) or val <= 0:
-            raise SfjmError(f"{name}={val!r} must be a finite number > 0")
+    decay = finite_number(decay, "decay", positive=True)
+    margin = finite_number(margin, "margin", positive=True)
     mats = observer_matrices(params)
     b = mats.blocks
     Pm = cp.Variable((2, 2), symmetric=True)
@@ -633,8 +625,7 @@ def tau_bound_theorem3(
     P_a = _gain(P_a, (6, 6), "P_a")
     Q_a = mats.Q_e[2:, 2:] if Q_a is None else _gain(Q_a, (6, 6), "Q_a")
     R_a = mats.R if R_a is None else _gain(R_a, (4, 4), "R_a")
-    if isinstance(mu, bool) or not isinstance(mu, (int, float)) or not np.isfinite(mu) or mu <= 0:
-        raise SfjmError(f"mu={mu!r} must be a finite number > 0")
+    mu = finite_number(mu, "mu", positive=True)
     for name, M in (("P_a", P_a), ("R_a", R_a)):
         if np.min(np.linalg.eigvalsh(0.5 * (M + M.T))) <= 0:
             raise SfjmError(
@@ -647,7 +638,7 @@ def tau_bound_theorem3(
     t3 = 0.5 * np.linalg.norm(b["M1_bar"] @ np.linalg.solve(R_a, b["M1_bar"].T) @ P_a, 2) * mu
     tau = (t1 + t2 + t3 + 1.0) / nB
     K = (P_a @ b["B_f"]).T  # e_qᵀ P_a B_f = 0  <=>  e_q ∈ ker(B_fᵀ P_a)
-    _, s, vh = np.linalg.svd(K)
+    _, _, vh = np.linalg.svd(K)
     e_q = vh[-1]
     sv = np.linalg.svd(b["B_f"].T @ b["B_f"], compute_uv=False)
     return {

@@ -30,9 +30,12 @@ from dataclasses import dataclass
 import casadi as cs
 import numpy as np
 
+from sfjm_sym.core import layout
 from sfjm_sym.core.errors import SfjmError
+from sfjm_sym.core.integrators import INCREMENTS, rk4_step, stage_sampled
+from sfjm_sym.core.validation import finite_number
 from sfjm_sym.model.params import Params
-from sfjm_sym.model.plant import STATE_NAMES, default_model
+from sfjm_sym.model.plant import default_model
 from sfjm_sym.scenarios.scenario import Scenario
 from sfjm_sym.simulation.observer_schemes import ImplementableScheme
 from sfjm_sym.simulation.simulate import steps_of
@@ -55,15 +58,13 @@ NZ = ImplementableScheme.nz  #: controller state size [x̂ (4); v̂, d̂_l, û_s
 
 
 def _check_dt(dt: float) -> float:
-    if isinstance(dt, bool) or not isinstance(dt, (int, float)) or not np.isfinite(dt) or dt <= 0:
-        raise SfjmError(f"sample period dt={dt!r} must be a positive number of seconds")
-    return float(dt)
+    return finite_number(dt, "sample period dt", positive=True, expected="a positive number of seconds")
 
 
 def _controller_parts(scheme: ImplementableScheme, dt: float, method: str):
     """Symbols (t, z, y, r) and the CSE'd (u, dz) of one sample, z_next = z + dz."""
     dt = _check_dt(dt)
-    if method not in ("rk2", "rk4"):
+    if method not in INCREMENTS:
         raise SfjmError(f"method={method!r}; valid: 'rk2' (explicit midpoint), 'rk4'")
     t = cs.SX.sym("t")
     z = cs.SX.sym("z", scheme.nz)
@@ -71,15 +72,7 @@ def _controller_parts(scheme: ImplementableScheme, dt: float, method: str):
     r = cs.SX.sym("r", NR)
     refs = (r[:4], r[4:])
     u = scheme.control(t, z, y, refs)
-    f = lambda tt, zz: scheme.state_derivative(tt, zz, y, refs, u)  # noqa: E731
-    k1 = f(t, z)
-    k2 = f(t + dt / 2, z + dt / 2 * k1)
-    if method == "rk2":
-        dz = dt * k2
-    else:
-        k3 = f(t + dt / 2, z + dt / 2 * k2)
-        k4 = f(t + dt, z + dt * k3)
-        dz = dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    dz = INCREMENTS[method](lambda tt, zz: scheme.state_derivative(tt, zz, y, refs, u), t, z, dt)
     # common-subexpression elimination on the graph itself (the stages share most of their
     # work): the Python reference and the emitted C then run the same, smaller graph
     u, dz = cs.cse([u, dz])
@@ -119,12 +112,8 @@ def plant_step_function(params: Params, dt: float = 1e-3) -> cs.Function:
     x = cs.SX.sym("x", 4)
     u = cs.SX.sym("u")
     w0, wh, w1 = (cs.SX.sym(n, m.nw) for n in ("w0", "wh", "w1"))
-    f = lambda xx, ww: m.rhs_expr(xx, u, ww, p)  # noqa: E731
-    k1 = f(x, w0)
-    k2 = f(x + dt / 2 * k1, wh)
-    k3 = f(x + dt / 2 * k2, wh)
-    k4 = f(x + dt * k3, w1)
-    x_next = x + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    w = stage_sampled(dt, w0, wh, w1)  # the exogenous signals at the stage times (local time 0, dt/2, dt)
+    x_next = rk4_step(lambda tau, xx: m.rhs_expr(xx, u, w(tau), p), 0.0, x, dt)
     x_next, y = cs.cse([x_next, m.output_expr(x, w0)])
     return cs.Function(
         "sfjm_plant_step", [t, x, u, w0, wh, w1], [x_next, y], ["t", "x", "u", "w0", "wh", "w1"], ["x_next", "y"]
@@ -144,7 +133,7 @@ class SampledRun:
     def rms(self) -> dict[str, float]:
         """RMS tracking error per state."""
         e = self.x - self.x_ref
-        return {n: float(np.sqrt(np.mean(e[:, i] ** 2))) for i, n in enumerate(STATE_NAMES)}
+        return {n: float(np.sqrt(np.mean(e[:, i] ** 2))) for i, n in enumerate(layout.X.names)}
 
 
 def closed_loop_sample(

@@ -29,6 +29,7 @@ import numpy as np
 
 from sfjm_sym.control.tuning import Tuning
 from sfjm_sym.core.errors import SfjmError
+from sfjm_sym.core.validation import finite_array, finite_number
 from sfjm_sym.structure.augmented import AugmentedSystem, augmented_system
 
 __all__ = ["XO_NAMES", "PaperObserver", "PaperObserverGains", "paper_observer"]
@@ -41,23 +42,11 @@ _DEFAULTS = Tuning()
 
 
 def _mat(value: object, shape: tuple[int, int], name: str) -> np.ndarray:
-    try:
-        arr = np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        raise SfjmError(f"paper observer gain {name}={value!r} must be a numeric matrix of shape {shape}") from None
-    if arr.shape != shape:
-        raise SfjmError(f"paper observer gain {name} has shape {arr.shape}; expected {shape} (E10)")
-    if not np.all(np.isfinite(arr)):
-        raise SfjmError(f"paper observer gain {name} must be finite")
-    return arr
+    return finite_array(value, f"paper observer gain {name}", shape, kind="matrix", note=" (E10)")
 
 
 def _pos(value: float, name: str, *, strict: bool) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not np.isfinite(value):
-        raise SfjmError(f"paper observer constant {name}={value!r} must be a finite number")
-    if value < 0 or (strict and value == 0):
-        raise SfjmError(f"paper observer constant {name}={value!r} must be {'> 0' if strict else '>= 0'}")
-    return float(value)
+    return finite_number(value, f"paper observer constant {name}", positive=strict, nonnegative=not strict)
 
 
 @dataclass(frozen=True)

@@ -28,13 +28,19 @@ from sfjm_sym.control.sliding_mode import (
     sliding_mode_law,
     surface_weights,
 )
+from sfjm_sym.core.layout import W, X, Z
 from sfjm_sym.model.params import Params
-from sfjm_sym.model.plant import EXO_NAMES, default_model
+from sfjm_sym.model.plant import default_model
+from sfjm_sym.observers.implementable import implementable_observer_function
+from sfjm_sym.observers.paper import PaperObserverGains, paper_observer
 from sfjm_sym.scenarios.scenario import Scenario
-from sfjm_sym.simulation.schemes import register
 from sfjm_sym.simulation.simulate import SchemeTerms
+from sfjm_sym.structure.augmented import augmented_system
 
 __all__ = ["ImplementableScheme", "PaperScheme"]
+
+#: the implementable observer's state x̂ (the first 8 entries of Z), named as the truths it estimates
+_IMPL_ESTIMATES: tuple[str, ...] = tuple(n.removesuffix("_hat") for n in Z.names[:8])
 
 
 def _y0(scenario: Scenario) -> np.ndarray:
@@ -77,8 +83,6 @@ class ImplementableScheme:
         return self.initial_state(_y0(scenario), _x_r0(scenario, params))
 
     def _parts(self, t: cs.SX, z: cs.SX, y: cs.SX, refs: tuple[cs.SX, ...]):
-        from sfjm_sym.observers.implementable import implementable_observer_function
-
         model = default_model()
         obs = implementable_observer_function(self.L)
         p = cs.DM(self.params.vector())
@@ -114,48 +118,14 @@ class ImplementableScheme:
 
     def terms(self, t: cs.SX, z: cs.SX, y: cs.SX, refs: tuple[cs.SX, ...], oracle: dict[str, cs.SX]) -> SchemeTerms:
         """Observer rhs and the law (51)-(53), (57) on x̂ (continuous time)."""
-        from sfjm_sym.observers.implementable import XHAT_NAMES
-
         parts = self._parts(t, z, y, refs)
         xh, cst, law = parts[2], parts[3], parts[4]
         return SchemeTerms(
             u=law.u,
             dz=self._dz(t, y, parts, law.u),
-            estimates={n: xh[i] for i, n in enumerate(XHAT_NAMES)},
+            estimates={n: xh[i] for i, n in enumerate(_IMPL_ESTIMATES)},
             extras={"sigma": law.sigma, "s": law.s, "k_xi_hat": cst[2], "phi": cst[3]},
         )
-
-
-def _read_gains(path: str, scheme: str, params: Params) -> dict[str, Any]:
-    """Read a gains file of ``scheme`` designed for ``params`` (clear error otherwise)."""
-    from sfjm_sym.core.errors import SfjmError
-    from sfjm_sym.design.gains import read_gains
-
-    data = read_gains(path)
-    if data["scheme"] != scheme:
-        raise SfjmError(f"gains file {path!r} is for scheme {data['scheme']!r}, not {scheme!r}")
-    if list(map(float, data["param_vector"])) != params.vector():
-        raise SfjmError(
-            f"gains file {path!r} was designed for params {data['params'].name!r}, not {params.name!r}; "
-            f"pass --params {data['params'].name} or redesign"
-        )
-    return data
-
-
-def _implementable(params: Params, gains: str | None = None, tuning: Any = None) -> ImplementableScheme:
-    from sfjm_sym.control.tuning import tuning_for
-    from sfjm_sym.observers.implementable import design_implementable
-
-    tn = tuning or tuning_for(params)
-
-    if gains is not None:
-        L = np.asarray(_read_gains(gains, "implementable", params)["gains"]["L"], dtype=float)
-    else:
-        L = design_implementable(params, tn.observer_decay, weights=tn.observer_weights).L
-    return ImplementableScheme(params, L, tn.controller)
-
-
-register("implementable", _implementable)
 
 
 @dataclass
@@ -169,15 +139,13 @@ class PaperScheme:
     """
 
     params: Params
-    gains: Any  # PaperObserverGains
+    gains: PaperObserverGains
     config: ControllerConfig = field(default_factory=ControllerConfig)
     name: str = "paper"
     nz: int = 14 + NC  # observer xo (10), s3, z3 (3) + controller states
 
     def z0(self, scenario: Scenario, params: Params) -> np.ndarray:
         """ẑ(0) = ϕ y(0), s3 = z3 = 0 (so ŝ_p, ŝ_q start exact), g = 0, controller states as implementable's."""
-        from sfjm_sym.structure.augmented import augmented_system
-
         y0 = _y0(scenario)
         z = np.array(augmented_system().th.phi.full()) @ y0
         xo = np.concatenate([[z[0], 0.0], [0.0, 0.0], z[1:], np.zeros(3)])
@@ -186,8 +154,6 @@ class PaperScheme:
 
     def terms(self, t: cs.SX, z: cs.SX, y: cs.SX, refs: tuple[cs.SX, ...], oracle: dict[str, cs.SX]) -> SchemeTerms:
         """Observer (22)-(25), (47) with oracle injections, and the law (51)-(53), (57)."""
-        from sfjm_sym.observers.paper import paper_observer
-
         po = paper_observer(self.gains)
         aug, obs = po.aug, po.function
         phi, psi = cs.DM(aug.th.phi), cs.DM(aug.th.psi)
@@ -196,7 +162,7 @@ class PaperScheme:
         s = psi @ y
         zx = phi @ oracle["x"]
         oracle_z_q = cs.vertcat(zx[1:], z3)
-        oracle_d_p = cs.vertcat(oracle["w"][EXO_NAMES.index("d_l")], oracle["w"][EXO_NAMES.index("d_s")])
+        oracle_d_p = cs.vertcat(oracle["w"][W.index("d_l")], oracle["w"][W.index("d_s")])
 
         def rhs(u: Any) -> cs.SX:
             return obs(t, xo, s3, z3, u, p, oracle_z_q, oracle_d_p)[0]
@@ -215,8 +181,7 @@ class PaperScheme:
         out = obs(t, xo, s3, z3, law.u, p, oracle_z_q, oracle_d_p)
         f_q_hat, d_p_hat = out[1], out[2]
         Bf_fq = cs.substitute(po.blocks["B_f"], aug.model.p, p) @ f_q_hat
-        names = ("theta_m", "theta_l", "w_m", "w_l")
-        est = {n: x_hat[i] for i, n in enumerate(names)}
+        est = {n: x_hat[i] for i, n in enumerate(X.names)}
         est.update({"v": Bf_fq[2], "u_s": f_q_hat[2], "d_l": d_p_hat[0], "d_s": d_p_hat[1]})
         return SchemeTerms(
             u=law.u,
@@ -224,35 +189,3 @@ class PaperScheme:
             estimates=est,
             extras={"sigma": law.sigma, "s": law.s, "k_xi_hat": cst[2], "phi": cst[3]},
         )
-
-
-def _paper(params: Params, gains: str | None = None, tuning: Any = None) -> PaperScheme:
-    from sfjm_sym.control.tuning import tuning_for
-    from sfjm_sym.design.lmi import salvage_design
-    from sfjm_sym.observers.paper import PaperObserverGains
-
-    tn = tuning or tuning_for(params)
-
-    if gains is not None:
-        data = _read_gains(gains, "paper", params)
-        g = {**data["gains"], **data["certified"]}
-        H1, H2, L, P_a, P_w = (np.asarray(g[k], dtype=float) for k in ("H1", "H2", "L", "P_a", "P_w"))
-    else:
-        d = salvage_design(params, tn.paper_decay, L=np.array(tn.paper_L, dtype=float).reshape(2, 1))
-        H1, H2, L, P_a, P_w = d.H1, d.H2, d.L, d.P_a, d.P_w  # L uncertified (E11): a tuning choice
-    gains_ = PaperObserverGains(
-        H1=H1,
-        H2=H2,
-        L=L,
-        P_a=P_a,
-        P_w=P_w,
-        f_star=tn.f_star,
-        d_star=tn.d_star,
-        tau=tn.tau,
-        w_delta=tn.w_delta,
-        alpha_c=tn.alpha_c,
-    )
-    return PaperScheme(params, gains_, tn.controller)
-
-
-register("paper", _paper)

@@ -1,6 +1,10 @@
 """The schemes a closed loop can run: ``implementable``, ``paper`` (oracle), and the baselines.
 
-:func:`make_scheme` is the one place that maps a scheme name to its object.
+:func:`make_scheme` is the one place that maps a scheme name to its object: the factories below
+design the observer (or read a gains file) and build the scheme classes of
+:mod:`sfjm_sym.simulation.observer_schemes` and :mod:`sfjm_sym.simulation.baselines`.  The design
+functions import the optional solver (cvxpy with Clarabel, the ``design`` extra) themselves, when a
+scheme is designed rather than read from a gains file.
 """
 
 from __future__ import annotations
@@ -8,11 +12,20 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
-from sfjm_sym.core.errors import SfjmError
-from sfjm_sym.model.params import Params
-from sfjm_sym.simulation.baselines import ConventionalSMC, LQRIntegral
+import numpy as np
 
-__all__ = ["SCHEMES", "make_scheme", "register", "run_scheme"]
+from sfjm_sym.control.tuning import Tuning, tuning_for
+from sfjm_sym.core.errors import SfjmError
+from sfjm_sym.design.gains import read_gains
+from sfjm_sym.design.implementable import design_implementable
+from sfjm_sym.design.lmi import salvage_design
+from sfjm_sym.model.params import Params
+from sfjm_sym.observers.paper import PaperObserverGains
+from sfjm_sym.simulation.baselines import ConventionalSMC, LQRIntegral
+from sfjm_sym.simulation.observer_schemes import ImplementableScheme, PaperScheme
+from sfjm_sym.simulation.simulate import Trajectory, closed_loop, simulate
+
+__all__ = ["SCHEMES", "make_scheme", "run_scheme"]
 
 
 def _baseline(name: str, cls: Callable[[Params], Any]) -> Callable[..., Any]:
@@ -27,34 +40,104 @@ def _baseline(name: str, cls: Callable[[Params], Any]) -> Callable[..., Any]:
     return factory
 
 
+def _read_gains(path: str, scheme: str, params: Params) -> dict[str, Any]:
+    """Read a gains file of ``scheme`` designed for ``params`` (clear error otherwise)."""
+    data = read_gains(path)
+    if data["scheme"] != scheme:
+        raise SfjmError(f"gains file {path!r} is for scheme {data['scheme']!r}, not {scheme!r}")
+    if list(map(float, data["param_vector"])) != params.vector():
+        raise SfjmError(
+            f"gains file {path!r} was designed for params {data['params'].name!r}, not {params.name!r}; "
+            f"pass --params {data['params'].name} or redesign"
+        )
+    return data
+
+
+def _implementable(params: Params, gains: str | None = None, tuning: Tuning | None = None) -> ImplementableScheme:
+    """The implementable scheme: L from the gains file ``gains``, else designed with the tuning's weights."""
+    tn = tuning or tuning_for(params)
+
+    if gains is not None:
+        L = np.asarray(_read_gains(gains, "implementable", params)["gains"]["L"], dtype=float)
+    else:
+        L = design_implementable(params, tn.observer_decay, weights=tn.observer_weights).L
+    return ImplementableScheme(params, L, tn.controller)
+
+
+def _paper(params: Params, gains: str | None = None, tuning: Tuning | None = None) -> PaperScheme:
+    """The paper's scheme: H1, H2, L, P_a, P_w from the gains file ``gains``, else the salvage design."""
+    tn = tuning or tuning_for(params)
+
+    if gains is not None:
+        data = _read_gains(gains, "paper", params)
+        g = {**data["gains"], **data["certified"]}
+        H1, H2, L, P_a, P_w = (np.asarray(g[k], dtype=float) for k in ("H1", "H2", "L", "P_a", "P_w"))
+    else:
+        d = salvage_design(params, tn.paper_decay, L=np.array(tn.paper_L, dtype=float).reshape(2, 1))
+        H1, H2, L, P_a, P_w = d.H1, d.H2, d.L, d.P_a, d.P_w  # L uncertified (E11): a tuning choice
+    gains_ = PaperObserverGains(
+        H1=H1,
+        H2=H2,
+        L=L,
+        P_a=P_a,
+        P_w=P_w,
+        f_star=tn.f_star,
+        d_star=tn.d_star,
+        tau=tn.tau,
+        w_delta=tn.w_delta,
+        alpha_c=tn.alpha_c,
+    )
+    return PaperScheme(params, gains_, tn.controller)
+
+
+#: scheme name -> factory ``factory(params, gains=None, tuning=None)``
 _FACTORIES: dict[str, Callable[..., Any]] = {
     "lqr": _baseline("lqr", LQRIntegral),
     "smc": _baseline("smc", ConventionalSMC),
+    "implementable": _implementable,
+    "paper": _paper,
 }
 
 
-def register(name: str, factory: Callable[..., Any]) -> None:
-    """Register a scheme factory ``factory(params, gains=None, tuning=None)``."""
-    _FACTORIES[name] = factory
-
-
 def SCHEMES() -> list[str]:
-    """Names of the available schemes."""
-    _load_optional()
+    """Names of the available schemes.
+
+    Returns
+    -------
+    list of str
+        The names :func:`make_scheme` accepts.
+
+    Examples
+    --------
+    >>> SCHEMES()
+    ['lqr', 'smc', 'implementable', 'paper']
+    """
     return list(_FACTORIES)
 
 
-def _load_optional() -> None:
-    try:
-        from sfjm_sym.simulation import observer_schemes  # noqa: F401  (registers implementable and paper)
-    except ImportError as exc:  # pragma: no cover - only when the design extra is missing
-        if "cvxpy" not in str(exc) and "clarabel" not in str(exc):
-            raise
-
-
 def make_scheme(name: str, params: Params, **kw: Any) -> Any:
-    """The scheme object for ``name`` (see :data:`SCHEMES`)."""
-    _load_optional()
+    """The scheme object for ``name`` (see :func:`SCHEMES`).
+
+    Parameters
+    ----------
+    name : str
+        A scheme name.
+    params : Params
+        The plant parameters the scheme is built for.
+    **kw
+        ``gains`` (path of a gains file) and ``tuning`` (a :class:`~sfjm_sym.control.tuning.Tuning`),
+        for ``implementable`` and ``paper`` only.
+
+    Returns
+    -------
+    object
+        A :class:`~sfjm_sym.simulation.simulate.Scheme`.
+
+    Raises
+    ------
+    SfjmError
+        For an unknown name (listing the valid ones) or an option the scheme does not take.
+    """
     try:
         factory = _FACTORIES[name]
     except KeyError:
@@ -62,9 +145,25 @@ def make_scheme(name: str, params: Params, **kw: Any) -> Any:
     return factory(params, **kw)
 
 
-def run_scheme(scenario: Any, name: str, params: Params, *, compiled: bool = True, **kw: Any) -> Any:
-    """Simulate ``scenario`` (a :class:`~sfjm_sym.scenarios.scenario.Scenario`) with scheme ``name`` on ``params``:
-    the :class:`~sfjm_sym.simulation.simulate.Trajectory` of the compiled fixed-step closed loop (``kw``: gains, tuning)."""
-    from sfjm_sym.simulation.simulate import closed_loop, simulate
+def run_scheme(scenario: Any, name: str, params: Params, *, compiled: bool = True, **kw: Any) -> Trajectory:
+    """Simulate ``scenario`` with scheme ``name`` on ``params`` (the compiled fixed-step closed loop).
 
+    Parameters
+    ----------
+    scenario : Scenario
+        A :class:`~sfjm_sym.scenarios.scenario.Scenario`.
+    name : str
+        A scheme name (:func:`SCHEMES`).
+    params : Params
+        The plant parameters.
+    compiled : bool
+        Run the closed loop as compiled C (:func:`~sfjm_sym.simulation.simulate.simulate`).
+    **kw
+        ``gains``, ``tuning`` of :func:`make_scheme`.
+
+    Returns
+    -------
+    Trajectory
+        The simulated run.
+    """
     return simulate(closed_loop(scenario, params, make_scheme(name, params, **kw)), compiled=compiled)

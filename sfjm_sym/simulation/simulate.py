@@ -15,9 +15,13 @@ from typing import Any, Protocol
 import casadi as cs
 import numpy as np
 
+from sfjm_sym.core import layout
 from sfjm_sym.core.errors import SfjmError
+from sfjm_sym.core.integrators import rk4_step
+from sfjm_sym.core.jit import compile_function
+from sfjm_sym.core.validation import finite_number
 from sfjm_sym.model.params import Params
-from sfjm_sym.model.plant import EXO_NAMES, STATE_NAMES, SFJMModel, default_model
+from sfjm_sym.model.plant import SFJMModel, default_model
 from sfjm_sym.scenarios.scenario import Scenario
 
 __all__ = [
@@ -79,8 +83,8 @@ class ClosedLoop:
 
 
 def _truths(model: SFJMModel, x: cs.SX, w: cs.SX, p: cs.DM) -> dict[str, cs.SX]:
-    ex = {n: w[i] for i, n in enumerate(EXO_NAMES)}
-    truths: dict[str, cs.SX] = {n: x[i] for i, n in enumerate(STATE_NAMES)}
+    ex = {n: w[i] for i, n in enumerate(layout.W.names)}
+    truths: dict[str, cs.SX] = {n: x[i] for i, n in enumerate(layout.X.names)}
     truths.update(ex)
     truths["v"] = model.virtual_fault_expr(w, p)
     return truths
@@ -102,7 +106,7 @@ def closed_loop(scenario: Scenario, params: Params, scheme: Scheme, model: SFJMM
     X = cs.vertcat(x, z)
     rhs = cs.Function("sfjm_closed_loop_rhs", [t, X], [cs.vertcat(xdot, terms.dz)], ["t", "X"], ["Xdot"])
     logged: dict[str, cs.SX] = {}
-    for i, n in enumerate(STATE_NAMES):
+    for i, n in enumerate(layout.X.names):
         logged[n] = x[i]
         logged[n + "_ref"] = refs[0][i]
         logged["y_" + n] = y[i]
@@ -111,7 +115,7 @@ def closed_loop(scenario: Scenario, params: Params, scheme: Scheme, model: SFJMM
         logged[n + "_hat"] = e
         if n in truths:
             logged[n] = truths[n]
-    for n, i in ((n, i) for i, n in enumerate(EXO_NAMES)):
+    for n, i in ((n, i) for i, n in enumerate(layout.W.names)):
         logged.setdefault(n, w[i])
     logged["v"] = truths["v"]
     logged.update(terms.extras)
@@ -141,12 +145,7 @@ class Trajectory:
 def _rk4_step(cl: ClosedLoop, dt: float) -> cs.Function:
     TX = cs.SX.sym("TX", 1 + cl.X0.size)
     t, X = TX[0], TX[1:]
-    f = cl.rhs
-    k1 = f(t, X)
-    k2 = f(t + dt / 2, X + dt / 2 * k1)
-    k3 = f(t + dt / 2, X + dt / 2 * k2)
-    k4 = f(t + dt, X + dt * k3)
-    Xn = X + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    Xn = rk4_step(cl.rhs, t, X, dt)
     return cs.Function("sfjm_rk4_step", [TX], [cs.vertcat(t + dt, Xn), cl.outputs(t, X)])
 
 
@@ -161,7 +160,7 @@ def _check(traj: np.ndarray, t: np.ndarray, names: list[str], bound: float) -> N
 
 def steps_of(t_end: float, dt: float) -> int:
     """Number of fixed steps of length ``dt`` over [0, t_end]; at least one, else a clear error."""
-    n = int(round(t_end / dt)) if np.isfinite(t_end) else 0
+    n = round(t_end / dt) if np.isfinite(t_end) else 0
     if n < 1:
         raise SfjmError(f"horizon t_end={t_end!r} s is shorter than one step dt={dt!r} s; use t_end >= dt")
     return n
@@ -180,15 +179,12 @@ def simulate(
     SimulationError
         If a logged signal becomes NaN/inf or exceeds ``bound`` (naming time and signal).
     """
-    if not (dt > 0 and np.isfinite(dt)):
-        raise SfjmError(f"step dt={dt!r} must be a positive number")
+    dt = finite_number(dt, "step dt", positive=True, expected="a positive number")
     t_end = cl.scenario.t_end if t_end is None else t_end
     n = steps_of(t_end, dt)
     step = _rk4_step(cl, dt)
     sim = step.mapaccum("sfjm_rk4_sim", n)
     if compiled:
-        from sfjm_sym.core.jit import compile_function
-
         sim = compile_function(sim)
     TXn, outs = sim(np.concatenate([[0.0], cl.X0]))
     outs = np.array(outs.full()).T  # (n, nsignals) at t_k = k dt, k = 0..n-1
@@ -235,7 +231,7 @@ def metrics(traj: Trajectory) -> dict[str, Any]:
     """
     d = traj.data
     out: dict[str, Any] = {}
-    for n in STATE_NAMES:
+    for n in layout.X.names:
         e = d[n] - d[n + "_ref"]
         out[f"{n}_rms"] = float(np.sqrt(np.mean(e**2)))
         out[f"{n}_max"] = float(np.max(np.abs(e)))

@@ -101,7 +101,7 @@ def normal_rank(sys: UnknownInputSystem, samples: int = 5, seed: int = 1) -> int
 
 
 def _kernel(M: np.ndarray, tol: float = _TOL) -> np.ndarray:
-    u, s, vh = np.linalg.svd(M)
+    _, s, vh = np.linalg.svd(M)
     r = int(np.sum(s > tol * max(1.0, s[0]))) if s.size else 0
     return vh[r:].conj().T
 
@@ -123,7 +123,7 @@ def invariant_zeros(sys: UnknownInputSystem, seed: int = 2) -> list[dict[str, An
     n = sys.A.shape[0]
     BD = np.vstack([sys.B, sys.D])
     # compress redundant input columns: [B; D] V = [B'; D'] with full column rank
-    u, s, vh = np.linalg.svd(BD, full_matrices=False)
+    _, s, vh = np.linalg.svd(BD, full_matrices=False)
     r = int(np.sum(s > _TOL * max(1.0, s[0])))
     V = vh[:r].T  # original inputs = V @ compressed inputs
     Bc, Dc = sys.B @ V, sys.D @ V

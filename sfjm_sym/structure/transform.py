@@ -23,21 +23,17 @@ import casadi as cs
 import numpy as np
 
 from sfjm_sym.core.errors import RankConditionError, ShapeError
+from sfjm_sym.core.validation import finite_array, finite_number
 
 __all__ = ["Theorem1", "TransformedBlocks", "theorem1"]
 
 
 def _as_matrix(value: object, name: str) -> np.ndarray:
-    try:
-        arr = np.array(value.full() if hasattr(value, "full") else value, dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise ShapeError(f"{name} must be a numeric matrix: {exc}") from None
+    arr = finite_array(value.full() if hasattr(value, "full") else value, name, kind="matrix", error=ShapeError)
     if arr.ndim == 1:
         arr = arr.reshape(-1, 1)
     if arr.ndim != 2:
         raise ShapeError(f"{name} must be a 2-D matrix, got {arr.ndim} dimensions")
-    if not np.all(np.isfinite(arr)):
-        raise ShapeError(f"{name} must be finite")
     return arr
 
 
@@ -229,8 +225,9 @@ def theorem1(
     >>> np.array(th.phi).astype(int).tolist()[0]
     [0, 0, 0, 1]
     """
-    if isinstance(tol, bool) or not isinstance(tol, (int, float)) or not (np.isfinite(tol) and 0 < tol < 1):
-        raise ShapeError(f"tol={tol!r} must be a number in (0, 1) (relative rank tolerance)")
+    tol = finite_number(
+        tol, "tol", positive=True, below=1, expected="a number in (0, 1) (relative rank tolerance)", error=ShapeError
+    )
     El = _as_matrix(E_l, "E_l")
     Cm = _as_matrix(C, "C")
     n, q = El.shape

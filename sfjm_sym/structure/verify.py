@@ -225,7 +225,8 @@ def _remark_checks(model: SFJMModel, params: Params) -> Iterable[Check]:
         yield Check(
             f"AUG.{group}",
             eq,
-            f"matrices {', '.join(names)} of {eq} (derivative reading of s3, z3) equal the Jacobians of the transformed plant",
+            f"matrices {', '.join(names)} of {eq} (derivative reading of s3, z3) equal the Jacobians of the "
+            "transformed plant",
             "holds" if ok else "fails",
             "; ".join(f"{n}: {r.method}" + ("" if r.equal else f" ({r.detail})") for n, r in results.items()),
         )
@@ -255,7 +256,8 @@ def _parameter_checks(model: SFJMModel, params: Params) -> Iterable[Check]:
         "Table 1 vs Sec. IV A",
         "G = 4.6e-2 N.m/V gives G/J_m = 1.25",
         "erratum-confirmed" if abs(g_ratio - 1.25) > 1 and abs(g_ratio / 10 - 1.25) < 0.02 else "fails",
-        f"G/J_m = {g_ratio:.4g} with the printed G, {g_ratio / 10:.4g} with G = 4.6e-3 N.m.s/rad (A prints {-pr[2, 2]:g})",
+        f"G/J_m = {g_ratio:.4g} with the printed G, {g_ratio / 10:.4g} with G = 4.6e-3 N.m.s/rad "
+        f"(A prints {-pr[2, 2]:g})",
         erratum="E1",
     )
     kl = t["k"] / t["J_l"]
@@ -264,7 +266,8 @@ def _parameter_checks(model: SFJMModel, params: Params) -> Iterable[Check]:
         "Table 1 vs Sec. IV A",
         "k/J_l from Table 1 equals A(4,1) = 1.95",
         "erratum-confirmed" if abs(kl - pr[3, 0]) > 1 else "fails",
-        f"k/J_l = {kl:.4g}; A(4,1) = {pr[3, 0]:g} needs J_l = {t['k'] / pr[3, 0]:.4g}; the classic benchmark has 19.5 (preset classic)",
+        f"k/J_l = {kl:.4g}; A(4,1) = {pr[3, 0]:g} needs J_l = {t['k'] / pr[3, 0]:.4g}; "
+        "the classic benchmark has 19.5 (preset classic)",
         erratum="E2",
     )
     yield Check(
