@@ -24,7 +24,7 @@ import math
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 
@@ -85,7 +85,7 @@ def _rms(scenario: Any, scheme: str, params: Params, tuning: Tuning | None) -> l
     from sfjm_sym.simulation.schemes import run_scheme
     from sfjm_sym.simulation.simulate import metrics
 
-    kw = {} if tuning is None else {"tuning": tuning}
+    kw: dict[str, Any] = {} if tuning is None else {"tuning": tuning}
     m = metrics(run_scheme(scenario, scheme, params, **kw))
     return [float(m[a]) for a in ANGLES]
 
@@ -107,7 +107,8 @@ def _references(
 
 def with_surface(base: Tuning, coefficients: Sequence[float]) -> Tuning:
     """``base`` with the zero-dynamics cubic ``coefficients`` (and ω cleared)."""
-    return replace(base, controller=replace(base.controller, omega=None, zero_dynamics=tuple(coefficients)))
+    cubic = cast(tuple[float, float, float], tuple(coefficients))  # checked by ControllerConfig
+    return replace(base, controller=replace(base.controller, omega=None, zero_dynamics=cubic))
 
 
 def evaluate_surface(
@@ -121,7 +122,7 @@ def evaluate_surface(
     from sfjm_sym.simulation.simulate import SimulationError
 
     tn = with_surface(tuning_for(params) if base is None else base, coefficients)
-    worst, rms = 0.0, {}
+    worst, rms = 0.0, dict[str, list[float]]()
     for name, den in reference.items():
         try:
             r = _rms(load_scenario(name), "implementable", params, tn)
@@ -183,7 +184,7 @@ def search_surface(
             f"scenario(s) {both} given both to compare with the baselines and with caps (limits); "
             "give each one either way, not both"
         )
-    max_evals = finite_number(max_evals, "max_evals", integer=True, minimum=1, error=ParameterError)
+    max_evals = int(finite_number(max_evals, "max_evals", integer=True, minimum=1, error=ParameterError))
     names = list(dict.fromkeys([*scenarios, *limits]))
     if not names:
         raise ParameterError("search_surface needs at least one scenario")
@@ -200,7 +201,7 @@ def search_surface(
         )
     reference = _references(params, names, limits)
     q0 = np.log(c0)
-    seen: dict[tuple[float, float, float], float] = {}
+    seen: dict[tuple[float, ...], float] = {}
     state: dict[str, Any] = {"best": (math.inf, c0, {}), "history": [], "worst_finite": 1.0}
 
     def objective(q: np.ndarray) -> float:

@@ -194,7 +194,7 @@ def zero_dynamics_gains(params: Params, design: float | Sequence[float]) -> np.n
     """
     a2, a1, a0 = zero_dynamics_coefficients(design)
     cg3 = 3 * params.c_g
-    if is_number(design) and design**2 <= cg3:
+    if is_number(design) and float(design) ** 2 <= cg3:
         raise ParameterError(
             f"omega={design:g}: the zero dynamics are unstable for some cos(theta_l) in [-1, 1] unless "
             f"omega^2 > 3 c_g = {cg3:.4g}, i.e. omega > {np.sqrt(cg3):.4g}"
@@ -326,5 +326,5 @@ def controller_state0(lam_x: np.ndarray, cfg: ControllerConfig, e0: Any) -> Any:
     if isinstance(e0, (cs.SX, cs.MX)):
         phi0 = cs.DM(lam).T @ e0 if cfg.surface_offset_rate > 0 else 0
         return cs.vertcat(0, cfg.u_n0, cfg.k_xi0, phi0)
-    phi0 = float(lam @ np.asarray(e0, dtype=float)) if cfg.surface_offset_rate > 0 else 0.0
-    return np.array([0.0, cfg.u_n0, cfg.k_xi0, phi0])
+    phi0_num = float(lam @ np.asarray(e0, dtype=float)) if cfg.surface_offset_rate > 0 else 0.0
+    return np.array([0.0, cfg.u_n0, cfg.k_xi0, phi0_num])

@@ -35,11 +35,12 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, cast
 
 import casadi as cs
 import numpy as np
 
+from sfjm_sym.control.tuning import tuning_for
 from sfjm_sym.core.errors import SfjmError
 from sfjm_sym.core.validation import finite_array, finite_number
 from sfjm_sym.model.params import Params
@@ -377,7 +378,7 @@ def lmi31_certificate(params: Params, *, seed: int = 0) -> Lmi31Certificate:
         elapsed += _solve(prob, "LMI (31) certificate")
         if prob.status not in ("optimal", "optimal_inaccurate"):
             raise InfeasibleDesign(f"LMI (31) certificate problem ended with status {prob.status}")
-        out["restored" if restore else "printed"] = float(t.value)
+        out["restored" if restore else "printed"] = float(cast(float, t.value))
         if restore:
             status = str(prob.status)
             Pm, Pa, Pw = v["P_m"].value, v["P_a"].value, v["P_w"].value
@@ -580,9 +581,10 @@ def salvage_design(
                 f"salvage LMI (paper scheme, decay={decay}) not solved: " + "; ".join(tried),
                 {"scheme": "paper", "decay": decay, "status": prob.status, "tried": tried},
             )
-    Pm_v, Pa_v = 0.5 * (Pm.value + Pm.value.T), 0.5 * (Pa.value + Pa.value.T)
-    H1 = np.linalg.solve(Pm_v, Y1.value)
-    H2 = np.linalg.solve(Pa_v, Y2.value)
+    Pm_s, Pa_s, Y1_s, Y2_s = (cast(np.ndarray, v.value) for v in (Pm, Pa, Y1, Y2))  # set: a solution was found
+    Pm_v, Pa_v = 0.5 * (Pm_s + Pm_s.T), 0.5 * (Pa_s + Pa_s.T)
+    H1 = np.linalg.solve(Pm_v, Y1_s)
+    H2 = np.linalg.solve(Pa_v, Y2_s)
     P_v = np.block([[Pm_v, np.zeros((2, 6))], [np.zeros((6, 2)), Pa_v]])
     worst = float(np.max(np.linalg.eigvalsh(salvage_lmi_matrix(mats, P_v, H1, H2, float(decay)))))
     if worst > -float(margin) or np.min(np.linalg.eigvalsh(P_v)) <= 0:
@@ -592,8 +594,6 @@ def salvage_design(
             {"scheme": "paper", "decay": decay, "status": prob.status, "lmi_max_eig": worst},
         )
     if L is None:
-        from sfjm_sym.control.tuning import tuning_for
-
         L = np.array(tuning_for(params).paper_L, dtype=float).reshape(2, 1)
     else:
         L = _gain(L, (2, 1), "L")
@@ -675,9 +675,9 @@ def printed_gains_check(params: Params) -> dict[str, Any]:
     eigs = np.linalg.eigvals(Ae)
     X = g["P_a"] @ (b["A_q"] - g["H2"] @ b["C_q"])
     Y = g["P_m"] @ (b["A_p"] - g["H1"] @ b["C_p"])
-    args = {k: g[k] for k in ("P_m", "P_a", "P_w", "H1", "H2", "L")}
-    lmi = lmi31_matrix(mats, **args)
-    lmi_pr = lmi31_matrix(mats, **args, restore_PEe=False)
+    args = [g[k] for k in ("P_m", "P_a", "P_w", "H1", "H2", "L")]
+    lmi = lmi31_matrix(mats, *args)
+    lmi_pr = lmi31_matrix(mats, *args, restore_PEe=False)
     return {
         "params": params.name,
         "A_e_max_re": float(np.max(eigs.real)),

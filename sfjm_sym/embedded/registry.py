@@ -17,7 +17,7 @@ from functools import lru_cache
 import casadi as cs
 import numpy as np
 
-from sfjm_sym.control.tuning import Tuning
+from sfjm_sym.control.tuning import Tuning, tuning_for
 from sfjm_sym.core.errors import ParameterError
 from sfjm_sym.embedded.sampled import (
     NR,
@@ -30,6 +30,7 @@ from sfjm_sym.embedded.sampled import (
 from sfjm_sym.model.params import Params, load_params
 from sfjm_sym.scenarios.scenario import Scenario, load_scenario
 from sfjm_sym.simulation.observer_schemes import ImplementableScheme
+from sfjm_sym.simulation.schemes import make_scheme
 
 __all__ = ["EMBEDDED_PRESET", "SAMPLE_PERIOD", "SIL_SCENARIO", "EmbeddedSet", "embedded_set"]
 
@@ -99,9 +100,6 @@ def embedded_set(
 
 @lru_cache(maxsize=4)
 def _embedded_set(params: Params, scenario: str, dt: float, tuning: Tuning | None) -> EmbeddedSet:
-    from sfjm_sym.control.tuning import tuning_for
-    from sfjm_sym.simulation.schemes import make_scheme
-
     tuning = tuning_for(params) if tuning is None else tuning
     scheme = make_scheme("implementable", params, tuning=tuning)
     sc = load_scenario(scenario)

@@ -23,6 +23,7 @@ from sfjm_sym.model.params import Params
 from sfjm_sym.model.plant import EXO_NAMES, default_model
 from sfjm_sym.observers.implementable import implementable_observer_function
 from sfjm_sym.observers.zero_limit import zero_limit
+from sfjm_sym.scenarios.scenario import load_scenario
 
 __all__ = ["open_loop_run"]
 
@@ -32,8 +33,6 @@ _ESTIMATED: tuple[str, ...] = tuple(n.removesuffix("_hat") for n in Z.names[:8])
 
 def _case2():
     """The Case 2 signals of Sec. IV, from the scenario data (``case2-printed``, readings E18)."""
-    from sfjm_sym.scenarios.scenario import load_scenario
-
     return load_scenario("case2-printed")
 
 

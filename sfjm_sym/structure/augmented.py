@@ -19,6 +19,8 @@ from dataclasses import dataclass
 from functools import cached_property
 
 import casadi as cs
+import numpy as np
+import scipy.linalg as sla
 
 from sfjm_sym.core.errors import SfjmError
 from sfjm_sym.model.plant import SFJMModel, default_model
@@ -165,29 +167,22 @@ class AugmentedSystem:
             "q_from_d_p": Z(nq + p - q, q + r_N),
         }
 
-    def numeric(self, pvec: list[float]) -> dict[str, object]:
+    def numeric(self, pvec: list[float]) -> dict[str, np.ndarray]:
         """Jacobian-derived matrices evaluated at parameter vector ``pvec`` (numpy arrays)."""
-        import numpy as np
-
         jac = self.jacobians()
         names = list(BLOCK_NAMES)
         fun = cs.Function("sfjm_augmented_matrices", [self.model.p], [jac[k] for k in names])
         return {k: np.array(v.full()) for k, v in zip(names, fun(pvec))}
 
-    def numeric_pair(self, pvec: list[float]) -> tuple[object, object]:
+    def numeric_pair(self, pvec: list[float]) -> tuple[np.ndarray, np.ndarray]:
         """(A_ξ, C_ξ) of the coupled subsystems (20)-(21), ξ = [z_p; z_q], at ``pvec`` (numpy):
         A_ξ = [[A_p, A_2p], [A_1q, A_q]], C_ξ = blkdiag(C_p, C_q)."""
-        import numpy as np
-        import scipy.linalg as sla
-
         b = self.numeric(pvec)
         return (np.block([[b["A_p"], b["A_2p"]], [b["A_1q"], b["A_q"]]]), sla.block_diag(b["C_p"], b["C_q"]))
 
 
 def augmented_system(model: SFJMModel | None = None) -> AugmentedSystem:
     """Augmented systems of ``model`` (default: Sec. IV) with its Theorem 1 transformation."""
-    import numpy as np
-
     model = model or default_model()
     mats = model.matrices_sym
     const = cs.Function("const", [model.p], [mats["E_l"], mats["C"], mats["D_s"], mats["D_N"]])

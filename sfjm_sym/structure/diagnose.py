@@ -180,7 +180,8 @@ def identifiable(sys: UnknownInputSystem, b: float, seed: int = 3) -> tuple[list
     """Which inputs (or combinations) are determined by y: orthogonal to ker G(s) for generic s."""
     rng = np.random.default_rng(seed)
     K = _kernel(sys.transfer(complex(rng.normal(), rng.normal())))
-    ident, not_ident = [], []
+    ident: list[str] = []
+    not_ident: list[str] = []
     for i, name in enumerate(sys.inputs):
         (ident if K.shape[1] == 0 or np.max(np.abs(K[i])) < 1e-9 else not_ident).append(name)
     if not_ident:
@@ -202,7 +203,7 @@ def pbh_observability(A: np.ndarray, C: np.ndarray) -> dict[str, Any]:
         if _rank(np.vstack([A - lam * np.eye(n), C]), 1e-9) < n:
             bad.append({"re": float(lam.real), "im": float(lam.imag)})
     # deduplicate repeated eigenvalues
-    uniq = []
+    uniq: list[dict[str, float]] = []
     for e in bad:
         if not any(abs(e["re"] - u["re"]) < 1e-8 and abs(e["im"] - u["im"]) < 1e-8 for u in uniq):
             uniq.append(e)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import casadi as cs
 import numpy as np
@@ -27,7 +28,7 @@ class Comparison:
 
 
 def compare(
-    a: object, b: object, *, tol: float = 1e-12, points: int = 16, seed: int = 0, low: float = 0.5, high: float = 2.0
+    a: Any, b: Any, *, tol: float = 1e-12, points: int = 16, seed: int = 0, low: float = 0.5, high: float = 2.0
 ) -> Comparison:
     """Compare two SX/DM matrices (or numbers) element by element.
 

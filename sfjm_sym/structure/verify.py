@@ -9,6 +9,7 @@ every parameter value, and the rank conditions at the selected preset.
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable
+from typing import Any
 
 import casadi as cs
 import numpy as np
@@ -131,7 +132,7 @@ def _theorem1_checks(model: SFJMModel, params: Params) -> Iterable[Check]:
     mats = model.matrices_sym
     blk = th.blocks(mats["A"], mats["B"], mats["M"], mats["B_a"])
     q = th.q
-    struct = {
+    struct: dict[str, tuple[str, str, Any, Any]] = {
         "phi_B_a": ("(17)", "phi B_a = [0; B_a1] (C_12 = 0, E_1 = 0, B_a2 = 0)", blk.Ba_top, cs.SX.zeros(q, 2)),
         "phi_B": (
             "after (17)",
