@@ -182,7 +182,8 @@ def test_surface_offset_initial_state():
 
 
 def test_documented_tuning_file_loads(tmp_path):
-    """The TOML example of docs/tuning.md is a valid tuning file; it restates classic's tuning, so it changes nothing."""
+    """The TOML example of docs/tuning.md is a valid tuning file; it restates classic's tuning, so it changes
+    nothing."""
     import re
     from pathlib import Path
 

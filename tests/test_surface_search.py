@@ -1,4 +1,5 @@
-"""`sfjm tune-surface` / :func:`sfjm_sym.analysis.surface_search.search_surface`: the zero-dynamics search of docs/tuning.md."""
+"""`sfjm tune-surface` / :func:`sfjm_sym.analysis.surface_search.search_surface`: the zero-dynamics search of
+docs/tuning.md."""
 
 import json
 import subprocess

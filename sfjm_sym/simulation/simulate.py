@@ -19,6 +19,7 @@ from sfjm_sym.core import layout
 from sfjm_sym.core.errors import SfjmError
 from sfjm_sym.core.integrators import rk4_step
 from sfjm_sym.core.jit import compile_function
+from sfjm_sym.core.limits import MAX_SAMPLES_PER_RUN
 from sfjm_sym.core.validation import finite_number
 from sfjm_sym.model.params import Params
 from sfjm_sym.model.plant import SFJMModel, default_model
@@ -159,10 +160,16 @@ def _check(traj: np.ndarray, t: np.ndarray, names: list[str], bound: float) -> N
 
 
 def steps_of(t_end: float, dt: float) -> int:
-    """Number of fixed steps of length ``dt`` over [0, t_end]; at least one, else a clear error."""
+    """Number of fixed steps of length ``dt`` over [0, t_end]: at least one and at most
+    :data:`~sfjm_sym.core.limits.MAX_SAMPLES_PER_RUN`, else a clear error."""
     n = round(t_end / dt) if np.isfinite(t_end) else 0
     if n < 1:
         raise SfjmError(f"horizon t_end={t_end!r} s is shorter than one step dt={dt!r} s; use t_end >= dt")
+    if n > MAX_SAMPLES_PER_RUN:
+        raise SfjmError(
+            f"t_end={t_end!r} s with dt={dt!r} s is {n} steps, beyond the limit MAX_SAMPLES_PER_RUN = "
+            f"{MAX_SAMPLES_PER_RUN} (sfjm_sym.core.limits); use a larger dt or a shorter horizon"
+        )
     return n
 
 
