@@ -36,7 +36,7 @@ T_END = 20.0
 
 def _cosim(fmus: dict[str, Path], es) -> None:
     sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
-    from test_fmu import _cosim as cosim  # the master of the tests
+    from helpers import cosim  # the master of the tests (tests/helpers.py)
 
     cosim(fmus, es, T_END)
 

@@ -10,23 +10,20 @@ from __future__ import annotations
 import re
 
 import pytest
-from test_codegen import (
+from helpers import (
     FLOAT_TARGET,
-    FORCED_FLAGS,
     GEN,
-    STRICT_FLAGS,
     make,
     python_reference,
     read_csv,
     require,
     run,
     sil_errors,
-    sil_x86,  # noqa: F401  (the x86 SIL fixture, shared)
     stack_usage,
     worst_step_stack,
 )
 
-from sfjm_codegen.options import FLOAT_FLAGS
+from sfjm_codegen.options import FLOAT_FLAGS, FORCED_FLAGS, STRICT_FLAGS
 
 M4 = ("-mcpu=cortex-m4", "-mfpu=fpv4-sp-d16", "-mfloat-abi=hard", "-mthumb")
 F32_SOURCES = ("sfjm_ctrl_delta_f32.c", "sfjm_ctrl_init_f32.c", "sfjm_ctrl_f32.c")
