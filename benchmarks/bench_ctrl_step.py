@@ -29,8 +29,8 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from sfjm_codegen.c_emit import emitted_function, plan  # noqa: E402
 from sfjm_codegen.build import default_out  # noqa: E402
+from sfjm_codegen.c_emit import emitted_function, plan  # noqa: E402
 
 GEN = default_out("c", "bench_ctrl_step")
 from sfjm_codegen.options import FORCED_FLAGS, STRICT_FLAGS  # noqa: E402

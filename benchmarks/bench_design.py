@@ -17,10 +17,10 @@ import numpy as np
 import scipy.linalg as sla
 
 from sfjm_sym.control.tuning import tuning_for
-from sfjm_sym.design.implementable import design_implementable
-from sfjm_sym.design.lmi import lmi31_certificate, salvage_design
 from sfjm_sym.model.params import load_params
 from sfjm_sym.observers.implementable import impl_matrices
+from sfjm_sym.synthesis.implementable import design_implementable
+from sfjm_sym.synthesis.lmi import lmi31_certificate, salvage_design
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from timing import median_time

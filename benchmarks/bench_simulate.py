@@ -38,7 +38,7 @@ def main() -> int:
     p = preset("classic")
     sc = load_scenario("case2-consistent")
     cl = closed_loop(sc, p, make_scheme("implementable", p))
-    dt, n = 1e-3, int(round(sc.t_end / 1e-3))
+    dt, n = 1e-3, round(sc.t_end / 1e-3)
     step = _rk4_step(cl, dt)
     sim = compile_function(step.mapaccum("sfjm_rk4_sim", n))
     X0 = np.concatenate([[0.0], cl.X0])

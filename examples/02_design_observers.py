@@ -6,9 +6,9 @@ Run: ``python examples/02_design_observers.py``.
 import numpy as np
 
 from sfjm_sym import preset
-from sfjm_sym.design.implementable import design_implementable
-from sfjm_sym.design.lmi import lmi31_certificate, salvage_design
 from sfjm_sym.observers.zero_limit import zero_limit
+from sfjm_sym.synthesis.implementable import design_implementable
+from sfjm_sym.synthesis.lmi import lmi31_certificate, salvage_design
 
 
 def main() -> None:

@@ -22,7 +22,8 @@ def main() -> None:
         m = metrics(tr)
         est = ", ".join(f"{k} {v:.3g}" for k, v in m["estimation_rms"].items())
         print(
-            f"{tr.scheme:>13}: theta_m {m['theta_m_rms']:.4f}, theta_l {m['theta_l_rms']:.4f} rad; estimation RMS: {est}"
+            f"{tr.scheme:>13}: theta_m {m['theta_m_rms']:.4f}, theta_l {m['theta_l_rms']:.4f} rad; "
+            f"estimation RMS: {est}"
         )
     for f in plot_case(runs, out, case=2):
         print("wrote", f)

@@ -4,7 +4,8 @@
    k/J_l = 2.5 instead of 1.95 (``base = "printed"``, so the printed preset's tuning is the start).
 2. ``search_surface`` (what ``sfjm tune-surface`` runs) re-tunes the sliding surface's zero dynamics
    against LQR-I and SMC on Case 1, with a short budget, and writes a tuning file.
-3. ``sj.codegen`` and ``sj.build_fmus`` (``sfjm codegen`` / ``sfjm fmu`` with ``--params``/``--tuning``) emit the C controller and the FMUs
+3. ``sj.codegen`` and ``sj.build_fmus`` (``sfjm codegen`` / ``sfjm fmu`` with ``--params``/``--tuning``)
+   emit the C controller and the FMUs
    for that arm and tuning (into their own folder: ``generated/`` stays the default build).
 
 Shell equivalent::

@@ -3,7 +3,7 @@
 Chen & Guo, "Sliding Mode Fault Tolerant Tracking Control for a Single-Link Flexible Joint
 Manipulator System", IEEE Access.  Every equation is a CasADi expression; the package reads as
 the pipeline: :mod:`~sfjm_sym.model` → :mod:`~sfjm_sym.structure` → :mod:`~sfjm_sym.observers` /
-:mod:`~sfjm_sym.control` → :mod:`~sfjm_sym.design` → :mod:`~sfjm_sym.scenarios` →
+:mod:`~sfjm_sym.control` → :mod:`~sfjm_sym.synthesis` → :mod:`~sfjm_sym.scenarios` →
 :mod:`~sfjm_sym.simulation` → :mod:`~sfjm_sym.report` (with :mod:`~sfjm_sym.embedded`, the sampled
 forms the C and FMU emitter ``sfjm_codegen`` wraps).
 

@@ -95,7 +95,7 @@ class Gains:
     scheme : {"paper", "implementable"}
         The scheme designed for.
     payload : dict
-        The gains-file content (:mod:`sfjm_sym.design.gains`): gains, certified matrices, the
+        The gains-file content (:mod:`sfjm_sym.synthesis.gains`): gains, certified matrices, the
         certificate (solver, LMI eigenvalues, decay) and the model hash.
     """
 
@@ -134,7 +134,7 @@ class Gains:
         ...     sj.Gains.load(f).scheme
         'implementable'
         """
-        from sfjm_sym.design.gains import write_gains
+        from sfjm_sym.synthesis.gains import write_gains
 
         return write_gains(self.payload, path)
 
@@ -152,7 +152,7 @@ class Gains:
         Gains
             The gains.
         """
-        from sfjm_sym.design.gains import read_gains
+        from sfjm_sym.synthesis.gains import read_gains
 
         data = read_gains(path)  # validates (a GainsFileError names the field)
         return cls(str(data["scheme"]), json.loads(Path(path).read_text()))
@@ -165,12 +165,9 @@ class Gains:
         list of str
             The problems found; empty when the gains hold.
         """
-        import tempfile
+        from sfjm_sym.synthesis.gains import check_gains_file
 
-        from sfjm_sym.design.gains import check_gains_file
-
-        with tempfile.TemporaryDirectory() as d:
-            return check_gains_file(self.save(Path(d) / "gains.json"))
+        return check_gains_file(self.payload)
 
 
 @names_extra
@@ -212,7 +209,7 @@ def design(
     ((8, 4), 'certified')
     """
     from sfjm_sym.core.validation import finite_number
-    from sfjm_sym.design.payload import design_payload
+    from sfjm_sym.synthesis.payload import design_payload
 
     p = load_params(params)
     if scheme not in ("paper", "implementable"):

@@ -131,7 +131,7 @@ def _design_summary(scheme: str, params: str, payload: dict[str, Any]) -> list[s
 
 
 def _check_gains(path: str, as_json: bool) -> int:
-    from sfjm_sym.design.gains import check_gains_file
+    from sfjm_sym.synthesis.gains import check_gains_file
 
     problems = check_gains_file(path)
     if as_json:
@@ -148,7 +148,7 @@ def cmd_design(ns: argparse.Namespace) -> int:
     if ns.check is not None:
         return _check_gains(ns.check, ns.json)
     from sfjm_sym.api import design
-    from sfjm_sym.design.lmi import InfeasibleDesign
+    from sfjm_sym.synthesis.lmi import InfeasibleDesign
 
     params = load_params(ns.params)
     if ns.output is not None and not Path(ns.output).resolve().parent.is_dir():

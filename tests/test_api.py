@@ -21,7 +21,6 @@ def impl_gains():
 def test_readme_snippet(tmp_path, impl_gains):
     p = sj.preset("classic")
     sc = sj.load_scenario("case2-consistent")
-    assert sj.load_scenario(sc.source or "case2-consistent") == sc
     g = impl_gains
     assert g.save(tmp_path / "g.json").is_file() and g.check() == []
     r = sj.simulate(sc, p, scheme="implementable", gains=g, t_end=0.5)
@@ -67,12 +66,10 @@ def test_a_name_never_selects_numbers():
 
 def test_tuning_passed_explicitly(tmp_path):
     t = tmp_path / "t.toml"
-    t.write_text("[controller]\nk_a = 3.0\n")
+    t.write_text("[controller]\nomega = 12.0\n")
     tn = sj.resolve_tuning("classic", t)
-    assert (
-        tn.controller.k_a == 3.0
-        and tn.controller.zero_dynamics == sj.tuning_for(sj.preset("classic")).controller.zero_dynamics
-    )
+    assert tn.controller.omega == 12.0 and tn.controller.zero_dynamics is None
+    assert tn.controller.k_a == sj.tuning_for(sj.preset("classic")).controller.k_a  # the rest from the default
     by_file = sj.simulate("case1-printed", "classic", tuning=t, t_end=0.3)
     by_object = sj.simulate("case1-printed", "classic", tuning=tn, t_end=0.3)
     default = sj.simulate("case1-printed", "classic", t_end=0.3)

@@ -8,11 +8,18 @@ import numpy as np
 import pytest
 
 from sfjm_sym.cli import main
-from sfjm_sym.design.checks import design_checks
-from sfjm_sym.design.gains import GainsFileError, check_gains_file, impl_payload, model_hash, paper_payload, write_gains
-from sfjm_sym.design.implementable import design_implementable
-from sfjm_sym.design.lmi import salvage_design
 from sfjm_sym.model.params import preset
+from sfjm_sym.synthesis.checks import design_checks
+from sfjm_sym.synthesis.gains import (
+    GainsFileError,
+    check_gains_file,
+    impl_payload,
+    model_hash,
+    paper_payload,
+    write_gains,
+)
+from sfjm_sym.synthesis.implementable import design_implementable
+from sfjm_sym.synthesis.lmi import salvage_design
 
 
 @pytest.fixture(scope="module")
@@ -31,7 +38,7 @@ def test_round_trip_holds(files):
 
 def test_check_is_numpy_only(files):
     code = (
-        "import sys; from sfjm_sym.design.gains import check_gains_file; "
+        "import sys; from sfjm_sym.synthesis.gains import check_gains_file; "
         f"assert check_gains_file({str(files[0])!r}) == []; assert check_gains_file({str(files[1])!r}) == []; "
         "assert 'cvxpy' not in sys.modules, 'cvxpy imported'"
     )

@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 
 from sfjm_sym.core.errors import SfjmError
-from sfjm_sym.design.lmi import (
+from sfjm_sym.model.params import preset
+from sfjm_sym.synthesis.lmi import (
     LMI31_LABELS,
     PRINTED_GAINS,
     InfeasibleDesign,
@@ -16,7 +17,6 @@ from sfjm_sym.design.lmi import (
     salvage_lmi_matrix,
     tau_bound_theorem3,
 )
-from sfjm_sym.model.params import preset
 
 
 @pytest.mark.parametrize("name", ["printed", "classic"])

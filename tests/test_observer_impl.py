@@ -6,11 +6,11 @@ import scipy.linalg as sla
 
 from sfjm_sym.control.tuning import tuning_for
 from sfjm_sym.core.errors import SfjmError
-from sfjm_sym.design.implementable import decay_lmi_normalized_max_eig, design_implementable
 from sfjm_sym.model.params import preset
 from sfjm_sym.observers.implementable import impl_matrices, implementable_observer_function
 from sfjm_sym.observers.open_loop import open_loop_run
 from sfjm_sym.observers.zero_limit import zero_limit
+from sfjm_sym.synthesis.implementable import decay_lmi_normalized_max_eig, design_implementable
 
 
 @pytest.mark.parametrize("name", ["printed", "classic"])

@@ -5,10 +5,10 @@ import numpy as np
 import pytest
 
 from sfjm_sym.core.errors import SfjmError
-from sfjm_sym.design.lmi import PRINTED_GAINS as G
 from sfjm_sym.model.params import preset
 from sfjm_sym.observers.paper import PaperObserverGains, paper_observer
 from sfjm_sym.structure.augmented import augmented_system
+from sfjm_sym.synthesis.lmi import PRINTED_GAINS as G
 
 
 @pytest.fixture(scope="module")

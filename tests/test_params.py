@@ -13,7 +13,8 @@ def test_presets_values():
     p = preset("printed")
     assert (p.a31, p.a33, p.b, p.a41, p.c_g) == (48.6, 1.25, 21.6, 1.95, 3.33)
     c = preset("classic")
-    assert c.a41 == 19.5 and c.replace(a41=1.95, name="printed") == p
+    assert c.a41 == 19.5 and c.replace(a41=1.95, name="printed", tuning_base="printed") == p
+    assert (p.tuning_base, c.tuning_base, preset("table1").tuning_base) == ("printed", "classic", "table1")
     t = preset("table1")
     # Table 1 physics by hand: J_m = 3.7e-3, J_l = 9.3e-3, m = 0.21, q = 0.155, k = 0.18, G = 4.6e-3, k_tau = 0.08
     assert t.a31 == pytest.approx(0.18 / 3.7e-3, rel=1e-15)

@@ -35,7 +35,7 @@ class Tuning:
     ----------
     observer_weights : 8 floats
         Process weights (θ_m, θ_l, w_m, w_l, v, d_l, u_s, d_s) of the implementable observer's
-        Riccati LMI (:func:`sfjm_sym.observers.implementable.design_implementable`).
+        Riccati LMI (:func:`sfjm_sym.synthesis.implementable.design_implementable`).
     observer_decay : float
         Certified decay rate α of the implementable observer.
     controller : ControllerConfig

@@ -1,1 +1,3 @@
-"""Foundations every stage uses: errors, validation, the signal table, the fixed-step integrators, JIT compilation, JSON helpers."""
+"""Foundations every stage uses: errors, validation, the signal table, the fixed-step integrators, JIT
+compilation, JSON helpers.
+"""

@@ -66,7 +66,7 @@ def delta_f_corrected(x: cs.SX, u: cs.SX, w: cs.SX, s: PhysicalSymbols) -> cs.SX
     Δf_3 = (Δk/J_m − ΔJ'_m (k+Δk)) (x2 − x1) + ΔJ'_m (G x3 − k_τ (u + u_f))   (no extra 1/J_m)
     Δf_4 = −(Δk/J_l − ΔJ'_l (k+Δk)) (x2 − x1) − mgq/(J_l+ΔJ_l) sin x2
     """
-    u_f, dk, dJm, dJl, dJm_p, dJl_p, spring = _parts(x, w, s)
+    u_f, dk, _dJm, dJl, dJm_p, dJl_p, spring = _parts(x, w, s)
     df_m = (dk / s.J_m - dJm_p * (s.k + dk)) * spring + dJm_p * (s.G * x[2] - s.k_tau * (u[0] + u_f))
     df_l = (dk / s.J_l - dJl_p * (s.k + dk)) * spring
     return cs.vertcat(0, 0, df_m, -df_l - s.m * s.g * s.q / (s.J_l + dJl) * cs.sin(x[1]))

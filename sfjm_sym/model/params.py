@@ -36,6 +36,7 @@ from pathlib import Path
 from typing import Any
 
 from sfjm_sym.core.errors import ParameterError
+from sfjm_sym.core.layout import P as _LAYOUT_P
 
 __all__ = [
     "PARAM_NAMES",
@@ -48,19 +49,11 @@ __all__ = [
     "preset",
 ]
 
-#: Order of the parameter vector ``p`` used by every CasADi function (argument order (t, x, u, p)).
-PARAM_NAMES: tuple[str, ...] = ("a31", "a33", "b", "a41", "c_g", "k", "J_m", "J_l")
+#: Order of the parameter vector ``p`` used by every CasADi function (argument order (t, x, u, p));
+#: names and units are those of the signal table (:data:`sfjm_sym.core.layout.P`).
+PARAM_NAMES: tuple[str, ...] = _LAYOUT_P.names
 
-PARAM_UNITS: dict[str, str] = {
-    "a31": "1/s2",
-    "a33": "1/s",
-    "b": "rad/(V.s2)",
-    "a41": "1/s2",
-    "c_g": "1/s2",
-    "k": "N.m/rad",
-    "J_m": "kg.m2",
-    "J_l": "kg.m2",
-}
+PARAM_UNITS: dict[str, str] = dict(zip(_LAYOUT_P.names, _LAYOUT_P.units))
 
 _STRICTLY_POSITIVE = ("a31", "b", "a41", "k", "J_m", "J_l")
 _NON_NEGATIVE = ("a33", "c_g")
@@ -147,9 +140,9 @@ class Params:
     name : str
         Label (preset name, or a parameter file's stem), carried into reports and gains files.
     tuning_base : str or None
-        The preset whose tuning (:mod:`sfjm_sym.control.tuning`) this plant uses; None: the tuning of
-        ``name`` if it is a preset, else classic's.  A file with ``base = "printed"`` gets
-        ``tuning_base = "printed"``.
+        The preset whose tuning (:mod:`sfjm_sym.control.tuning`) this plant uses by default; None: the
+        default tuning (classic's).  The presets set their own; a file with ``base = "printed"`` gets
+        ``tuning_base = "printed"``.  ``name`` never selects a tuning: it is only a label.
 
     Raises
     ------
@@ -209,7 +202,7 @@ class Params:
 def _table1() -> PhysicalParams:
     """Table 1 as printed (:data:`sfjm_sym.model.printed.TABLE1_AS_PRINTED`) with its two corrections:
     G = 4.6e-3 instead of 4.6e-2 (E1) and q = b/2, the link's centre of mass (E3)."""
-    from sfjm_sym.model.printed import TABLE1_AS_PRINTED as t
+    from sfjm_sym.model.printed import TABLE1_AS_PRINTED as t  # noqa: N811 (a short table name)
 
     return PhysicalParams(
         J_m=t["J_m"], J_l=t["J_l"], m=t["m"], q=t["b_link"] / 2, k=t["k"], G=t["G"] / 10, k_tau=t["k_tau"]
@@ -221,9 +214,9 @@ _TABLE1 = _table1()
 PRESET_NAMES = ("printed", "classic", "table1")  #: the presets (and the tunings of sfjm_sym.control.tuning)
 
 PRESETS: dict[str, Params] = {
-    "printed": Params(a31=48.6, a33=1.25, b=21.6, a41=1.95, c_g=3.33, name="printed"),
-    "classic": Params(a31=48.6, a33=1.25, b=21.6, a41=19.5, c_g=3.33, name="classic"),
-    "table1": _TABLE1.normalized("table1"),
+    "printed": Params(a31=48.6, a33=1.25, b=21.6, a41=1.95, c_g=3.33, name="printed", tuning_base="printed"),
+    "classic": Params(a31=48.6, a33=1.25, b=21.6, a41=19.5, c_g=3.33, name="classic", tuning_base="classic"),
+    "table1": _TABLE1.normalized("table1", tuning_base="table1"),
 }
 
 #: Table 1 physics as printed (with the corrected G, E1), for reports and tests.
@@ -279,7 +272,7 @@ def _from_mapping(data: Mapping[str, Any], source: str) -> Params:
     values = {k: v for k, v in data.items() if k != "base"}
     values.setdefault("name", Path(source).stem)
     if base is not None:
-        values.setdefault("tuning_base", base.tuning_base or base.name)  # the base's tuning, not classic's
+        values.setdefault("tuning_base", base.tuning_base)  # the base's tuning, not classic's
     try:
         if base is not None:
             return base.replace(**values)

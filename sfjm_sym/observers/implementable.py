@@ -13,7 +13,7 @@ Observer::
 X̂ is, in this order, the first 8 entries of the controller state
 (:data:`sfjm_sym.core.layout.Z`: ``theta_m_hat`` ... ``d_s_hat``).
 
-The gain L comes from :func:`sfjm_sym.design.implementable.design_implementable` (the LMI form
+The gain L comes from :func:`sfjm_sym.synthesis.implementable.design_implementable` (the LMI form
 of a Riccati design) or a gains file; the +0.5 invariant zero (E7) that limits every such
 observer is quantified by :func:`sfjm_sym.observers.zero_limit.zero_limit`, and the open-loop
 behaviour on Case 2 by :func:`sfjm_sym.observers.open_loop.open_loop_run`.
@@ -71,7 +71,7 @@ def implementable_observer_function(params_or_gain: Any) -> cs.Function:
     ----------
     params_or_gain : ImplDesign or array_like (8, 4)
         The gain L, or a design with an attribute ``L`` (e.g. an
-        :class:`~sfjm_sym.design.implementable.ImplDesign`), embedded as numeric constants.  ``p``
+        :class:`~sfjm_sym.synthesis.implementable.ImplDesign`), embedded as numeric constants.  ``p``
         (PARAM_NAMES order) is symbolic, so A_X, B_X and the gravity term −c_g sin θ̂_l follow the
         parameter vector passed at run time.
 

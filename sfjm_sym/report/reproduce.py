@@ -73,9 +73,9 @@ def _diagnose(out: Path) -> dict[str, Any]:
 def _design(out: Path) -> dict[str, Any]:
     """LMI (31) certificate, salvage and implementable designs per preset; gains files written."""
     from sfjm_sym.control.tuning import tuning_for
-    from sfjm_sym.design.gains import write_gains
-    from sfjm_sym.design.payload import design_payload
-    from sfjm_sym.observers.implementable import zero_limit
+    from sfjm_sym.observers.zero_limit import zero_limit
+    from sfjm_sym.synthesis.gains import write_gains
+    from sfjm_sym.synthesis.payload import design_payload
 
     rows: dict[str, Any] = {}
     for name in PRESET_ORDER:

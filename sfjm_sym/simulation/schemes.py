@@ -9,21 +9,21 @@ scheme is designed rather than read from a gains file.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from typing import Any
 
 import numpy as np
 
 from sfjm_sym.control.tuning import Tuning, tuning_for
 from sfjm_sym.core.errors import SfjmError
-from sfjm_sym.design.gains import read_gains
-from sfjm_sym.design.implementable import design_implementable
-from sfjm_sym.design.lmi import salvage_design
 from sfjm_sym.model.params import Params
 from sfjm_sym.observers.paper import PaperObserverGains
 from sfjm_sym.simulation.baselines import ConventionalSMC, LQRIntegral
 from sfjm_sym.simulation.observer_schemes import ImplementableScheme, PaperScheme
 from sfjm_sym.simulation.simulate import Trajectory, closed_loop, simulate
+from sfjm_sym.synthesis.gains import parse_gains, read_gains
+from sfjm_sym.synthesis.implementable import design_implementable
+from sfjm_sym.synthesis.lmi import salvage_design
 
 __all__ = ["SCHEMES", "make_scheme", "run_scheme"]
 
@@ -40,20 +40,25 @@ def _baseline(name: str, cls: Callable[[Params], Any]) -> Callable[..., Any]:
     return factory
 
 
-def _read_gains(path: str, scheme: str, params: Params) -> dict[str, Any]:
-    """Read a gains file of ``scheme`` designed for ``params`` (clear error otherwise)."""
-    data = read_gains(path)
+def _read_gains(gains: str | Mapping[str, Any], scheme: str, params: Params) -> dict[str, Any]:
+    """A gains file (path) or payload (mapping) of ``scheme`` designed for ``params`` (clear error otherwise)."""
+    if isinstance(gains, Mapping):
+        data, what = parse_gains(dict(gains), "gains"), "gains"
+    else:
+        data, what = read_gains(gains), f"gains file {gains!r}"
     if data["scheme"] != scheme:
-        raise SfjmError(f"gains file {path!r} is for scheme {data['scheme']!r}, not {scheme!r}")
+        raise SfjmError(f"{what} is for scheme {data['scheme']!r}, not {scheme!r}")
     if list(map(float, data["param_vector"])) != params.vector():
         raise SfjmError(
-            f"gains file {path!r} was designed for params {data['params'].name!r}, not {params.name!r}; "
+            f"{what} was designed for params {data['params'].name!r}, not {params.name!r}; "
             f"pass --params {data['params'].name} or redesign"
         )
     return data
 
 
-def _implementable(params: Params, gains: str | None = None, tuning: Tuning | None = None) -> ImplementableScheme:
+def _implementable(
+    params: Params, gains: str | Mapping[str, Any] | None = None, tuning: Tuning | None = None
+) -> ImplementableScheme:
     """The implementable scheme: L from the gains file ``gains``, else designed with the tuning's weights."""
     tn = tuning or tuning_for(params)
 
@@ -64,7 +69,7 @@ def _implementable(params: Params, gains: str | None = None, tuning: Tuning | No
     return ImplementableScheme(params, L, tn.controller)
 
 
-def _paper(params: Params, gains: str | None = None, tuning: Tuning | None = None) -> PaperScheme:
+def _paper(params: Params, gains: str | Mapping[str, Any] | None = None, tuning: Tuning | None = None) -> PaperScheme:
     """The paper's scheme: H1, H2, L, P_a, P_w from the gains file ``gains``, else the salvage design."""
     tn = tuning or tuning_for(params)
 

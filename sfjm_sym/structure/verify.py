@@ -356,7 +356,7 @@ CheckGroup = Callable[[SFJMModel, Params], Iterable[Check]]
 
 def _optional_design_checks(model: SFJMModel, params: Params) -> Iterable[Check]:
     try:
-        from sfjm_sym.design.checks import design_checks
+        from sfjm_sym.synthesis.checks import design_checks
     except ImportError:
         return []
     return design_checks(params)
