@@ -1,1 +1,0 @@
-"""Stage 4, design: LMI (31) and its certificate, the salvage and implementable observer designs, gains files."""
