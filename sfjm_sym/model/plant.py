@@ -1,11 +1,11 @@
 """The SFJM plant, eqs (1)-(4), as CasADi SX expressions: the single source of truth.
 
-Conventions (README, CONVENTIONS):
+Conventions (README, CONVENTIONS; names, units and order from :mod:`sfjm_sym.core.layout`):
 
-* state ``x = [θ_m, θ_l, w_m, w_l]`` (rad, rad, rad/s, rad/s);
+* state ``x = [θ_m, θ_l, w_m, w_l]`` (rad, rad, rad/s, rad/s; :data:`STATE_NAMES` = ``layout.X.names``);
 * input ``u`` (V, motor command);
-* exogenous signals ``w = [u_f, d_m, d_l, u_s, d_s, Δk, ΔJ_m, ΔJ_l]`` (:data:`EXO_NAMES`);
-* parameters ``p`` in the order :data:`sfjm_sym.model.params.PARAM_NAMES`;
+* exogenous signals ``w = [u_f, d_m, d_l, u_s, d_s, Δk, ΔJ_m, ΔJ_l]`` (:data:`EXO_NAMES` = ``layout.W.names``);
+* parameters ``p`` in the order :data:`sfjm_sym.model.params.PARAM_NAMES` (``layout.P.names``);
 * every function takes its arguments in the order ``(t, x, u, w, p)``.
 
 Everything numeric about the linear form (3)/(4) is *derived* from the
@@ -19,11 +19,13 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import cached_property
+from typing import Any
 
 import casadi as cs
 import numpy as np
 
 from sfjm_sym.core.errors import ShapeError
+from sfjm_sym.core.layout import U, W, X, Y
 from sfjm_sym.model.params import PARAM_NAMES, Params
 
 __all__ = [
@@ -39,11 +41,13 @@ __all__ = [
     "default_model",
 ]
 
-STATE_NAMES: tuple[str, ...] = ("theta_m", "theta_l", "w_m", "w_l")
-STATE_UNITS: tuple[str, ...] = ("rad", "rad", "rad/s", "rad/s")
-OUTPUT_NAMES: tuple[str, ...] = ("y_theta_m", "y_theta_l", "y_w_m", "y_w_l")
-EXO_NAMES: tuple[str, ...] = ("u_f", "d_m", "d_l", "u_s", "d_s", "dk", "dJ_m", "dJ_l")
-EXO_UNITS: tuple[str, ...] = ("V", "rad/s2", "rad/s2", "1", "1", "N.m/rad", "kg.m2", "kg.m2")
+# Aliases of the signal table (sfjm_sym.core.layout), kept for the code that imports them from here.
+STATE_NAMES: tuple[str, ...] = X.names
+STATE_UNITS: tuple[str, ...] = X.units
+#: ``y_<state>``: the measured output's names as logged keys and FMU variables (``layout.Y.fmu_names``)
+OUTPUT_NAMES: tuple[str, ...] = Y.fmu_names
+EXO_NAMES: tuple[str, ...] = W.names
+EXO_UNITS: tuple[str, ...] = W.units
 
 #: Output fault and disturbance directions of Sec. IV (y = Cx + D_s u_s + D_N d_s).
 PAPER_D_S: tuple[float, ...] = (1.0, -2.0, 0.5, 0.0)
@@ -99,9 +103,9 @@ class SFJMModel:
         ẇ_l = −r_k r_l a41 (θ_l − θ_m) − r_l c_g sin θ_l + d_l
     """
 
-    nx = 4
-    ny = 4
-    nu = 1
+    nx = len(X)
+    ny = len(Y)
+    nu = len(U)
     nw = len(EXO_NAMES)
     np_ = len(PARAM_NAMES)
 
@@ -124,7 +128,7 @@ class SFJMModel:
         return self.w[EXO_NAMES.index(name)]
 
     # ------------------------------------------------------------------ eq (2)
-    def rhs_expr(self, x: cs.SX, u: cs.SX, w: cs.SX, p: cs.SX) -> cs.SX:
+    def rhs_expr(self, x: cs.SX, u: cs.SX, w: cs.SX, p: cs.SX | cs.DM) -> cs.SX:
         """Right-hand side of the uncertain, faulty plant, eq (2) (normalized form)."""
         a31, a33, b, a41, c_g, k, J_m, J_l = (p[i] for i in range(self.np_))
         u_f, d_m, d_l, _u_s, _d_s, dk, dJ_m, dJ_l = (w[i] for i in range(self.nw))
@@ -168,7 +172,7 @@ class SFJMModel:
         return cs.simplify(c_g * cs.jacobian(self.f_nominal, c_g))
 
     # ------------------------------------------------------------------ Remark 3
-    def virtual_fault_expr(self, w: cs.SX, p: cs.SX) -> cs.SX:
+    def virtual_fault_expr(self, w: cs.SX, p: cs.SX | cs.DM) -> cs.SX:
         """v = d_m + (k_τ/J_m) u_f (Remark 3): the only identifiable combination of d_m and u_f (E6)."""
         return w[EXO_NAMES.index("d_m")] + p[PARAM_NAMES.index("b")] * w[EXO_NAMES.index("u_f")]
 
@@ -264,7 +268,7 @@ class SFJMModel:
         )
 
     # ------------------------------------------------------------------ Remark 4
-    def lipschitz_gravity(self, params: Params, samples: int = 2049) -> dict[str, object]:
+    def lipschitz_gravity(self, params: Params, samples: int = 2049) -> dict[str, Any]:
         """Lipschitz bound of the known nonlinearity (Remark 4), from its Jacobian.
 
         The Jacobian of :attr:`gravity` depends only on θ_l and is 2π-periodic, so its

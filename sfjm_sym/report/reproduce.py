@@ -45,7 +45,7 @@ class _Progress:
 def _verify(out: Path) -> dict[str, Any]:
     from sfjm_sym.structure.verify import run_checks
 
-    rows = {}
+    rows: dict[str, dict[str, Any]] = {}
     for name in PRESETS:
         checks = run_checks(PRESETS[name])
         (out / f"verify-{name}.json").write_text(json.dumps([c.as_dict() for c in checks], indent=2))

@@ -473,7 +473,7 @@ def scenario_from_dict(data: Mapping[str, Any], source: str = "<dict>") -> Scena
             f"{_w(source, 'signals')}: expected a table with keys among {', '.join(EXO_NAMES)}, "
             f"got {type(sigs_data).__name__}"
         )
-    signals: dict[str, Signal] = {}
+    signals: dict[str, Any] = {}
     for k, v in sigs_data.items():
         if k not in EXO_NAMES:
             raise ScenarioError(

@@ -47,7 +47,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, ClassVar
 
 import casadi as cs
 import numpy as np
@@ -142,8 +142,8 @@ class _Trig:
     phase: float = 0.0
 
     kind = ""
-    _cs = staticmethod(cs.sin)
-    _np = staticmethod(np.sin)
+    _cs: ClassVar[Any] = staticmethod(cs.sin)
+    _np: ClassVar[Any] = staticmethod(np.sin)
 
     def __post_init__(self) -> None:
         for n in ("amplitude", "omega", "phase"):
@@ -174,8 +174,8 @@ class Cos(_Trig):
     """``amplitude · cos(omega · t + phase)`` (see :class:`_Trig` for the parameters)."""
 
     kind = "cos"
-    _cs = staticmethod(cs.cos)
-    _np = staticmethod(np.cos)
+    _cs: ClassVar[Any] = staticmethod(cs.cos)
+    _np: ClassVar[Any] = staticmethod(np.cos)
 
     def derivative(self) -> Term:
         """The exact time derivative: ``−amplitude·omega · sin(omega t + phase)``."""
@@ -758,7 +758,7 @@ def signal_from_data(data: Any, source: str = "", key: str = "signal", name: str
                         f"{_where(source, f'{key}[{i}].blend')}: the neighbouring segment {key}[{j}] is a blend "
                         "too; a blend must join segments with terms (or the zero signal)"
                     )
-                neighbour = Segment(raw[j][0], raw[j][1], raw[j][2])
+                neighbour = Segment(raw[j][0], raw[j][1], tuple(raw[j][2] or ()))
             else:
                 neighbour = Segment(at - 1.0, at + 1.0, ())  # the signal is 0 there
             neighbours.append([float(neighbour.derivative_n(k).eval(np.array([at]))[0]) for k in range(order + 1)])

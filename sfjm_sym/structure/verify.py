@@ -319,7 +319,7 @@ def _parameter_checks(model: SFJMModel, params: Params) -> Iterable[Check]:
         "R4.lipschitz",
         "Remark 4",
         "the known nonlinearity is Lipschitz: dg^T R dg <= dx^T Q dx",
-        "holds" if abs(lip["gamma"] - params.c_g) <= 1e-12 * max(1, params.c_g) else "fails",
+        "holds" if abs(float(lip["gamma"]) - params.c_g) <= 1e-12 * max(1, params.c_g) else "fails",
         f"gamma = {lip['gamma']:.6g} (= c_g = {params.c_g:g}) from the Jacobian, R = I, Q = gamma^2 e2 e2^T; "
         "Delta k, Delta J terms are unknown and not available to an observer",
     )

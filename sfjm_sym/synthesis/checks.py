@@ -10,12 +10,12 @@ import numpy as np
 
 from sfjm_sym.core.errors import SfjmError
 from sfjm_sym.model.params import Params
-from sfjm_sym.structure.checks import Check
+from sfjm_sym.structure.checks import Check, Status
 
 __all__ = ["design_checks"]
 
 
-def _confirmed(evidence: bool) -> str:
+def _confirmed(evidence: bool) -> Status:
     """Status of a check of a printed claim that an erratum says is false: confirmed only by the evidence."""
     return "erratum-confirmed" if evidence else "fails"
 

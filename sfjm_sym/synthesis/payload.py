@@ -45,5 +45,5 @@ def design_payload(scheme: str, params: Params, decay: float) -> tuple[Any, dict
         return design, payload
     from sfjm_sym.synthesis.implementable import design_implementable
 
-    design = design_implementable(params, decay)
-    return design, impl_payload(design)
+    impl = design_implementable(params, decay)
+    return impl, impl_payload(impl)
