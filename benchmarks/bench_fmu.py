@@ -24,7 +24,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from fmpy import simulate_fmu
 
-from sfjm_codegen.fmu import build_all
+from sfjm_codegen.fmu.build import build_all
 from sfjm_sym.embedded.registry import embedded_set
 from sfjm_sym.embedded.sampled import sampled_closed_loop
 

@@ -59,12 +59,13 @@ def test_fmu_value_reference_blocks_checked():
     """The model C indexes blocks from their first value reference: a reordered variable list is refused."""
     from dataclasses import replace
 
-    from sfjm_codegen.fmu.models import Z_NAMES, _check_contiguous, all_specs
+    from sfjm_codegen.fmu.models import _check_contiguous, all_specs
+    from sfjm_sym.core.layout import Z
 
     ctrl = all_specs()[1]
-    _check_contiguous(ctrl, [Z_NAMES])  # as built: consecutive
+    _check_contiguous(ctrl, [Z.fmu_names])  # as built: consecutive
     v = list(ctrl.variables)
-    i, j = (next(k for k, x in enumerate(v) if x.name == n) for n in (Z_NAMES[0], Z_NAMES[1]))
+    i, j = (next(k for k, x in enumerate(v) if x.name == n) for n in Z.fmu_names[:2])
     v[i], v[j] = v[j], v[i]
     with pytest.raises(SfjmError, match="must be consecutive value references in this order"):
-        _check_contiguous(replace(ctrl, variables=v), [Z_NAMES])
+        _check_contiguous(replace(ctrl, variables=v), [Z.fmu_names])

@@ -1,7 +1,7 @@
 """The generated embedded C (generated/c): regeneration, strict compilation, symbols, memory, stack,
 the CasADi codegen-test loop (compile, load back, compare) and software in the loop on x86-64.
 
-The helpers at the top (tools, builds, the Python reference) are shared with test_codegen_arm.py.
+The helpers (tools, builds, the Python reference) are in tests/helpers.py, the x86 SIL fixture in conftest.py.
 A missing tool fails in CI (``CI=true``) and skips with its reason locally; scripts/install-toolchains.sh
 installs them all."""
 
@@ -11,77 +11,28 @@ import hashlib
 import json
 import re
 import subprocess
-from functools import lru_cache
 from pathlib import Path
 
 import casadi as cs
 import numpy as np
 import pytest
-from ci_policy import require_tool
-
-from sfjm_codegen.c_emit import (
-    CONTROLLER_FUNCTIONS,
-    LOW_PRECISION_CONTROLLER_FUNCTIONS,
-    SIL_COLUMNS,
-    SIL_FUNCTIONS,
-    Z_NAMES,
+from helpers import (
+    FLOAT_TARGET,
+    GEN,
+    make,
+    python_reference,
+    read_csv,
+    require,
+    run,
+    sil_errors,
+    stack_usage,
+    worst_step_stack,
 )
-from sfjm_codegen.cli import DEFAULT_OUT, check_generated, cmd_codegen
+
+from sfjm_codegen.build import check_c, registry_for, write_c
+from sfjm_codegen.c_emit import CONTROLLER_FUNCTIONS, LOW_PRECISION_CONTROLLER_FUNCTIONS, SIL_FUNCTIONS
 from sfjm_codegen.options import FLOAT_FLAGS, FORCED_FLAGS, STRICT_FLAGS, CodegenError, CodegenOptions
 from sfjm_sym.embedded.registry import embedded_set
-
-GEN = DEFAULT_OUT
-
-
-#: path of a tool; missing: fail in CI (``CI=true``), skip locally (tests/ci_policy.py); used by test_codegen_arm too
-require = require_tool
-
-
-def run(cmd: list[str], cwd: Path | None = None) -> subprocess.CompletedProcess:
-    """Run ``cmd``; a non-zero exit fails the test with its output."""
-    r = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True)
-    if r.returncode != 0:
-        pytest.fail(f"{' '.join(map(str, cmd))} failed ({r.returncode}):\n{r.stdout}\n{r.stderr}")
-    return r
-
-
-def make(build: Path, *targets: str, **var: str) -> None:
-    """``make -C generated/c BUILD=build VAR=... targets``."""
-    require("make")
-    run(["make", "-s", "-C", str(GEN), f"BUILD={build}", *(f"{k}={v}" for k, v in var.items()), *targets])
-
-
-def read_csv(path: Path) -> np.ndarray:
-    """A SIL CSV (header skipped) as an array, columns as in :data:`sfjm_codegen.c_emit.SIL_COLUMNS`."""
-    return np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
-
-
-@lru_cache(maxsize=1)
-def python_reference() -> np.ndarray:
-    """The Python closed loop (:func:`sampled_closed_loop`) of the registry over the scenario, as SIL columns."""
-    from sfjm_sym.embedded.registry import embedded_set
-    from sfjm_sym.embedded.sampled import sampled_closed_loop
-
-    es = embedded_set()
-    r = sampled_closed_loop(es.scenario, es.params, es.scheme, es.dt, es.scenario.t_end)
-    return np.column_stack([r.t, r.x, r.u, r.z, r.x_ref])
-
-
-def sil_errors(c: np.ndarray, ref: np.ndarray) -> dict[str, float]:
-    """Max |C - reference| of angles, velocities, u and z over the run."""
-    assert c.shape == ref.shape, (c.shape, ref.shape)
-    d = np.abs(c - ref)
-    nz = len(Z_NAMES)  # columns: t, x (4), u, z (nz), x_ref (4), as SIL_COLUMNS
-    assert c.shape[1] == len(SIL_COLUMNS) == 6 + nz + 4, c.shape
-    return {
-        "t": float(d[:, 0].max()),
-        "angles": float(d[:, 1:3].max()),
-        "velocities": float(d[:, 3:5].max()),
-        "u": float(d[:, 5].max()),
-        "z": float(d[:, 6 : 6 + nz].max()),
-        "x_ref": float(d[:, 6 + nz :].max()),
-    }
-
 
 # ---------------------------------------------------------------------------------------------
 # options, regeneration, --check
@@ -106,20 +57,18 @@ def test_options_are_validated(kw):
 
 
 def test_committed_sources_are_current():
-    assert check_generated(GEN) == []
+    assert check_c(GEN)[1] == []
 
 
-def test_check_lists_differing_files(tmp_path, capsys):
-    assert cmd_codegen(str(tmp_path), False) == 0
+def test_check_lists_differing_files(tmp_path):
+    write_c(tmp_path)
     first = {p.name: p.read_bytes() for p in tmp_path.iterdir()}
-    assert cmd_codegen(str(tmp_path), True) == 0
+    assert check_c(tmp_path)[1] == []
     (tmp_path / "sfjm_ctrl_step.c").write_text("/* edited */\n")
     (tmp_path / "sfjm_config.h").unlink()
-    capsys.readouterr()
-    assert cmd_codegen(str(tmp_path), True) == 1
-    err = capsys.readouterr().err
-    assert "sfjm_ctrl_step.c: differs" in err and "sfjm_config.h: missing" in err
-    assert cmd_codegen(str(tmp_path), False) == 0
+    problems = check_c(tmp_path)[1]
+    assert "sfjm_ctrl_step.c: differs" in problems and "sfjm_config.h: missing" in problems
+    write_c(tmp_path)
     assert {p.name: p.read_bytes() for p in tmp_path.iterdir()} == first  # byte for byte
 
 
@@ -225,23 +174,6 @@ def test_size_no_writable_data(tmp_path):
         assert writable == {}, (o.name, writable)
 
 
-def stack_usage(build: Path) -> dict[str, int]:
-    """Function -> bytes from the ``.su`` files of ``build``."""
-    out = {}
-    for su in build.glob("*.su"):
-        for line in su.read_text().splitlines():
-            loc, nbytes, _kind = line.rsplit("\t", 2)
-            out[loc.rsplit(":", 1)[-1]] = int(nbytes)
-    return out
-
-
-def worst_step_stack(su: dict[str, int], suffix: str = "") -> int:
-    """Worst stack of one controller sample: wrapper + CasADi entry + its body (when not inlined)."""
-    core = "sfjm_ctrl_step" if not suffix else "sfjm_ctrl_delta"  # low precision: increment + Kahan sum
-    chain = [f"sfjm_controller_step{suffix}", f"{core}{suffix}", f"{core}{suffix}_f0"]
-    return sum(su.get(f, 0) for f in chain)
-
-
 def test_stack_of_the_step(tmp_path):
     _lib_objects(tmp_path)
     su = stack_usage(tmp_path)
@@ -323,23 +255,12 @@ def test_float_functions_match_symbolic(name, tmp_path):
 # ---------------------------------------------------------------------------------------------
 
 
-@pytest.fixture(scope="module")
-def sil_x86(tmp_path_factory):
-    build = tmp_path_factory.mktemp("sil")
-    make(build, "sil", "sil_f32", CC=require("gcc"))
-    return {"double": read_csv(build / "sil.csv"), "float": read_csv(build / "sil_f32.csv")}
-
-
 def test_sil_double_equals_python_closed_loop(sil_x86):
     ref = python_reference()
     assert ref[-1, 0] > 19.99  # 20 s
     e = sil_errors(sil_x86["double"], ref)
     print(f"\nSIL double vs Python: {e}")
     assert max(e.values()) <= 1e-12, e
-
-
-#: the issue's float target: single-precision controller vs the double Python reference (double plant)
-FLOAT_TARGET = {"angles": 1e-6, "u": 1e-5}
 
 
 def test_sil_float_within_issue_target(sil_x86):
@@ -422,7 +343,6 @@ def test_codegen_for_another_plant_and_tuning(tmp_path):
     """`sfjm codegen --params printed --tuning T --out DIR`: the C of that design (compiled, equal to the
     symbolic step of the same scheme), labelled in the config header; `--check` against the same options
     passes and the default registry's check fails; without --out it is refused (generated/ is the default)."""
-    from sfjm_codegen.cli import cmd_codegen
     from sfjm_codegen.options import CodegenError
     from sfjm_sym.control.tuning import load_tuning, tuning_for
     from sfjm_sym.embedded.sampled import controller_step_function, plant_step_function
@@ -432,7 +352,7 @@ def test_codegen_for_another_plant_and_tuning(tmp_path):
     t = tmp_path / "t.toml"
     t.write_text("[controller]\nk_a = 3.0\n")
     out = tmp_path / "c"
-    assert cmd_codegen(str(out), False, "printed", str(t)) == 0
+    write_c(out, registry_for("printed", t))
     assert '#define SFJM_PARAM_PRESET "printed"' in (out / "sfjm_config.h").read_text()
     assert (out / "sfjm_ctrl_step.c").read_bytes() != (GEN / "sfjm_ctrl_step.c").read_bytes()
     p = preset("printed")
@@ -453,10 +373,10 @@ def test_codegen_for_another_plant_and_tuning(tmp_path):
         args = _random_inputs(plant, rng)
         for a, b in zip(plant.call(args), ext_p.call(args)):
             np.testing.assert_allclose(np.asarray(b).ravel(), np.asarray(a).ravel(), rtol=1e-13, atol=1e-13)
-    assert cmd_codegen(str(out), True, "printed", str(t)) == 0
-    assert cmd_codegen(str(out), True) == 1
+    assert check_c(out, registry_for("printed", t))[1] == []
+    assert check_c(out)[1] != []
     with pytest.raises(CodegenError, match="--params/--tuning need --out"):
-        cmd_codegen(None, False, "printed")
+        write_c(None, registry_for("printed"))
 
 
 def test_parameter_file_name_is_sanitized_in_c(tmp_path):

@@ -19,11 +19,14 @@ import numpy as np
 import pytest
 from ci_policy import missing as _missing
 from ci_policy import require_module
+from helpers import Log
+from helpers import cosim as _cosim
+from helpers import load_cs as _cs
 
 fmpy = require_module("fmpy", "fmpy is needed for the FMU tests (extra 'fmu')")
 from fmpy import extract, read_model_description, simulate_fmu  # noqa: E402
 from fmpy.fmi1 import FMICallException  # noqa: E402
-from fmpy.fmi2 import (
+from fmpy.fmi2 import (  # noqa: E402
     FMU2Slave,
     fmi2CallbackAllocateMemoryTYPE,
     fmi2CallbackFreeMemoryTYPE,
@@ -33,14 +36,15 @@ from fmpy.fmi2 import (
 from fmpy.fmi3 import FMU3Model  # noqa: E402
 from fmpy.validation import validate_fmu  # noqa: E402
 
-from sfjm_codegen.fmu import build_all  # noqa: E402
-from sfjm_codegen.fmu.cli import DEFAULT_SOURCES  # noqa: E402
-from sfjm_codegen.fmu.models import REF_NAMES  # noqa: E402
+from sfjm_codegen.build import default_out  # noqa: E402
+from sfjm_codegen.fmu.build import build_all, build_fmus  # noqa: E402
 from sfjm_codegen.fmu.switches import check_against_registry, switch_table  # noqa: E402
+from sfjm_sym.core.layout import Z  # noqa: E402
 from sfjm_sym.embedded.registry import embedded_set  # noqa: E402
 from sfjm_sym.embedded.sampled import sampled_closed_loop  # noqa: E402
-from sfjm_sym.model.plant import EXO_NAMES, OUTPUT_NAMES, STATE_NAMES, default_model  # noqa: E402
+from sfjm_sym.model.plant import EXO_NAMES, STATE_NAMES, default_model  # noqa: E402
 
+DEFAULT_SOURCES = default_out("fmu", "tests")
 NAMES = ("sfjm_plant", "sfjm_controller", "sfjm_closed_loop", "sfjm_plant_me")
 T_END = 20.0
 
@@ -63,42 +67,6 @@ def reference(es):
 
 
 # ------------------------------------------------------------------ loading helpers
-class Log:
-    """Collects (status, category, message) from an FMU's logger."""
-
-    def __init__(self):
-        self.records: list[tuple[int, str, str]] = []
-
-    def fmi2(self, env, name, status, category, message):
-        self.records.append((status, category.decode(), message.decode()))
-
-    def fmi3(self, env, status, category, message):
-        self.records.append((status, category.decode(), message.decode()))
-
-    def errors(self) -> list[str]:
-        return [m for s, _, m in self.records if s >= 3]
-
-
-def _cs(path: Path, log: Log | None = None) -> tuple[FMU2Slave, dict[str, int]]:
-    md = read_model_description(str(path))
-    fmu = FMU2Slave(
-        guid=md.guid,
-        unzipDirectory=extract(str(path)),
-        modelIdentifier=md.coSimulation.modelIdentifier,
-        instanceName=md.modelName,
-    )
-    if log is None:
-        fmu.instantiate()
-    else:
-        cb = fmi2CallbackFunctions()
-        cb.logger = fmi2CallbackLoggerTYPE(log.fmi2)
-        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(fmpy.calloc)
-        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(fmpy.free)
-        log._keep = cb  # keep the callbacks alive
-        fmu.instantiate(callbacks=cb)
-    return fmu, {v.name: v.valueReference for v in md.modelVariables}
-
-
 def _me(path: Path, log: Log) -> tuple[FMU3Model, dict[str, int]]:
     md = read_model_description(str(path))
     fmu = FMU3Model(
@@ -266,7 +234,7 @@ def test_fmi2_wrong_guid_and_invalid_switch_times(built):
     cb.logger = fmi2CallbackLoggerTYPE(log.fmi2)
     cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(fmpy.calloc)
     cb.freeMemory = fmi2CallbackFreeMemoryTYPE(fmpy.free)
-    with pytest.raises(Exception):
+    with pytest.raises(Exception, match="Failed to instantiate"):  # fmpy raises a bare Exception
         fmu.instantiate(callbacks=cb)
     assert "wrong GUID" in log.errors()[-1] and md.guid in log.errors()[-1]
     fmu2, vr = _cs(built["sfjm_closed_loop"], log)
@@ -313,37 +281,6 @@ def test_fmi3_bad_value_reference_and_call_order(built):
 
 
 # ------------------------------------------------------------------ numerics
-def _cosim(built, es, t_end: float):
-    plant, pv = _cs(built["sfjm_plant"])
-    ctrl, cv = _cs(built["sfjm_controller"])
-    ref = es.functions["sfjm_sil_ref"]
-    y_p = [pv[n] for n in OUTPUT_NAMES]
-    y_c, r_c = [cv[n] for n in OUTPUT_NAMES], [cv[n] for n in REF_NAMES]
-    x_p = [pv[n] for n in STATE_NAMES]
-    for f in (plant, ctrl):
-        f.setupExperiment(startTime=0.0)
-        f.enterInitializationMode()
-    ctrl.setReal(y_c, plant.getReal(y_p))
-    ctrl.setReal(r_c, list(np.array(ref(0.0).full()).ravel()))
-    plant.exitInitializationMode()
-    ctrl.exitInitializationMode()
-    n = int(round(t_end / es.dt))
-    X, U, t = np.zeros((n, 4)), np.zeros(n), 0.0
-    for k in range(n):
-        X[k] = plant.getReal(x_p)
-        ctrl.setReal(y_c, plant.getReal(y_p))
-        ctrl.setReal(r_c, list(np.array(ref(t).full()).ravel()))
-        U[k] = ctrl.getReal([cv["u"]])[0]
-        plant.setReal([pv["u"]], [U[k]])
-        plant.doStep(t, es.dt)
-        ctrl.doStep(t, es.dt)
-        t = t + es.dt
-    for f in (plant, ctrl):
-        f.terminate()
-        f.freeInstance()
-    return X, U
-
-
 def test_cosimulation_plant_and_controller_reproduce_sampled_closed_loop(built, es, reference):
     """Python master, plant CS + controller CS at 1 ms, Case 2, 20 s: ≤ 1e-12 of sampled_closed_loop (measured 0)."""
     X, U = _cosim(built, es, T_END)
@@ -353,17 +290,15 @@ def test_cosimulation_plant_and_controller_reproduce_sampled_closed_loop(built, 
 
 
 def test_closed_loop_fmu_reproduces_sampled_closed_loop(built, es, reference):
-    from sfjm_codegen.fmu.models import Z_NAMES
-
-    names = list(STATE_NAMES) + ["u", *Z_NAMES]
+    names = list(STATE_NAMES) + ["u", *Z.fmu_names]
     r = simulate_fmu(str(built["sfjm_closed_loop"]), stop_time=T_END, output_interval=es.dt, output=names)
     n = len(reference.t)
     np.testing.assert_allclose(r["time"][:n], reference.t, rtol=0, atol=1e-9)
     X = np.stack([r[s] for s in STATE_NAMES], 1)[:n]
-    Z = np.stack([r[s] for s in Z_NAMES], 1)[:n]
-    assert Z.shape[1] == reference.z.shape[1] == es.nz
+    zk = np.stack([r[s] for s in Z.fmu_names], 1)[:n]
+    assert zk.shape[1] == reference.z.shape[1] == es.nz
     dx, du = np.max(np.abs(X - reference.x)), np.max(np.abs(r["u"][:n] - reference.u))
-    dz = np.max(np.abs(Z - reference.z))
+    dz = np.max(np.abs(zk - reference.z))
     print(f"sfjm_closed_loop vs sampled_closed_loop: max|dx| = {dx:.3e}, max|du| = {du:.3e}, max|dz| = {dz:.3e}")
     assert dx <= 1e-12 and du <= 1e-12 and dz <= 1e-12  # same CasADi C, same operations: measured 0
 
@@ -418,7 +353,7 @@ def _reference_me(es, tu, uk, t_end: float):
         f = cache[key]
         uval = float(uk[min(int(np.floor(a / DU + 1e-9)), len(uk) - 1)])
         sol = solve_ivp(
-            lambda tt, xx: np.array(f(tt, xx, uval)).ravel(),
+            lambda tt, xx, f=f, uval=uval: np.array(f(tt, xx, uval)).ravel(),
             (a, b),
             xk,
             method="DOP853",
@@ -566,13 +501,14 @@ def test_closed_loop_fmu_matches_c_sil(built, es, tmp_path):
         _missing("generated/c (embedded C) or make/cc not available")
     subprocess.run(["make", "-s", "-C", str(gen), f"BUILD={tmp_path}", "sil"], check=True, capture_output=True)
     sil = np.genfromtxt(tmp_path / "sil.csv", delimiter=",", names=True)
-    names = list(STATE_NAMES) + ["u", "k_xi_hat"]
+    k_xi = Z.fmu_name("k_xi_hat")  # the same name in the FMU and the SIL CSV
+    names = list(STATE_NAMES) + ["u", k_xi]
     r = simulate_fmu(str(built["sfjm_closed_loop"]), stop_time=T_END, output_interval=es.dt, output=names)
     n = len(sil)
     X = np.stack([r[s] for s in STATE_NAMES], 1)[:n]
     Xs = np.stack([sil[s] for s in STATE_NAMES], 1)
     dx, du = np.max(np.abs(X - Xs)), np.max(np.abs(r["u"][:n] - sil["u"]))
-    dk = np.max(np.abs(r["k_xi_hat"][:n] - sil["z_k_xi_hat"]))
+    dk = np.max(np.abs(r[k_xi][:n] - sil[k_xi]))
     print(f"sfjm_closed_loop vs C SIL: max|dx| = {dx:.3e}, max|du| = {du:.3e}, max|dk| = {dk:.3e}")
     assert dx <= 1e-12 and du <= 1e-12 and dk <= 1e-12
 
@@ -580,10 +516,10 @@ def test_closed_loop_fmu_matches_c_sil(built, es, tmp_path):
 def test_fmus_for_another_plant_reproduce_its_sampled_closed_loop(tmp_path, capsys):
     """`sfjm fmu --params printed --out DIR`: the closed-loop FMU of the printed design reproduces that design's
     sampled closed loop (over 2 s), and its model description names the preset; without --out it is refused."""
-    from sfjm_codegen.fmu.cli import cmd_fmu
+    from sfjm_codegen.build import registry_for
     from sfjm_codegen.options import CodegenError
 
-    assert cmd_fmu(str(tmp_path), "printed") == 0
+    assert len(build_fmus(tmp_path, registry_for("printed"))) == 4
     es_p = embedded_set("printed")
     ref = sampled_closed_loop(es_p.scenario, es_p.params, es_p.scheme, es_p.dt, 2.0)
     fmu = tmp_path / "sfjm_closed_loop.fmu"
@@ -595,4 +531,4 @@ def test_fmus_for_another_plant_reproduce_its_sampled_closed_loop(tmp_path, caps
     default = sampled_closed_loop(embedded_set().scenario, embedded_set().params, embedded_set().scheme, 1e-3, 2.0)
     assert np.max(np.abs(default.u - ref.u)) > 1e-3  # it is another design, not the default one
     with pytest.raises(CodegenError, match="--params/--tuning need --out"):
-        cmd_fmu(None, "printed")
+        build_fmus(None, registry_for("printed"))

@@ -5,62 +5,62 @@
 #define SFJM_CONFIG_H
 
 /* dimensions */
-#define SFJM_NX 4  /* plant state x = [theta_m, theta_l, w_m, w_l] */
-#define SFJM_NY 4  /* measured output y */
-#define SFJM_NU 1  /* motor command u (V) */
-#define SFJM_NW 8  /* exogenous signals w = [u_f, d_m, d_l, u_s, d_s, dk, dJ_m, dJ_l] */
-#define SFJM_NZ 12  /* controller state z (caller-owned) */
-#define SFJM_NR 8  /* reference sample r = [x_r; dx_r/dt] */
+#define SFJM_NX 4  /* x: plant state [theta_m, theta_l, w_m, w_l] */
+#define SFJM_NY 4  /* y: measured output (C = I; plus D_s u_s + D_N d_s) */
+#define SFJM_NU 1  /* u: motor command (V) */
+#define SFJM_NW 8  /* w: exogenous signals [u_f, d_m, d_l, u_s, d_s, dk, dJ_m, dJ_l] */
+#define SFJM_NZ 12  /* z: implementable controller state (caller-owned in C) */
+#define SFJM_NR 8  /* r: reference sample [x_r; dx_r/dt] */
 
 /* sample period (s) of sfjm_ctrl_step and sfjm_plant_step */
 #define SFJM_TS 0.001
 #define SFJM_TS_F32 0.001f
 
-/* indices into state x */
-#define SFJM_X_THETA_M 0
-#define SFJM_X_THETA_L 1
-#define SFJM_X_W_M 2
-#define SFJM_X_W_L 3
+/* indices into x: plant state (sfjm_sym.core.layout.X) */
+#define SFJM_X_THETA_M 0  /* [rad] motor angle */
+#define SFJM_X_THETA_L 1  /* [rad] link angle */
+#define SFJM_X_W_M 2  /* [rad/s] motor speed */
+#define SFJM_X_W_L 3  /* [rad/s] link speed */
 
-/* indices into output y */
-#define SFJM_Y_THETA_M 0
-#define SFJM_Y_THETA_L 1
-#define SFJM_Y_W_M 2
-#define SFJM_Y_W_L 3
+/* indices into y: measured output (C = I; plus D_s u_s + D_N d_s) (sfjm_sym.core.layout.Y) */
+#define SFJM_Y_THETA_M 0  /* [rad] measured motor angle */
+#define SFJM_Y_THETA_L 1  /* [rad] measured link angle */
+#define SFJM_Y_W_M 2  /* [rad/s] measured motor speed */
+#define SFJM_Y_W_L 3  /* [rad/s] measured link speed */
 
-/* indices into exogenous signals w */
-#define SFJM_W_U_F 0
-#define SFJM_W_D_M 1
-#define SFJM_W_D_L 2
-#define SFJM_W_U_S 3
-#define SFJM_W_D_S 4
-#define SFJM_W_DK 5
-#define SFJM_W_DJ_M 6
-#define SFJM_W_DJ_L 7
+/* indices into w: exogenous signals (sfjm_sym.core.layout.W) */
+#define SFJM_W_U_F 0  /* [V] actuator fault */
+#define SFJM_W_D_M 1  /* [rad/s2] motor-side disturbance */
+#define SFJM_W_D_L 2  /* [rad/s2] link-side disturbance */
+#define SFJM_W_U_S 3  /* [1] sensor fault */
+#define SFJM_W_D_S 4  /* [1] output disturbance */
+#define SFJM_W_DK 5  /* [N.m/rad] stiffness uncertainty Delta k */
+#define SFJM_W_DJ_M 6  /* [kg.m2] motor inertia uncertainty Delta J_m */
+#define SFJM_W_DJ_L 7  /* [kg.m2] link inertia uncertainty Delta J_l */
 
-/* indices into controller state z */
-#define SFJM_Z_THETA_M_HAT 0
-#define SFJM_Z_THETA_L_HAT 1
-#define SFJM_Z_W_M_HAT 2
-#define SFJM_Z_W_L_HAT 3
-#define SFJM_Z_V_HAT 4
-#define SFJM_Z_D_L_HAT 5
-#define SFJM_Z_U_S_HAT 6
-#define SFJM_Z_D_S_HAT 7
-#define SFJM_Z_INT_S 8
-#define SFJM_Z_U_N 9
-#define SFJM_Z_K_XI_HAT 10
-#define SFJM_Z_PHI 11
+/* indices into z: implementable controller state (caller-owned in C) (sfjm_sym.core.layout.Z) */
+#define SFJM_Z_THETA_M_HAT 0  /* [rad] observer estimate of the motor angle */
+#define SFJM_Z_THETA_L_HAT 1  /* [rad] observer estimate of the link angle */
+#define SFJM_Z_W_M_HAT 2  /* [rad/s] observer estimate of the motor speed */
+#define SFJM_Z_W_L_HAT 3  /* [rad/s] observer estimate of the link speed */
+#define SFJM_Z_V_HAT 4  /* [rad/s2] estimate of the virtual fault v = d_m + b u_f */
+#define SFJM_Z_D_L_HAT 5  /* [rad/s2] estimate of the link-side disturbance d_l */
+#define SFJM_Z_U_S_HAT 6  /* [1] estimate of the sensor fault u_s */
+#define SFJM_Z_D_S_HAT 7  /* [1] estimate of the output disturbance d_s */
+#define SFJM_Z_INT_S 8  /* [rad] integral of the sliding variable s */
+#define SFJM_Z_U_N 9  /* [V] u_n of (52) */
+#define SFJM_Z_K_XI_HAT 10  /* [V/s] adaptive gain k_xi of (53) */
+#define SFJM_Z_PHI 11  /* [rad/s] sliding-surface offset phi = s(0) exp(-c t) (erratum E21) */
 
-/* indices into reference sample r */
-#define SFJM_R_THETA_M_REF 0
-#define SFJM_R_THETA_L_REF 1
-#define SFJM_R_W_M_REF 2
-#define SFJM_R_W_L_REF 3
-#define SFJM_R_THETA_M_REF_DOT 4
-#define SFJM_R_THETA_L_REF_DOT 5
-#define SFJM_R_W_M_REF_DOT 6
-#define SFJM_R_W_L_REF_DOT 7
+/* indices into r: reference sample [x_r; dx_r/dt] (sfjm_sym.core.layout.R) */
+#define SFJM_R_THETA_M_REF 0  /* [rad] reference motor angle */
+#define SFJM_R_THETA_L_REF 1  /* [rad] reference link angle */
+#define SFJM_R_W_M_REF 2  /* [rad/s] reference motor speed */
+#define SFJM_R_W_L_REF 3  /* [rad/s] reference link speed */
+#define SFJM_R_THETA_M_REF_DOT 4  /* [rad/s] rate of the reference motor angle */
+#define SFJM_R_THETA_L_REF_DOT 5  /* [rad/s] rate of the reference link angle */
+#define SFJM_R_W_M_REF_DOT 6  /* [rad/s2] rate of the reference motor speed */
+#define SFJM_R_W_L_REF_DOT 7  /* [rad/s2] rate of the reference link speed */
 
 /* software-in-the-loop scenario (main_sil.c) */
 #define SFJM_SIL_SCENARIO "case2-consistent"

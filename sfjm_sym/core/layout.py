@@ -25,6 +25,8 @@ Examples
 (4, 'rad/s2')
 >>> X["theta_l"].c_macro("X")
 'SFJM_X_THETA_L'
+>>> Z.fmu_name("v_hat"), Y.fmu_names[0]
+('z_v_hat', 'y_theta_m')
 """
 
 from __future__ import annotations
@@ -32,7 +34,22 @@ from __future__ import annotations
 from collections.abc import Iterator
 from dataclasses import dataclass
 
-__all__ = ["VECTORS", "P", "R", "Signal", "SignalVector", "U", "W", "X", "Y", "Z", "label"]
+__all__ = [
+    "VECTORS",
+    "P",
+    "R",
+    "Signal",
+    "SignalVector",
+    "U",
+    "W",
+    "X",
+    "Y",
+    "Z",
+    "find",
+    "label",
+    "rate_unit",
+    "symbol",
+]
 
 
 @dataclass(frozen=True)
@@ -89,11 +106,16 @@ class SignalVector:
         What the vector is.
     signals : tuple of Signal
         The entries, in order.
+    fmu_prefix : str
+        Prefix of the entries' names as FMU variables and SIL CSV columns (``"y_"`` for the
+        measured output, whose names are the state's; ``"z_"`` for the controller state;
+        empty for the others).
     """
 
     letter: str
     description: str
     signals: tuple[Signal, ...]
+    fmu_prefix: str = ""
 
     @property
     def names(self) -> tuple[str, ...]:
@@ -109,6 +131,51 @@ class SignalVector:
     def descriptions(self) -> tuple[str, ...]:
         """The entries' descriptions in order."""
         return tuple(s.description for s in self.signals)
+
+    @property
+    def fmu_names(self) -> tuple[str, ...]:
+        """The entries' FMU variable names (and SIL CSV columns) in order: ``fmu_prefix + name``."""
+        return tuple(self.fmu_prefix + s.name for s in self.signals)
+
+    def fmu_name(self, name: str) -> str:
+        """The FMU variable name of the entry ``name``; a KeyError naming the valid entries if unknown.
+
+        Parameters
+        ----------
+        name : str
+            An entry's name.
+
+        Returns
+        -------
+        str
+            ``fmu_prefix + name``.
+
+        Examples
+        --------
+        >>> Z.fmu_name("theta_m_hat"), X.fmu_name("theta_m"), R.fmu_name("w_l_ref_dot")
+        ('z_theta_m_hat', 'theta_m', 'w_l_ref_dot')
+        """
+        return self.fmu_prefix + self[name].name
+
+    def c_macro(self, name: str) -> str:
+        """The C index macro of the entry ``name`` (:meth:`Signal.c_macro` with this vector's letter).
+
+        Parameters
+        ----------
+        name : str
+            An entry's name.
+
+        Returns
+        -------
+        str
+            For example ``SFJM_R_W_L_REF_DOT``.
+
+        Examples
+        --------
+        >>> Z.c_macro("k_xi_hat")
+        'SFJM_Z_K_XI_HAT'
+        """
+        return self[name].c_macro(self.letter)
 
     def index(self, name: str) -> int:
         """Position of ``name``; a KeyError naming the valid entries if unknown.
@@ -162,6 +229,7 @@ Y = SignalVector(
     "y",
     "measured output (C = I; plus D_s u_s + D_N d_s)",
     tuple(_sig(s.name, s.unit, f"measured {s.description}", f"y_{s.symbol}") for s in X.signals),
+    fmu_prefix="y_",
 )
 
 U = SignalVector("u", "motor command", (_sig("u", "V", "motor command", "u"),))
@@ -198,12 +266,37 @@ P = SignalVector(
 
 _RATE_UNIT = {"rad": "rad/s", "rad/s": "rad/s2"}
 
+
+def rate_unit(unit: str) -> str:
+    """Unit of the time derivative of a signal in ``unit`` (angles and angular speeds only).
+
+    Parameters
+    ----------
+    unit : str
+        ``"rad"`` or ``"rad/s"``.
+
+    Returns
+    -------
+    str
+        ``"rad/s"`` or ``"rad/s2"``.
+
+    Examples
+    --------
+    >>> [rate_unit(u) for u in X.units]
+    ['rad/s', 'rad/s', 'rad/s2', 'rad/s2']
+    """
+    try:
+        return _RATE_UNIT[unit]
+    except KeyError:
+        raise KeyError(f"no rate unit of {unit!r}; known: {', '.join(_RATE_UNIT)}") from None
+
+
 R = SignalVector(
     "r",
     "reference sample [x_r; dx_r/dt]",
     tuple(_sig(f"{s.name}_ref", s.unit, f"reference {s.description}", f"{s.symbol},r") for s in X.signals)
     + tuple(
-        _sig(f"{s.name}_ref_dot", _RATE_UNIT[s.unit], f"rate of the reference {s.description}", f"d{s.symbol},r/dt")
+        _sig(f"{s.name}_ref_dot", rate_unit(s.unit), f"rate of the reference {s.description}", f"d{s.symbol},r/dt")
         for s in X.signals
     ),
 )
@@ -222,10 +315,40 @@ Z = SignalVector(
         _sig("k_xi_hat", "V/s", "adaptive gain k_xi of (53)", "k_ξ^"),
         _sig("phi", "rad/s", "sliding-surface offset phi = s(0) exp(-c t) (erratum E21)", "φ"),
     ),
+    fmu_prefix="z_",
 )
 
 #: every vector by its letter
 VECTORS: dict[str, SignalVector] = {v.letter: v for v in (X, Y, U, W, P, R, Z)}
+
+
+def find(name: str) -> Signal | None:
+    """The entry of the signal table called ``name`` (a name or an FMU name of any vector).
+
+    Parameters
+    ----------
+    name : str
+        A signal name from any vector of :data:`VECTORS` (``<name>_hat`` / ``<name>_ref`` are the
+        names of the controller state z and the reference r), or an FMU name (``y_theta_m``,
+        ``z_v_hat``).  Names are looked up before FMU names, in the order x, y, u, w, p, r, z (the
+        output y shares the state's names: ``theta_m`` is the state).
+
+    Returns
+    -------
+    Signal or None
+        The entry; None if ``name`` is in no vector.
+
+    Examples
+    --------
+    >>> find("z_k_xi_hat").unit, find("v") is None
+    ('V/s', True)
+    """
+    for attr in ("names", "fmu_names"):
+        for vec in VECTORS.values():
+            names = getattr(vec, attr)
+            if name in names:
+                return vec.signals[names.index(name)]
+    return None
 
 
 def label(name: str) -> str:
@@ -234,7 +357,7 @@ def label(name: str) -> str:
     Parameters
     ----------
     name : str
-        A signal name from any vector of :data:`VECTORS`, or ``<name>_hat`` / ``<name>_ref``.
+        A signal name or FMU name (looked up as by :func:`find`).
 
     Returns
     -------
@@ -243,11 +366,30 @@ def label(name: str) -> str:
 
     Examples
     --------
-    >>> label("theta_l")
-    'θ_l [rad]'
+    >>> label("theta_l"), label("v_hat"), label("y_w_m")
+    ('θ_l [rad]', 'v^ [rad/s2]', 'y_w_m [rad/s]')
     """
-    for vec in VECTORS.values():
-        if name in vec.names:
-            s = vec[name]
-            return f"{s.symbol} [{s.unit}]"
-    return name
+    s = find(name)
+    return name if s is None else f"{s.symbol} [{s.unit}]"
+
+
+def symbol(name: str) -> str:
+    """The paper's symbol of a signal of any vector (for legends).
+
+    Parameters
+    ----------
+    name : str
+        A signal name or FMU name (looked up as by :func:`find`).
+
+    Returns
+    -------
+    str
+        The symbol; ``name`` itself if it is in no vector.
+
+    Examples
+    --------
+    >>> symbol("d_l_hat"), symbol("theta_m_ref"), symbol("v")
+    ('d_l^', 'θ_m,r', 'v')
+    """
+    s = find(name)
+    return name if s is None else s.symbol

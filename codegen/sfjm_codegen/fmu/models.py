@@ -13,83 +13,150 @@ symbolically (no math is rewritten); the only new construction is the switch-tim
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import casadi as cs
 import numpy as np
 
+from sfjm_sym.core.layout import P, R, SignalVector, U, W, X, Y, Z, rate_unit
 from sfjm_sym.embedded.registry import EmbeddedSet, embedded_set
 from sfjm_sym.embedded.sampled import closed_loop_initial_state, closed_loop_sample
-from sfjm_sym.model.params import PARAM_NAMES, PARAM_UNITS
-from sfjm_sym.model.plant import EXO_NAMES, EXO_UNITS, OUTPUT_NAMES, STATE_NAMES, STATE_UNITS, default_model
+from sfjm_sym.model.plant import default_model
 
-from ..c_emit import R_NAMES
-from .spec import FmuSpec, SpecError, Var
+from .spec import FmuSpec, SpecError, Var, vr_macro
 from .switches import SwitchTable, check_against_registry, exo_gated, switch_table
 
-__all__ = ["REF_NAMES", "Z_NAMES", "all_specs"]
+__all__ = ["all_specs", "der_name", "signal_vars", "start_name"]
 
-NX = len(STATE_NAMES)  #: plant states (θ_m, θ_l, w_m, w_l); also the number of outputs y
-NW = len(EXO_NAMES)  #: exogenous signals w of the model
-REF_NAMES = R_NAMES  #: the reference sample r = [x_r; ẋ_r], names as the C macros SFJM_R_*
-REF_UNITS = ("rad", "rad", "rad/s", "rad/s", "rad/s", "rad/s", "rad/s2", "rad/s2")
-Z_NAMES = (
-    "xhat_theta_m",
-    "xhat_theta_l",
-    "xhat_w_m",
-    "xhat_w_l",
-    "vhat",
-    "dhat_l",
-    "uhat_s",
-    "dhat_s",
-    "int_s",
-    "u_n",
-    "k_xi_hat",
-    "phi",
-)
-Z_UNITS = ("rad", "rad", "rad/s", "rad/s", "rad/s2", "rad/s2", "1", "1", "rad", "V", "V/s", "rad/s")
-Z_DESC = (
-    "observer estimate of theta_m",
-    "observer estimate of theta_l",
-    "observer estimate of w_m",
-    "observer estimate of w_l",
-    "estimate of the virtual fault v = d_m + b u_f",
-    "estimate of the link disturbance d_l",
-    "estimate of the sensor fault u_s",
-    "estimate of the output disturbance d_s",
-    "integral of the sliding variable s",
-    "u_n of (52)",
-    "adaptive gain k_xi of (53)",
-    "sliding-surface offset phi = s(0) exp(-c t) (erratum E21)",
-)
-EXO_DESC = {
-    "u_f": "actuator fault",
-    "d_m": "motor-side disturbance",
-    "d_l": "link-side disturbance",
-    "u_s": "sensor fault",
-    "d_s": "output disturbance",
-    "dk": "stiffness uncertainty Delta k",
-    "dJ_m": "motor inertia uncertainty Delta J_m",
-    "dJ_l": "link inertia uncertainty Delta J_l",
-}
-STATE_DESC = ("motor angle", "link angle", "motor speed", "link speed")
+NX = len(X)  #: plant states (θ_m, θ_l, w_m, w_l); also the number of outputs y
+NW = len(W)  #: exogenous signals w of the model
+
+
+def start_name(fmu_name: str) -> str:
+    """Name of the start-value parameter of the FMU variable ``fmu_name`` (``z_v_hat`` -> ``z_v_hat_start``).
+
+    Parameters
+    ----------
+    fmu_name : str
+        An FMU variable name (:meth:`sfjm_sym.core.layout.SignalVector.fmu_name`).
+
+    Returns
+    -------
+    str
+        ``fmu_name + "_start"``.
+
+    Examples
+    --------
+    >>> start_name(Z.fmu_name("int_s"))
+    'z_int_s_start'
+    """
+    return f"{fmu_name}_start"
+
+
+def der_name(fmu_name: str) -> str:
+    """Name of the time derivative of the FMU state ``fmu_name`` (``theta_m`` -> ``der(theta_m)``).
+
+    Parameters
+    ----------
+    fmu_name : str
+        An FMU state variable name.
+
+    Returns
+    -------
+    str
+        ``der(<fmu_name>)``, the FMI convention.
+
+    Examples
+    --------
+    >>> der_name(X.fmu_name("w_l"))
+    'der(w_l)'
+    """
+    return f"der({fmu_name})"
+
+
+def signal_vars(
+    vec: SignalVector,
+    causality: str,
+    variability: str,
+    note: str | None = None,
+    starts: float | Sequence[float] | None = None,
+    initial: str | None = None,
+    count: int | None = None,
+) -> list[Var]:
+    """FMU variables of the entries of ``vec``: name, unit and description from the signal table.
+
+    Parameters
+    ----------
+    vec : SignalVector
+        A vector of :mod:`sfjm_sym.core.layout`.
+    causality, variability : str
+        FMI causality and variability of every variable.
+    note : str, optional
+        Appended to each description after ``"; "`` (what the variable is in this FMU).
+    starts : sequence of float or float, optional
+        Start values (one per entry, or one for all).
+    initial : str, optional
+        FMI ``initial`` attribute.
+    count : int, optional
+        Only the first ``count`` entries (e.g. the reference values of ``R`` without their rates).
+
+    Returns
+    -------
+    list of Var
+        One per entry, named :meth:`~sfjm_sym.core.layout.SignalVector.fmu_name`; the description is the
+        table's (``"<description>; <note>"`` with a note).
+
+    Examples
+    --------
+    >>> [(v.name, v.unit, v.description) for v in signal_vars(Z, "output", "continuous", count=1)]
+    [('z_theta_m_hat', 'rad', 'observer estimate of the motor angle')]
+    """
+    sigs = vec.signals[: len(vec) if count is None else count]
+    values: list[float | None]
+    if starts is None:
+        values = [None] * len(sigs)
+    elif isinstance(starts, int | float):
+        values = [float(starts)] * len(sigs)
+    else:
+        values = [float(v) for v in starts]
+    return [
+        Var(
+            vec.fmu_name(s.name),
+            causality,
+            variability,
+            s.description if note is None else f"{s.description}; {note}",
+            s.unit,
+            v,
+            initial=initial,
+        )
+        for s, v in zip(sigs, values, strict=True)
+    ]
+
+
+#: value-reference macros of the first variable of each block the model C indexes from
+_VR_X, _VR_Y, _VR_W, _VR_R, _VR_Z, _VR_P = (vr_macro(v.fmu_names[0]) for v in (X, Y, W, R, Z, P))
+_VR_U = vr_macro(U.fmu_names[0])
+_VR_Z_START = vr_macro(start_name(Z.fmu_names[0]))
+_VR_DER_X = vr_macro(der_name(X.fmu_names[0]))
+_U = U.fmu_names[0]
 
 
 # ------------------------------------------------------------------ variable helpers
 def _states(x0) -> list[Var]:
-    return [
-        Var(n, "output", "continuous", f"plant state: {d} (start value settable)", u, float(x), initial="exact")
-        for n, u, d, x in zip(STATE_NAMES, STATE_UNITS, STATE_DESC, x0)
-    ]
+    return signal_vars(X, "output", "continuous", "plant state, start value settable", x0, initial="exact")
 
 
 def _outputs_y() -> list[Var]:
-    return [
-        Var(n, "output", "continuous", f"measured output y = x + D_s u_s + D_N d_s: {d}", u)
-        for n, u, d in zip(OUTPUT_NAMES, STATE_UNITS, STATE_DESC)
-    ]
+    return signal_vars(Y, "output", "continuous", "y = x + D_s u_s + D_N d_s")
 
 
 def _exo_inputs(what: str) -> list[Var]:
-    return [Var(n, "input", "continuous", f"{EXO_DESC[n]} {n}, {what}", u, 0.0) for n, u in zip(EXO_NAMES, EXO_UNITS)]
+    return signal_vars(W, "input", "continuous", what, 0.0)
+
+
+def _u(causality: str, note: str | None = None) -> Var:
+    (v,) = signal_vars(U, causality, "continuous", note, None if causality == "output" else 0.0)
+    return v
 
 
 def _switch_params(table: SwitchTable) -> list[Var]:
@@ -121,7 +188,7 @@ def _check_switches_c(table: SwitchTable, first_vr_name: str) -> str:
     """C body validating that every signal's boundaries stay strictly increasing."""
     lines = [
         "static Status check_switches(ModelInstance *m) {",
-        f"    const double *T = &m->v[VR_{first_vr_name}];",
+        f"    const double *T = &m->v[{vr_macro(first_vr_name)}];",
         "    (void)T;",
     ]
     for sig, chain in table.chains.items():
@@ -151,12 +218,12 @@ def _exo_function(es: EmbeddedSet, table: SwitchTable):
 def plant_cs(es: EmbeddedSet, table: SwitchTable) -> FmuSpec:
     plant = es.functions["sfjm_plant_step"]
     dt = es.dt
-    W = _exo_function(es, table)
+    exo = _exo_function(es, table)
     t, on = cs.SX.sym("t"), cs.SX.sym("on")
     x, u = cs.SX.sym("x", NX), cs.SX.sym("u")
     w_in, T = cs.SX.sym("w_in", NW), cs.SX.sym("T", table.n)
-    w0 = W(t, t, T, on, w_in)
-    x_next = plant(t, x, u, w0, W(t + dt / 2, t + dt / 2, T, on, w_in), W(t + dt, t + dt, T, on, w_in))[0]
+    w0 = exo(t, t, T, on, w_in)
+    x_next = plant(t, x, u, w0, exo(t + dt / 2, t + dt / 2, T, on, w_in), exo(t + dt, t + dt, T, on, w_in))[0]
     y = plant(t, x, 0, w0, w0, w0)[1]
     step = cs.Function(
         "sfjm_fmu_plant_step", [t, x, u, w_in, T, on], [x_next], ["t", "x", "u", "w_in", "T", "on"], ["x_next"]
@@ -165,14 +232,14 @@ def plant_cs(es: EmbeddedSet, table: SwitchTable) -> FmuSpec:
     variables = (
         _states(es.scenario.x0)
         + _outputs_y()
-        + [Var("u", "input", "continuous", "motor command (held over the communication step)", "V", 0.0)]
-        + _exo_inputs("added to the built-in Case 2 value if scenario = true (held over the step)")
+        + [_u("input", "held over the communication step")]
+        + _exo_inputs("added to the built-in Case 2 value if scenario = true; held over the step")
         + [_scenario_flag()]
         + _switch_params(table)
     )
-    inputs = {"u": u, **_scalars(EXO_NAMES, w_in)}
-    deps = {n: [] for n in STATE_NAMES}
-    deps.update({n: _deps(y[i], inputs) for i, n in enumerate(OUTPUT_NAMES)})
+    inputs = {_U: u, **_scalars(W.fmu_names, w_in)}
+    deps: dict[str, list[str] | None] = {n: [] for n in X.fmu_names}
+    deps.update({n: _deps(y[i], inputs) for i, n in enumerate(Y.fmu_names)})
     model_c = (
         _check_switches_c(table, table.params[0].name)
         + f"""
@@ -181,11 +248,11 @@ static Status model_initialize(ModelInstance *m) {{ return check_switches(m); }}
 /* y(t) = sfjm_plant_step(t, x, ., w(t), w(t), w(t)).y with w = scenario(t) + w_in */
 static Status model_update(ModelInstance *m) {{
     m->arg[0] = &m->time;
-    m->arg[1] = &m->v[VR_theta_m];
-    m->arg[2] = &m->v[VR_u_f];
-    m->arg[3] = &m->v[VR_{table.params[0].name}];
+    m->arg[1] = &m->v[{_VR_X}];
+    m->arg[2] = &m->v[{_VR_W}];
+    m->arg[3] = &m->v[{vr_macro(table.params[0].name)}];
     m->arg[4] = &m->v[VR_scenario];
-    m->res[0] = &m->v[VR_y_theta_m];
+    m->res[0] = &m->v[{_VR_Y}];
     return callCasadi(m, sfjm_fmu_plant_output, "sfjm_fmu_plant_output");
 }}
 
@@ -194,16 +261,16 @@ static Status model_step(ModelInstance *m) {{
     double x_next[{NX}];
     int i;
     m->arg[0] = &m->time;
-    m->arg[1] = &m->v[VR_theta_m];
-    m->arg[2] = &m->v[VR_u];
-    m->arg[3] = &m->v[VR_u_f];
-    m->arg[4] = &m->v[VR_{table.params[0].name}];
+    m->arg[1] = &m->v[{_VR_X}];
+    m->arg[2] = &m->v[{_VR_U}];
+    m->arg[3] = &m->v[{_VR_W}];
+    m->arg[4] = &m->v[{vr_macro(table.params[0].name)}];
     m->arg[5] = &m->v[VR_scenario];
     m->res[0] = x_next;
     if (callCasadi(m, sfjm_fmu_plant_step, "sfjm_fmu_plant_step") != OK) return Error;
     for (i = 0; i < {NX}; i++) {{
         if (!isfinite(x_next[i])) {{ logError(m, "plant state %d is not finite at t = %g", i, m->time); return Error; }}
-        m->v[VR_theta_m + i] = x_next[i];
+        m->v[{_VR_X} + i] = x_next[i];
     }}
     return OK;
 }}
@@ -231,16 +298,10 @@ def controller_cs(es: EmbeddedSet) -> FmuSpec:
     ctrl, init = es.functions["sfjm_ctrl_step"], es.functions["sfjm_ctrl_init"]
     z_start = np.array(init(np.zeros(NX), np.zeros(es.nr)).full()).ravel()
     variables = (
-        [
-            Var(n, "input", "continuous", f"measured output {n} (held over the sample)", u, 0.0)
-            for n, u in zip(OUTPUT_NAMES, STATE_UNITS)
-        ]
-        + [
-            Var(n, "input", "continuous", f"reference {n} (r = [x_r; dx_r/dt], held over the sample)", u, 0.0)
-            for n, u in zip(REF_NAMES, REF_UNITS)
-        ]
-        + [Var("u", "output", "continuous", "motor command u_k = u(z_k, y_k, r_k) of (51), zero-order hold", "V")]
-        + [Var(n, "output", "continuous", f"controller state: {d}", u) for n, u, d in zip(Z_NAMES, Z_UNITS, Z_DESC)]
+        signal_vars(Y, "input", "continuous", "held over the sample", 0.0)
+        + signal_vars(R, "input", "continuous", "r = [x_r; dx_r/dt], held over the sample", 0.0)
+        + [_u("output", "u_k = u(z_k, y_k, r_k) of (51), zero-order hold")]
+        + signal_vars(Z, "output", "continuous")
         + [
             Var(
                 "init_from_y",
@@ -254,26 +315,33 @@ def controller_cs(es: EmbeddedSet) -> FmuSpec:
             )
         ]
         + [
-            Var(n + "_start", "parameter", "fixed", f"start value of {n} if init_from_y = false", u, float(z))
-            for n, u, z in zip(Z_NAMES, Z_UNITS, z_start)
+            Var(
+                start_name(Z.fmu_name(s.name)),
+                "parameter",
+                "fixed",
+                f"start value of {Z.fmu_name(s.name)}, the {s.description}, if init_from_y = false",
+                s.unit,
+                float(z),
+            )
+            for s, z in zip(Z, z_start, strict=True)
         ]
     )
     t, z, y, r = (cs.SX.sym("t"), cs.SX.sym("z", es.nz), cs.SX.sym("y", NX), cs.SX.sym("r", es.nr))
     u = ctrl(t, z, y, r)[0]
-    deps = {"u": _deps(u, {**_scalars(OUTPUT_NAMES, y), **_scalars(REF_NAMES, r)})}
-    deps.update({n: [] for n in Z_NAMES})
+    deps: dict[str, list[str] | None] = {_U: _deps(u, {**_scalars(Y.fmu_names, y), **_scalars(R.fmu_names, r)})}
+    deps.update({n: [] for n in Z.fmu_names})
     model_c = f"""
 static Status model_initialize(ModelInstance *m) {{
     int i;
     if (m->v[VR_init_from_y] != 0.0) {{
         double z0[{es.nz}];
-        m->arg[0] = &m->v[VR_y_theta_m];
-        m->arg[1] = &m->v[VR_theta_m_ref];
+        m->arg[0] = &m->v[{_VR_Y}];
+        m->arg[1] = &m->v[{_VR_R}];
         m->res[0] = z0;
         if (callCasadi(m, sfjm_ctrl_init, "sfjm_ctrl_init") != OK) return Error;
-        for (i = 0; i < {es.nz}; i++) m->v[VR_xhat_theta_m + i] = z0[i];
+        for (i = 0; i < {es.nz}; i++) m->v[{_VR_Z} + i] = z0[i];
     }} else {{
-        for (i = 0; i < {es.nz}; i++) m->v[VR_xhat_theta_m + i] = m->v[VR_xhat_theta_m_start + i];
+        for (i = 0; i < {es.nz}; i++) m->v[{_VR_Z} + i] = m->v[{_VR_Z_START} + i];
     }}
     return OK;
 }}
@@ -281,10 +349,10 @@ static Status model_initialize(ModelInstance *m) {{
 /* u = sfjm_ctrl_step(t, z, y, r).u with the current inputs */
 static Status model_update(ModelInstance *m) {{
     m->arg[0] = &m->time;
-    m->arg[1] = &m->v[VR_xhat_theta_m];
-    m->arg[2] = &m->v[VR_y_theta_m];
-    m->arg[3] = &m->v[VR_theta_m_ref];
-    m->res[0] = &m->v[VR_u];
+    m->arg[1] = &m->v[{_VR_Z}];
+    m->arg[2] = &m->v[{_VR_Y}];
+    m->arg[3] = &m->v[{_VR_R}];
+    m->res[0] = &m->v[{_VR_U}];
     m->res[1] = NULL;
     return callCasadi(m, sfjm_ctrl_step, "sfjm_ctrl_step");
 }}
@@ -294,15 +362,18 @@ static Status model_step(ModelInstance *m) {{
     double z_next[{es.nz}];
     int i;
     m->arg[0] = &m->time;
-    m->arg[1] = &m->v[VR_xhat_theta_m];
-    m->arg[2] = &m->v[VR_y_theta_m];
-    m->arg[3] = &m->v[VR_theta_m_ref];
-    m->res[0] = &m->v[VR_u];
+    m->arg[1] = &m->v[{_VR_Z}];
+    m->arg[2] = &m->v[{_VR_Y}];
+    m->arg[3] = &m->v[{_VR_R}];
+    m->res[0] = &m->v[{_VR_U}];
     m->res[1] = z_next;
     if (callCasadi(m, sfjm_ctrl_step, "sfjm_ctrl_step") != OK) return Error;
     for (i = 0; i < {es.nz}; i++) {{
-        if (!isfinite(z_next[i])) {{ logError(m, "controller state %d is not finite at t = %g", i, m->time); return Error; }}
-        m->v[VR_xhat_theta_m + i] = z_next[i];
+        if (!isfinite(z_next[i])) {{
+            logError(m, "controller state %d is not finite at t = %g", i, m->time);
+            return Error;
+        }}
+        m->v[{_VR_Z} + i] = z_next[i];
     }}
     return OK;
 }}
@@ -342,14 +413,14 @@ def closed_loop_cs(es: EmbeddedSet, table: SwitchTable) -> FmuSpec:
     )
     variables = (
         _states(es.scenario.x0)
-        + [Var("u", "output", "continuous", "motor command u_k applied over [t_k, t_k + dt)", "V")]
+        + [_u("output", "u_k applied over [t_k, t_k + dt)")]
         + _outputs_y()
-        + [Var(n, "output", "continuous", f"reference {n}", un) for n, un in zip(REF_NAMES[:NX], REF_UNITS[:NX])]
-        + [Var(n, "output", "continuous", f"Case 2 {EXO_DESC[n]} {n}(t)", un) for n, un in zip(EXO_NAMES, EXO_UNITS)]
-        + [Var(n, "output", "continuous", f"controller state: {d}", un) for n, un, d in zip(Z_NAMES, Z_UNITS, Z_DESC)]
+        + signal_vars(R, "output", "continuous", count=NX)
+        + signal_vars(W, "output", "continuous", "built-in Case 2 signal")
+        + signal_vars(Z, "output", "continuous")
         + _switch_params(table)
     )
-    deps = {v.name: [] for v in variables if v.causality == "output"}  # no inputs
+    deps: dict[str, list[str] | None] = {v.name: [] for v in variables if v.causality == "output"}  # no inputs
     model_c = (
         _check_switches_c(table, table.params[0].name)
         + f"""
@@ -357,21 +428,21 @@ def closed_loop_cs(es: EmbeddedSet, table: SwitchTable) -> FmuSpec:
 static Status model_initialize(ModelInstance *m) {{
     if (check_switches(m) != OK) return Error;
     m->arg[0] = &m->time;
-    m->arg[1] = &m->v[VR_theta_m];
-    m->arg[2] = &m->v[VR_{table.params[0].name}];
-    m->res[0] = &m->v[VR_xhat_theta_m];
+    m->arg[1] = &m->v[{_VR_X}];
+    m->arg[2] = &m->v[{vr_macro(table.params[0].name)}];
+    m->res[0] = &m->v[{_VR_Z}];
     return callCasadi(m, sfjm_fmu_cl_init, "sfjm_fmu_cl_init");
 }}
 
 static Status model_update(ModelInstance *m) {{
     m->arg[0] = &m->time;
-    m->arg[1] = &m->v[VR_theta_m];
-    m->arg[2] = &m->v[VR_xhat_theta_m];
-    m->arg[3] = &m->v[VR_{table.params[0].name}];
-    m->res[0] = &m->v[VR_u];
-    m->res[1] = &m->v[VR_y_theta_m];
-    m->res[2] = &m->v[VR_theta_m_ref];
-    m->res[3] = &m->v[VR_u_f];
+    m->arg[1] = &m->v[{_VR_X}];
+    m->arg[2] = &m->v[{_VR_Z}];
+    m->arg[3] = &m->v[{vr_macro(table.params[0].name)}];
+    m->res[0] = &m->v[{_VR_U}];
+    m->res[1] = &m->v[{_VR_Y}];
+    m->res[2] = &m->v[{_VR_R}];
+    m->res[3] = &m->v[{_VR_W}];
     return callCasadi(m, sfjm_fmu_cl_outputs, "sfjm_fmu_cl_outputs");
 }}
 
@@ -379,19 +450,22 @@ static Status model_step(ModelInstance *m) {{
     double x_next[{NX}], z_next[{es.nz}];
     int i;
     m->arg[0] = &m->time;
-    m->arg[1] = &m->v[VR_theta_m];
-    m->arg[2] = &m->v[VR_xhat_theta_m];
-    m->arg[3] = &m->v[VR_{table.params[0].name}];
+    m->arg[1] = &m->v[{_VR_X}];
+    m->arg[2] = &m->v[{_VR_Z}];
+    m->arg[3] = &m->v[{vr_macro(table.params[0].name)}];
     m->res[0] = x_next;
     m->res[1] = z_next;
     if (callCasadi(m, sfjm_fmu_cl_step, "sfjm_fmu_cl_step") != OK) return Error;
     for (i = 0; i < {NX}; i++) {{
         if (!isfinite(x_next[i])) {{ logError(m, "plant state %d is not finite at t = %g", i, m->time); return Error; }}
-        m->v[VR_theta_m + i] = x_next[i];
+        m->v[{_VR_X} + i] = x_next[i];
     }}
     for (i = 0; i < {es.nz}; i++) {{
-        if (!isfinite(z_next[i])) {{ logError(m, "controller state %d is not finite at t = %g", i, m->time); return Error; }}
-        m->v[VR_xhat_theta_m + i] = z_next[i];
+        if (!isfinite(z_next[i])) {{
+            logError(m, "controller state %d is not finite at t = %g", i, m->time);
+            return Error;
+        }}
+        m->v[{_VR_Z} + i] = z_next[i];
     }}
     return OK;
 }}
@@ -419,11 +493,11 @@ def plant_me(es: EmbeddedSet, table: SwitchTable) -> FmuSpec:
     from sfjm_sym.model.params import _NON_NEGATIVE, _STRICTLY_POSITIVE  # the same validity rules as Params
 
     model = default_model()
-    W = _exo_function(es, table)
+    exo = _exo_function(es, table)
     t, tg, on = cs.SX.sym("t"), cs.SX.sym("tg"), cs.SX.sym("on")
     x, u = cs.SX.sym("x", NX), cs.SX.sym("u")
-    w_in, p, T = cs.SX.sym("w_in", NW), cs.SX.sym("p", len(PARAM_NAMES)), cs.SX.sym("T", table.n)
-    w = W(t, tg, T, on, w_in)
+    w_in, p, T = cs.SX.sym("w_in", NW), cs.SX.sym("p", len(P)), cs.SX.sym("T", table.n)
+    w = exo(t, tg, T, on, w_in)
     xdot = model.rhs_function(t, x, u, w, p)
     y = model.output_function(t, x, u, w, p)
     ev = cs.Function(
@@ -437,28 +511,33 @@ def plant_me(es: EmbeddedSet, table: SwitchTable) -> FmuSpec:
     variables = (
         _states(es.scenario.x0)
         + [
-            Var(f"der({n})", "local", "continuous", f"time derivative of {n}", du, derivative_of=n)
-            for n, du in zip(STATE_NAMES, ("rad/s", "rad/s", "rad/s2", "rad/s2"))
+            Var(
+                der_name(X.fmu_name(s.name)),
+                "local",
+                "continuous",
+                f"time derivative of the {s.description}",
+                rate_unit(s.unit),
+                derivative_of=X.fmu_name(s.name),
+            )
+            for s in X
         ]
         + _outputs_y()
-        + [Var("u", "input", "continuous", "motor command", "V", 0.0)]
+        + [_u("input")]
         + _exo_inputs("added to the built-in Case 2 value if scenario = true")
         + [_scenario_flag()]
-        + [
-            Var(n, "parameter", "fixed", f"plant parameter {n} (preset {es.params.name})", PARAM_UNITS[n], float(v))
-            for n, v in zip(PARAM_NAMES, pv)
-        ]
+        + signal_vars(P, "parameter", "fixed", f"plant parameter, preset {es.params.name}", pv)
         + _switch_params(table)
     )
-    knowns = {**_scalars(STATE_NAMES, x), "u": u, **_scalars(EXO_NAMES, w_in)}
-    deps = {n: None for n in STATE_NAMES}  # a state output: conservative (all knowns)
-    deps.update({n: _deps(y[i], knowns) for i, n in enumerate(OUTPUT_NAMES)})
-    dder = {f"der({n})": _deps(xdot[i], knowns) for i, n in enumerate(STATE_NAMES)}
+    knowns = {**_scalars(X.fmu_names, x), _U: u, **_scalars(W.fmu_names, w_in)}
+    deps: dict[str, list[str] | None] = {n: None for n in X.fmu_names}  # a state output: conservative (all knowns)
+    deps.update({n: _deps(y[i], knowns) for i, n in enumerate(Y.fmu_names)})
+    dder: dict[str, list[str] | None] = {der_name(n): _deps(xdot[i], knowns) for i, n in enumerate(X.fmu_names)}
     first_sw = table.params[0].name
     checks = "\n".join(
-        f'    if (!(m->v[VR_{n}] {">" if n in _STRICTLY_POSITIVE else ">="} 0.0)) {{ logError(m, "parameter {n} = %g '
-        f'must be {"> 0" if n in _STRICTLY_POSITIVE else ">= 0"}", m->v[VR_{n}]); return Error; }}'
-        for n in PARAM_NAMES
+        f"    if (!(m->v[{vr_macro(n)}] {'>' if n in _STRICTLY_POSITIVE else '>='} 0.0)) {{ "
+        f'logError(m, "parameter {n} = %g must be {"> 0" if n in _STRICTLY_POSITIVE else ">= 0"}", '
+        f"m->v[{vr_macro(n)}]); return Error; }}"
+        for n in P.fmu_names
         if n in _STRICTLY_POSITIVE or n in _NON_NEGATIVE
     )
     model_c = (
@@ -474,14 +553,14 @@ static Status model_initialize(ModelInstance *m) {{
 static Status model_update(ModelInstance *m) {{
     m->arg[0] = &m->time;
     m->arg[1] = &m->gateTime;
-    m->arg[2] = &m->v[VR_theta_m];
-    m->arg[3] = &m->v[VR_u];
-    m->arg[4] = &m->v[VR_u_f];
-    m->arg[5] = &m->v[VR_{PARAM_NAMES[0]}];
-    m->arg[6] = &m->v[VR_{first_sw}];
+    m->arg[2] = &m->v[{_VR_X}];
+    m->arg[3] = &m->v[{_VR_U}];
+    m->arg[4] = &m->v[{_VR_W}];
+    m->arg[5] = &m->v[{_VR_P}];
+    m->arg[6] = &m->v[{vr_macro(first_sw)}];
     m->arg[7] = &m->v[VR_scenario];
-    m->res[0] = &m->v[VR_der_theta_m_];
-    m->res[1] = &m->v[VR_y_theta_m];
+    m->res[0] = &m->v[{_VR_DER_X}];
+    m->res[1] = &m->v[{_VR_Y}];
     return callCasadi(m, sfjm_fmu_plant_me_eval, "sfjm_fmu_plant_me_eval");
 }}
 
@@ -491,7 +570,7 @@ static double model_next_event(ModelInstance *m, double after) {{
     int i;
     if (m->v[VR_scenario] == 0.0) return INFINITY;
     for (i = 0; i < {table.n}; i++) {{
-        double T = m->v[VR_{first_sw} + i];
+        double T = m->v[{vr_macro(first_sw)} + i];
         if (T > after && T < next) next = T;
     }}
     return next;
@@ -502,7 +581,7 @@ static int model_event(ModelInstance *m) {{
     int i, changed = 0;
     if (m->v[VR_scenario] != 0.0) {{
         for (i = 0; i < {table.n}; i++) {{
-            double T = m->v[VR_{first_sw} + i];
+            double T = m->v[{vr_macro(first_sw)} + i];
             if (T > m->gateTime && T <= m->time) changed = 1;
         }}
     }}
@@ -536,10 +615,10 @@ def all_specs(es: EmbeddedSet | None = None) -> list[FmuSpec]:
         raise SpecError(
             f"es must be an EmbeddedSet (sfjm_sym.embedded.registry.embedded_set()), got {type(es).__name__}"
         )
-    if not len(Z_NAMES) == len(Z_UNITS) == len(Z_DESC) == es.nz or len(REF_NAMES) != es.nr:
+    if len(Z) != es.nz or len(R) != es.nr:
         raise SpecError(
-            f"the FMU variable layout ({len(Z_NAMES)} controller states, {len(REF_NAMES)} references) "
-            f"does not match the registry ({es.nz}, {es.nr}): update Z_NAMES/Z_UNITS/Z_DESC"
+            f"the signal table ({len(Z)} controller states, {len(R)} references) does not match the "
+            f"registry ({es.nz}, {es.nr}): update Z/R in sfjm_sym.core.layout"
         )
     table = switch_table(es.scenario)
     if table.n == 0:
@@ -550,13 +629,14 @@ def all_specs(es: EmbeddedSet | None = None) -> list[FmuSpec]:
     check_against_registry(es.scenario, table, es.functions["sfjm_sil_exo"], es.scenario.t_end)
     specs = [plant_cs(es, table), controller_cs(es), closed_loop_cs(es, table), plant_me(es, table)]
     blocks = [
-        STATE_NAMES,
-        OUTPUT_NAMES,
-        REF_NAMES,
-        EXO_NAMES,
-        Z_NAMES,
-        tuple(n + "_start" for n in Z_NAMES),
-        tuple(f"der({n})" for n in STATE_NAMES),
+        X.fmu_names,
+        Y.fmu_names,
+        R.fmu_names,
+        W.fmu_names,
+        Z.fmu_names,
+        P.fmu_names,
+        tuple(start_name(n) for n in Z.fmu_names),
+        tuple(der_name(n) for n in X.fmu_names),
         tuple(q.name for q in table.params),
     ]
     for spec in specs:

@@ -17,12 +17,13 @@ left segment.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import casadi as cs
 import numpy as np
 
-from sfjm_sym.model.plant import EXO_NAMES
+from sfjm_sym.core.layout import W
 from sfjm_sym.scenarios.scenario import Scenario
 
 from .spec import SpecError
@@ -75,10 +76,10 @@ def switch_table(sc: Scenario) -> SwitchTable:
                         index[b] = len(params)
                         params.append(
                             SwitchParam(
-                                f"switch_{name}_{k}",
+                                f"switch_{W.fmu_name(name)}_{k}",
                                 name,
                                 float(b),
-                                f"switch time {k} of {name} (s), Case 2 value {b!r}",
+                                f"switch time {k} of the {W[name].description} {name} (s), Case 2 value {b!r}",
                             )
                         )
                     ref = ("param", index[b])
@@ -89,15 +90,19 @@ def switch_table(sc: Scenario) -> SwitchTable:
 
 
 def exo_gated(sc: Scenario, table: SwitchTable, t: cs.SX, tg: cs.SX, T: cs.SX) -> cs.SX:
-    """``w`` (8×1, EXO_NAMES order): segment bodies at ``t``, segment selection at ``tg`` with boundaries ``T``."""
+    """``w`` (8×1, in the order of ``sfjm_sym.core.layout.W``): segment bodies at ``t``, segment selection at
+    ``tg`` with boundaries ``T``."""
     lookup = {(p.signal, p.value): i for i, p in enumerate(table.params)}
 
-    def bound(name: str, b: float):
+    def bound(name: str, b: float) -> cs.SX | float:
         return b if b <= 0.0 else T[lookup[(name, b)]]
 
-    out = [sig.expr(t, gate=tg, boundary=lambda b, name=name: bound(name, b)) for name, sig in sc.exo_signals().items()]
-    if [n for n in sc.exo_signals()] != list(EXO_NAMES):
-        raise SpecError("scenario signals are not in EXO_NAMES order")
+    def boundary_of(name: str) -> Callable[[float], cs.SX | float]:
+        return lambda b: bound(name, b)
+
+    out = [sig.expr(t, gate=tg, boundary=boundary_of(name)) for name, sig in sc.exo_signals().items()]
+    if tuple(sc.exo_signals()) != W.names:
+        raise SpecError(f"scenario signals {list(sc.exo_signals())} are not in the order of W ({', '.join(W.names)})")
     return cs.vertcat(*out)
 
 
@@ -109,10 +114,10 @@ def check_against_registry(sc: Scenario, table: SwitchTable, exo: cs.Function, t
     t = cs.SX.sym("t")
     T = cs.SX.sym("T", table.n)
     f = cs.Function("g", [t, T], [exo_gated(sc, table, t, t, T)])
-    grid = list(np.linspace(0.0, t_end, 4001))
-    for b in sc.breakpoints():
-        grid += [b, np.nextafter(b, -np.inf), np.nextafter(b, np.inf), b - 5e-4, b + 5e-4]
-    grid = np.array(sorted(grid))
+    points = list(np.linspace(0.0, t_end, 4001))
+    for tb in sc.breakpoints():
+        points += [tb, np.nextafter(tb, -np.inf), np.nextafter(tb, np.inf), tb - 5e-4, tb + 5e-4]
+    grid = np.array(sorted(points))
     a = np.array(f.map(grid.size)(grid.reshape(1, -1), np.tile(table.defaults().reshape(-1, 1), (1, grid.size))))
     b = np.array(exo.map(grid.size)(grid.reshape(1, -1)))
     if not np.array_equal(a, b):

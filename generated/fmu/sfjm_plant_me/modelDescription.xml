@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="sfjm_plant_me" description="SFJM plant eq (2)/(3) in continuous time (sfjm_plant_rhs), parameters settable; built-in Case 2 signals with time events at their switch times, plus w inputs" generationTool="sfjm-sym sfjm_codegen.fmu (CasADi 3.8.2)" variableNamingConvention="structured" instantiationToken="{77655160-4dd3-0cd6-b022-ffc6f2e98dcc}">
+<fmiModelDescription fmiVersion="3.0" modelName="sfjm_plant_me" description="SFJM plant eq (2)/(3) in continuous time (sfjm_plant_rhs), parameters settable; built-in Case 2 signals with time events at their switch times, plus w inputs" generationTool="sfjm-sym sfjm_codegen.fmu (CasADi 3.8.2)" variableNamingConvention="structured" instantiationToken="{40ff025c-e7b8-5bf6-c005-46d36f57c555}">
   <ModelExchange modelIdentifier="sfjm_plant_me" canGetAndSetFMUState="false" canSerializeFMUState="false" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" needsCompletedIntegratorStep="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
@@ -21,48 +21,48 @@
   <DefaultExperiment startTime="0" stopTime="20.0" tolerance="1e-08"/>
   <ModelVariables>
     <Float64 name="time" valueReference="0" causality="independent" variability="continuous" description="Simulation time" unit="s"/>
-    <Float64 name="theta_m" valueReference="1" description="plant state: motor angle (start value settable)" causality="output" variability="continuous" initial="exact" start="0.0" unit="rad"/>
-    <Float64 name="theta_l" valueReference="2" description="plant state: link angle (start value settable)" causality="output" variability="continuous" initial="exact" start="0.01" unit="rad"/>
-    <Float64 name="w_m" valueReference="3" description="plant state: motor speed (start value settable)" causality="output" variability="continuous" initial="exact" start="0.01" unit="rad/s"/>
-    <Float64 name="w_l" valueReference="4" description="plant state: link speed (start value settable)" causality="output" variability="continuous" initial="exact" start="0.01" unit="rad/s"/>
-    <Float64 name="der(theta_m)" valueReference="5" description="time derivative of theta_m" causality="local" variability="continuous" unit="rad/s" derivative="1"/>
-    <Float64 name="der(theta_l)" valueReference="6" description="time derivative of theta_l" causality="local" variability="continuous" unit="rad/s" derivative="2"/>
-    <Float64 name="der(w_m)" valueReference="7" description="time derivative of w_m" causality="local" variability="continuous" unit="rad/s2" derivative="3"/>
-    <Float64 name="der(w_l)" valueReference="8" description="time derivative of w_l" causality="local" variability="continuous" unit="rad/s2" derivative="4"/>
-    <Float64 name="y_theta_m" valueReference="9" description="measured output y = x + D_s u_s + D_N d_s: motor angle" causality="output" variability="continuous" unit="rad"/>
-    <Float64 name="y_theta_l" valueReference="10" description="measured output y = x + D_s u_s + D_N d_s: link angle" causality="output" variability="continuous" unit="rad"/>
-    <Float64 name="y_w_m" valueReference="11" description="measured output y = x + D_s u_s + D_N d_s: motor speed" causality="output" variability="continuous" unit="rad/s"/>
-    <Float64 name="y_w_l" valueReference="12" description="measured output y = x + D_s u_s + D_N d_s: link speed" causality="output" variability="continuous" unit="rad/s"/>
+    <Float64 name="theta_m" valueReference="1" description="motor angle; plant state, start value settable" causality="output" variability="continuous" initial="exact" start="0.0" unit="rad"/>
+    <Float64 name="theta_l" valueReference="2" description="link angle; plant state, start value settable" causality="output" variability="continuous" initial="exact" start="0.01" unit="rad"/>
+    <Float64 name="w_m" valueReference="3" description="motor speed; plant state, start value settable" causality="output" variability="continuous" initial="exact" start="0.01" unit="rad/s"/>
+    <Float64 name="w_l" valueReference="4" description="link speed; plant state, start value settable" causality="output" variability="continuous" initial="exact" start="0.01" unit="rad/s"/>
+    <Float64 name="der(theta_m)" valueReference="5" description="time derivative of the motor angle" causality="local" variability="continuous" unit="rad/s" derivative="1"/>
+    <Float64 name="der(theta_l)" valueReference="6" description="time derivative of the link angle" causality="local" variability="continuous" unit="rad/s" derivative="2"/>
+    <Float64 name="der(w_m)" valueReference="7" description="time derivative of the motor speed" causality="local" variability="continuous" unit="rad/s2" derivative="3"/>
+    <Float64 name="der(w_l)" valueReference="8" description="time derivative of the link speed" causality="local" variability="continuous" unit="rad/s2" derivative="4"/>
+    <Float64 name="y_theta_m" valueReference="9" description="measured motor angle; y = x + D_s u_s + D_N d_s" causality="output" variability="continuous" unit="rad"/>
+    <Float64 name="y_theta_l" valueReference="10" description="measured link angle; y = x + D_s u_s + D_N d_s" causality="output" variability="continuous" unit="rad"/>
+    <Float64 name="y_w_m" valueReference="11" description="measured motor speed; y = x + D_s u_s + D_N d_s" causality="output" variability="continuous" unit="rad/s"/>
+    <Float64 name="y_w_l" valueReference="12" description="measured link speed; y = x + D_s u_s + D_N d_s" causality="output" variability="continuous" unit="rad/s"/>
     <Float64 name="u" valueReference="13" description="motor command" causality="input" variability="continuous" start="0.0" unit="V"/>
-    <Float64 name="u_f" valueReference="14" description="actuator fault u_f, added to the built-in Case 2 value if scenario = true" causality="input" variability="continuous" start="0.0" unit="V"/>
-    <Float64 name="d_m" valueReference="15" description="motor-side disturbance d_m, added to the built-in Case 2 value if scenario = true" causality="input" variability="continuous" start="0.0" unit="rad/s2"/>
-    <Float64 name="d_l" valueReference="16" description="link-side disturbance d_l, added to the built-in Case 2 value if scenario = true" causality="input" variability="continuous" start="0.0" unit="rad/s2"/>
-    <Float64 name="u_s" valueReference="17" description="sensor fault u_s, added to the built-in Case 2 value if scenario = true" causality="input" variability="continuous" start="0.0" unit="1"/>
-    <Float64 name="d_s" valueReference="18" description="output disturbance d_s, added to the built-in Case 2 value if scenario = true" causality="input" variability="continuous" start="0.0" unit="1"/>
-    <Float64 name="dk" valueReference="19" description="stiffness uncertainty Delta k dk, added to the built-in Case 2 value if scenario = true" causality="input" variability="continuous" start="0.0" unit="N.m/rad"/>
-    <Float64 name="dJ_m" valueReference="20" description="motor inertia uncertainty Delta J_m dJ_m, added to the built-in Case 2 value if scenario = true" causality="input" variability="continuous" start="0.0" unit="kg.m2"/>
-    <Float64 name="dJ_l" valueReference="21" description="link inertia uncertainty Delta J_l dJ_l, added to the built-in Case 2 value if scenario = true" causality="input" variability="continuous" start="0.0" unit="kg.m2"/>
+    <Float64 name="u_f" valueReference="14" description="actuator fault; added to the built-in Case 2 value if scenario = true" causality="input" variability="continuous" start="0.0" unit="V"/>
+    <Float64 name="d_m" valueReference="15" description="motor-side disturbance; added to the built-in Case 2 value if scenario = true" causality="input" variability="continuous" start="0.0" unit="rad/s2"/>
+    <Float64 name="d_l" valueReference="16" description="link-side disturbance; added to the built-in Case 2 value if scenario = true" causality="input" variability="continuous" start="0.0" unit="rad/s2"/>
+    <Float64 name="u_s" valueReference="17" description="sensor fault; added to the built-in Case 2 value if scenario = true" causality="input" variability="continuous" start="0.0" unit="1"/>
+    <Float64 name="d_s" valueReference="18" description="output disturbance; added to the built-in Case 2 value if scenario = true" causality="input" variability="continuous" start="0.0" unit="1"/>
+    <Float64 name="dk" valueReference="19" description="stiffness uncertainty Delta k; added to the built-in Case 2 value if scenario = true" causality="input" variability="continuous" start="0.0" unit="N.m/rad"/>
+    <Float64 name="dJ_m" valueReference="20" description="motor inertia uncertainty Delta J_m; added to the built-in Case 2 value if scenario = true" causality="input" variability="continuous" start="0.0" unit="kg.m2"/>
+    <Float64 name="dJ_l" valueReference="21" description="link inertia uncertainty Delta J_l; added to the built-in Case 2 value if scenario = true" causality="input" variability="continuous" start="0.0" unit="kg.m2"/>
     <Boolean name="scenario" valueReference="22" description="true: add the built-in Case 2 signals w(t) (with the switch times below) to the w inputs" causality="parameter" variability="fixed" start="true"/>
-    <Float64 name="a31" valueReference="23" description="plant parameter a31 (preset classic)" causality="parameter" variability="fixed" start="48.6" unit="1/s2"/>
-    <Float64 name="a33" valueReference="24" description="plant parameter a33 (preset classic)" causality="parameter" variability="fixed" start="1.25" unit="1/s"/>
-    <Float64 name="b" valueReference="25" description="plant parameter b (preset classic)" causality="parameter" variability="fixed" start="21.6" unit="rad/(V.s2)"/>
-    <Float64 name="a41" valueReference="26" description="plant parameter a41 (preset classic)" causality="parameter" variability="fixed" start="19.5" unit="1/s2"/>
-    <Float64 name="c_g" valueReference="27" description="plant parameter c_g (preset classic)" causality="parameter" variability="fixed" start="3.33" unit="1/s2"/>
-    <Float64 name="k" valueReference="28" description="plant parameter k (preset classic)" causality="parameter" variability="fixed" start="0.18" unit="N.m/rad"/>
-    <Float64 name="J_m" valueReference="29" description="plant parameter J_m (preset classic)" causality="parameter" variability="fixed" start="0.0037" unit="kg.m2"/>
-    <Float64 name="J_l" valueReference="30" description="plant parameter J_l (preset classic)" causality="parameter" variability="fixed" start="0.0093" unit="kg.m2"/>
-    <Float64 name="switch_u_f_1" valueReference="31" description="switch time 1 of u_f (s), Case 2 value 2.0" causality="parameter" variability="fixed" start="2.0" unit="s"/>
-    <Float64 name="switch_u_f_2" valueReference="32" description="switch time 2 of u_f (s), Case 2 value 3.0" causality="parameter" variability="fixed" start="3.0" unit="s"/>
-    <Float64 name="switch_u_f_3" valueReference="33" description="switch time 3 of u_f (s), Case 2 value 14.0" causality="parameter" variability="fixed" start="14.0" unit="s"/>
-    <Float64 name="switch_d_m_1" valueReference="34" description="switch time 1 of d_m (s), Case 2 value 8.0" causality="parameter" variability="fixed" start="8.0" unit="s"/>
-    <Float64 name="switch_d_m_2" valueReference="35" description="switch time 2 of d_m (s), Case 2 value 10.0" causality="parameter" variability="fixed" start="10.0" unit="s"/>
-    <Float64 name="switch_d_l_1" valueReference="36" description="switch time 1 of d_l (s), Case 2 value 8.0" causality="parameter" variability="fixed" start="8.0" unit="s"/>
-    <Float64 name="switch_d_l_2" valueReference="37" description="switch time 2 of d_l (s), Case 2 value 13.0" causality="parameter" variability="fixed" start="13.0" unit="s"/>
-    <Float64 name="switch_d_l_3" valueReference="38" description="switch time 3 of d_l (s), Case 2 value 15.0" causality="parameter" variability="fixed" start="15.0" unit="s"/>
-    <Float64 name="switch_u_s_1" valueReference="39" description="switch time 1 of u_s (s), Case 2 value 4.0" causality="parameter" variability="fixed" start="4.0" unit="s"/>
-    <Float64 name="switch_u_s_2" valueReference="40" description="switch time 2 of u_s (s), Case 2 value 10.0" causality="parameter" variability="fixed" start="10.0" unit="s"/>
-    <Float64 name="switch_d_s_1" valueReference="41" description="switch time 1 of d_s (s), Case 2 value 9.0" causality="parameter" variability="fixed" start="9.0" unit="s"/>
-    <Float64 name="switch_d_s_2" valueReference="42" description="switch time 2 of d_s (s), Case 2 value 14.0" causality="parameter" variability="fixed" start="14.0" unit="s"/>
+    <Float64 name="a31" valueReference="23" description="k/J_m; plant parameter, preset classic" causality="parameter" variability="fixed" start="48.6" unit="1/s2"/>
+    <Float64 name="a33" valueReference="24" description="G/J_m (motor viscous friction); plant parameter, preset classic" causality="parameter" variability="fixed" start="1.25" unit="1/s"/>
+    <Float64 name="b" valueReference="25" description="k_tau/J_m (input gain); plant parameter, preset classic" causality="parameter" variability="fixed" start="21.6" unit="rad/(V.s2)"/>
+    <Float64 name="a41" valueReference="26" description="k/J_l; plant parameter, preset classic" causality="parameter" variability="fixed" start="19.5" unit="1/s2"/>
+    <Float64 name="c_g" valueReference="27" description="m g q/J_l (gravity coefficient); plant parameter, preset classic" causality="parameter" variability="fixed" start="3.33" unit="1/s2"/>
+    <Float64 name="k" valueReference="28" description="joint stiffness (reference of Delta k); plant parameter, preset classic" causality="parameter" variability="fixed" start="0.18" unit="N.m/rad"/>
+    <Float64 name="J_m" valueReference="29" description="motor inertia (reference of Delta J_m); plant parameter, preset classic" causality="parameter" variability="fixed" start="0.0037" unit="kg.m2"/>
+    <Float64 name="J_l" valueReference="30" description="link inertia (reference of Delta J_l); plant parameter, preset classic" causality="parameter" variability="fixed" start="0.0093" unit="kg.m2"/>
+    <Float64 name="switch_u_f_1" valueReference="31" description="switch time 1 of the actuator fault u_f (s), Case 2 value 2.0" causality="parameter" variability="fixed" start="2.0" unit="s"/>
+    <Float64 name="switch_u_f_2" valueReference="32" description="switch time 2 of the actuator fault u_f (s), Case 2 value 3.0" causality="parameter" variability="fixed" start="3.0" unit="s"/>
+    <Float64 name="switch_u_f_3" valueReference="33" description="switch time 3 of the actuator fault u_f (s), Case 2 value 14.0" causality="parameter" variability="fixed" start="14.0" unit="s"/>
+    <Float64 name="switch_d_m_1" valueReference="34" description="switch time 1 of the motor-side disturbance d_m (s), Case 2 value 8.0" causality="parameter" variability="fixed" start="8.0" unit="s"/>
+    <Float64 name="switch_d_m_2" valueReference="35" description="switch time 2 of the motor-side disturbance d_m (s), Case 2 value 10.0" causality="parameter" variability="fixed" start="10.0" unit="s"/>
+    <Float64 name="switch_d_l_1" valueReference="36" description="switch time 1 of the link-side disturbance d_l (s), Case 2 value 8.0" causality="parameter" variability="fixed" start="8.0" unit="s"/>
+    <Float64 name="switch_d_l_2" valueReference="37" description="switch time 2 of the link-side disturbance d_l (s), Case 2 value 13.0" causality="parameter" variability="fixed" start="13.0" unit="s"/>
+    <Float64 name="switch_d_l_3" valueReference="38" description="switch time 3 of the link-side disturbance d_l (s), Case 2 value 15.0" causality="parameter" variability="fixed" start="15.0" unit="s"/>
+    <Float64 name="switch_u_s_1" valueReference="39" description="switch time 1 of the sensor fault u_s (s), Case 2 value 4.0" causality="parameter" variability="fixed" start="4.0" unit="s"/>
+    <Float64 name="switch_u_s_2" valueReference="40" description="switch time 2 of the sensor fault u_s (s), Case 2 value 10.0" causality="parameter" variability="fixed" start="10.0" unit="s"/>
+    <Float64 name="switch_d_s_1" valueReference="41" description="switch time 1 of the output disturbance d_s (s), Case 2 value 9.0" causality="parameter" variability="fixed" start="9.0" unit="s"/>
+    <Float64 name="switch_d_s_2" valueReference="42" description="switch time 2 of the output disturbance d_s (s), Case 2 value 14.0" causality="parameter" variability="fixed" start="14.0" unit="s"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="1"/>

@@ -7,7 +7,7 @@
 #define casadi_int long long int
 
 #define MODEL_IDENTIFIER "sfjm_closed_loop"
-#define INSTANTIATION_TOKEN "{0bad563e-43f9-8481-65fc-3cb845f5440a}"
+#define INSTANTIATION_TOKEN "{6de21130-626c-ba56-3052-2e6ab4e723ec}"
 #define N_VR 46
 #define SZ_ARG 4
 #define SZ_RES 4
@@ -37,18 +37,18 @@
 #define VR_dk 19  /* dk */
 #define VR_dJ_m 20  /* dJ_m */
 #define VR_dJ_l 21  /* dJ_l */
-#define VR_xhat_theta_m 22  /* xhat_theta_m */
-#define VR_xhat_theta_l 23  /* xhat_theta_l */
-#define VR_xhat_w_m 24  /* xhat_w_m */
-#define VR_xhat_w_l 25  /* xhat_w_l */
-#define VR_vhat 26  /* vhat */
-#define VR_dhat_l 27  /* dhat_l */
-#define VR_uhat_s 28  /* uhat_s */
-#define VR_dhat_s 29  /* dhat_s */
-#define VR_int_s 30  /* int_s */
-#define VR_u_n 31  /* u_n */
-#define VR_k_xi_hat 32  /* k_xi_hat */
-#define VR_phi 33  /* phi */
+#define VR_z_theta_m_hat 22  /* z_theta_m_hat */
+#define VR_z_theta_l_hat 23  /* z_theta_l_hat */
+#define VR_z_w_m_hat 24  /* z_w_m_hat */
+#define VR_z_w_l_hat 25  /* z_w_l_hat */
+#define VR_z_v_hat 26  /* z_v_hat */
+#define VR_z_d_l_hat 27  /* z_d_l_hat */
+#define VR_z_u_s_hat 28  /* z_u_s_hat */
+#define VR_z_d_s_hat 29  /* z_d_s_hat */
+#define VR_z_int_s 30  /* z_int_s */
+#define VR_z_u_n 31  /* z_u_n */
+#define VR_z_k_xi_hat 32  /* z_k_xi_hat */
+#define VR_z_phi 33  /* z_phi */
 #define VR_switch_u_f_1 34  /* switch_u_f_1 */
 #define VR_switch_u_f_2 35  /* switch_u_f_2 */
 #define VR_switch_u_f_3 36  /* switch_u_f_3 */
@@ -86,18 +86,18 @@
     {"dk", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
     {"dJ_m", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
     {"dJ_l", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
-    {"xhat_theta_m", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
-    {"xhat_theta_l", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
-    {"xhat_w_m", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
-    {"xhat_w_l", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
-    {"vhat", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
-    {"dhat_l", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
-    {"uhat_s", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
-    {"dhat_s", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
-    {"int_s", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
-    {"u_n", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
-    {"k_xi_hat", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
-    {"phi", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
+    {"z_theta_m_hat", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
+    {"z_theta_l_hat", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
+    {"z_w_m_hat", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
+    {"z_w_l_hat", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
+    {"z_v_hat", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
+    {"z_d_l_hat", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
+    {"z_u_s_hat", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
+    {"z_d_s_hat", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
+    {"z_int_s", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
+    {"z_u_n", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
+    {"z_k_xi_hat", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
+    {"z_phi", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
     {"switch_u_f_1", TYPE_FLOAT64, Instantiated | InitializationMode, 2.0, "parameter, fixed"}, \
     {"switch_u_f_2", TYPE_FLOAT64, Instantiated | InitializationMode, 3.0, "parameter, fixed"}, \
     {"switch_u_f_3", TYPE_FLOAT64, Instantiated | InitializationMode, 14.0, "parameter, fixed"}, \

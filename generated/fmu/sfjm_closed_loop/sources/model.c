@@ -23,14 +23,14 @@ static Status model_initialize(ModelInstance *m) {
     m->arg[0] = &m->time;
     m->arg[1] = &m->v[VR_theta_m];
     m->arg[2] = &m->v[VR_switch_u_f_1];
-    m->res[0] = &m->v[VR_xhat_theta_m];
+    m->res[0] = &m->v[VR_z_theta_m_hat];
     return callCasadi(m, sfjm_fmu_cl_init, "sfjm_fmu_cl_init");
 }
 
 static Status model_update(ModelInstance *m) {
     m->arg[0] = &m->time;
     m->arg[1] = &m->v[VR_theta_m];
-    m->arg[2] = &m->v[VR_xhat_theta_m];
+    m->arg[2] = &m->v[VR_z_theta_m_hat];
     m->arg[3] = &m->v[VR_switch_u_f_1];
     m->res[0] = &m->v[VR_u];
     m->res[1] = &m->v[VR_y_theta_m];
@@ -44,7 +44,7 @@ static Status model_step(ModelInstance *m) {
     int i;
     m->arg[0] = &m->time;
     m->arg[1] = &m->v[VR_theta_m];
-    m->arg[2] = &m->v[VR_xhat_theta_m];
+    m->arg[2] = &m->v[VR_z_theta_m_hat];
     m->arg[3] = &m->v[VR_switch_u_f_1];
     m->res[0] = x_next;
     m->res[1] = z_next;
@@ -54,8 +54,11 @@ static Status model_step(ModelInstance *m) {
         m->v[VR_theta_m + i] = x_next[i];
     }
     for (i = 0; i < 12; i++) {
-        if (!isfinite(z_next[i])) { logError(m, "controller state %d is not finite at t = %g", i, m->time); return Error; }
-        m->v[VR_xhat_theta_m + i] = z_next[i];
+        if (!isfinite(z_next[i])) {
+            logError(m, "controller state %d is not finite at t = %g", i, m->time);
+            return Error;
+        }
+        m->v[VR_z_theta_m_hat + i] = z_next[i];
     }
     return OK;
 }

@@ -7,7 +7,7 @@
 #define casadi_int long long int
 
 #define MODEL_IDENTIFIER "sfjm_controller"
-#define INSTANTIATION_TOKEN "{9bc140ee-1aec-69e2-f2e0-ee7ea8177950}"
+#define INSTANTIATION_TOKEN "{0bacedce-99af-3d4c-9255-e4a98eec1c4c}"
 #define N_VR 39
 #define SZ_ARG 4
 #define SZ_RES 2
@@ -29,31 +29,31 @@
 #define VR_w_m_ref_dot 11  /* w_m_ref_dot */
 #define VR_w_l_ref_dot 12  /* w_l_ref_dot */
 #define VR_u 13  /* u */
-#define VR_xhat_theta_m 14  /* xhat_theta_m */
-#define VR_xhat_theta_l 15  /* xhat_theta_l */
-#define VR_xhat_w_m 16  /* xhat_w_m */
-#define VR_xhat_w_l 17  /* xhat_w_l */
-#define VR_vhat 18  /* vhat */
-#define VR_dhat_l 19  /* dhat_l */
-#define VR_uhat_s 20  /* uhat_s */
-#define VR_dhat_s 21  /* dhat_s */
-#define VR_int_s 22  /* int_s */
-#define VR_u_n 23  /* u_n */
-#define VR_k_xi_hat 24  /* k_xi_hat */
-#define VR_phi 25  /* phi */
+#define VR_z_theta_m_hat 14  /* z_theta_m_hat */
+#define VR_z_theta_l_hat 15  /* z_theta_l_hat */
+#define VR_z_w_m_hat 16  /* z_w_m_hat */
+#define VR_z_w_l_hat 17  /* z_w_l_hat */
+#define VR_z_v_hat 18  /* z_v_hat */
+#define VR_z_d_l_hat 19  /* z_d_l_hat */
+#define VR_z_u_s_hat 20  /* z_u_s_hat */
+#define VR_z_d_s_hat 21  /* z_d_s_hat */
+#define VR_z_int_s 22  /* z_int_s */
+#define VR_z_u_n 23  /* z_u_n */
+#define VR_z_k_xi_hat 24  /* z_k_xi_hat */
+#define VR_z_phi 25  /* z_phi */
 #define VR_init_from_y 26  /* init_from_y */
-#define VR_xhat_theta_m_start 27  /* xhat_theta_m_start */
-#define VR_xhat_theta_l_start 28  /* xhat_theta_l_start */
-#define VR_xhat_w_m_start 29  /* xhat_w_m_start */
-#define VR_xhat_w_l_start 30  /* xhat_w_l_start */
-#define VR_vhat_start 31  /* vhat_start */
-#define VR_dhat_l_start 32  /* dhat_l_start */
-#define VR_uhat_s_start 33  /* uhat_s_start */
-#define VR_dhat_s_start 34  /* dhat_s_start */
-#define VR_int_s_start 35  /* int_s_start */
-#define VR_u_n_start 36  /* u_n_start */
-#define VR_k_xi_hat_start 37  /* k_xi_hat_start */
-#define VR_phi_start 38  /* phi_start */
+#define VR_z_theta_m_hat_start 27  /* z_theta_m_hat_start */
+#define VR_z_theta_l_hat_start 28  /* z_theta_l_hat_start */
+#define VR_z_w_m_hat_start 29  /* z_w_m_hat_start */
+#define VR_z_w_l_hat_start 30  /* z_w_l_hat_start */
+#define VR_z_v_hat_start 31  /* z_v_hat_start */
+#define VR_z_d_l_hat_start 32  /* z_d_l_hat_start */
+#define VR_z_u_s_hat_start 33  /* z_u_s_hat_start */
+#define VR_z_d_s_hat_start 34  /* z_d_s_hat_start */
+#define VR_z_int_s_start 35  /* z_int_s_start */
+#define VR_z_u_n_start 36  /* z_u_n_start */
+#define VR_z_k_xi_hat_start 37  /* z_k_xi_hat_start */
+#define VR_z_phi_start 38  /* z_phi_start */
 
 /* variable table indexed by value reference: name, type, settable-in states, start */
 #define VAR_TABLE { \
@@ -71,31 +71,31 @@
     {"w_m_ref_dot", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.0, "input, continuous"}, \
     {"w_l_ref_dot", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.0, "input, continuous"}, \
     {"u", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
-    {"xhat_theta_m", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
-    {"xhat_theta_l", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
-    {"xhat_w_m", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
-    {"xhat_w_l", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
-    {"vhat", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
-    {"dhat_l", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
-    {"uhat_s", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
-    {"dhat_s", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
-    {"int_s", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
-    {"u_n", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
-    {"k_xi_hat", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
-    {"phi", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
+    {"z_theta_m_hat", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
+    {"z_theta_l_hat", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
+    {"z_w_m_hat", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
+    {"z_w_l_hat", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
+    {"z_v_hat", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
+    {"z_d_l_hat", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
+    {"z_u_s_hat", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
+    {"z_d_s_hat", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
+    {"z_int_s", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
+    {"z_u_n", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
+    {"z_k_xi_hat", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
+    {"z_phi", TYPE_FLOAT64, 0, 0.0, "output, continuous"}, \
     {"init_from_y", TYPE_BOOLEAN, Instantiated | InitializationMode, 1.0, "parameter, fixed"}, \
-    {"xhat_theta_m_start", TYPE_FLOAT64, Instantiated | InitializationMode, 0.0, "parameter, fixed"}, \
-    {"xhat_theta_l_start", TYPE_FLOAT64, Instantiated | InitializationMode, 0.0, "parameter, fixed"}, \
-    {"xhat_w_m_start", TYPE_FLOAT64, Instantiated | InitializationMode, 0.0, "parameter, fixed"}, \
-    {"xhat_w_l_start", TYPE_FLOAT64, Instantiated | InitializationMode, 0.0, "parameter, fixed"}, \
-    {"vhat_start", TYPE_FLOAT64, Instantiated | InitializationMode, 0.0, "parameter, fixed"}, \
-    {"dhat_l_start", TYPE_FLOAT64, Instantiated | InitializationMode, 0.0, "parameter, fixed"}, \
-    {"uhat_s_start", TYPE_FLOAT64, Instantiated | InitializationMode, 0.0, "parameter, fixed"}, \
-    {"dhat_s_start", TYPE_FLOAT64, Instantiated | InitializationMode, 0.0, "parameter, fixed"}, \
-    {"int_s_start", TYPE_FLOAT64, Instantiated | InitializationMode, 0.0, "parameter, fixed"}, \
-    {"u_n_start", TYPE_FLOAT64, Instantiated | InitializationMode, 0.0, "parameter, fixed"}, \
-    {"k_xi_hat_start", TYPE_FLOAT64, Instantiated | InitializationMode, 0.0, "parameter, fixed"}, \
-    {"phi_start", TYPE_FLOAT64, Instantiated | InitializationMode, 0.0, "parameter, fixed"}, \
+    {"z_theta_m_hat_start", TYPE_FLOAT64, Instantiated | InitializationMode, 0.0, "parameter, fixed"}, \
+    {"z_theta_l_hat_start", TYPE_FLOAT64, Instantiated | InitializationMode, 0.0, "parameter, fixed"}, \
+    {"z_w_m_hat_start", TYPE_FLOAT64, Instantiated | InitializationMode, 0.0, "parameter, fixed"}, \
+    {"z_w_l_hat_start", TYPE_FLOAT64, Instantiated | InitializationMode, 0.0, "parameter, fixed"}, \
+    {"z_v_hat_start", TYPE_FLOAT64, Instantiated | InitializationMode, 0.0, "parameter, fixed"}, \
+    {"z_d_l_hat_start", TYPE_FLOAT64, Instantiated | InitializationMode, 0.0, "parameter, fixed"}, \
+    {"z_u_s_hat_start", TYPE_FLOAT64, Instantiated | InitializationMode, 0.0, "parameter, fixed"}, \
+    {"z_d_s_hat_start", TYPE_FLOAT64, Instantiated | InitializationMode, 0.0, "parameter, fixed"}, \
+    {"z_int_s_start", TYPE_FLOAT64, Instantiated | InitializationMode, 0.0, "parameter, fixed"}, \
+    {"z_u_n_start", TYPE_FLOAT64, Instantiated | InitializationMode, 0.0, "parameter, fixed"}, \
+    {"z_k_xi_hat_start", TYPE_FLOAT64, Instantiated | InitializationMode, 0.0, "parameter, fixed"}, \
+    {"z_phi_start", TYPE_FLOAT64, Instantiated | InitializationMode, 0.0, "parameter, fixed"}, \
 }
 
 #endif

@@ -8,9 +8,9 @@ static Status model_initialize(ModelInstance *m) {
         m->arg[1] = &m->v[VR_theta_m_ref];
         m->res[0] = z0;
         if (callCasadi(m, sfjm_ctrl_init, "sfjm_ctrl_init") != OK) return Error;
-        for (i = 0; i < 12; i++) m->v[VR_xhat_theta_m + i] = z0[i];
+        for (i = 0; i < 12; i++) m->v[VR_z_theta_m_hat + i] = z0[i];
     } else {
-        for (i = 0; i < 12; i++) m->v[VR_xhat_theta_m + i] = m->v[VR_xhat_theta_m_start + i];
+        for (i = 0; i < 12; i++) m->v[VR_z_theta_m_hat + i] = m->v[VR_z_theta_m_hat_start + i];
     }
     return OK;
 }
@@ -18,7 +18,7 @@ static Status model_initialize(ModelInstance *m) {
 /* u = sfjm_ctrl_step(t, z, y, r).u with the current inputs */
 static Status model_update(ModelInstance *m) {
     m->arg[0] = &m->time;
-    m->arg[1] = &m->v[VR_xhat_theta_m];
+    m->arg[1] = &m->v[VR_z_theta_m_hat];
     m->arg[2] = &m->v[VR_y_theta_m];
     m->arg[3] = &m->v[VR_theta_m_ref];
     m->res[0] = &m->v[VR_u];
@@ -31,15 +31,18 @@ static Status model_step(ModelInstance *m) {
     double z_next[12];
     int i;
     m->arg[0] = &m->time;
-    m->arg[1] = &m->v[VR_xhat_theta_m];
+    m->arg[1] = &m->v[VR_z_theta_m_hat];
     m->arg[2] = &m->v[VR_y_theta_m];
     m->arg[3] = &m->v[VR_theta_m_ref];
     m->res[0] = &m->v[VR_u];
     m->res[1] = z_next;
     if (callCasadi(m, sfjm_ctrl_step, "sfjm_ctrl_step") != OK) return Error;
     for (i = 0; i < 12; i++) {
-        if (!isfinite(z_next[i])) { logError(m, "controller state %d is not finite at t = %g", i, m->time); return Error; }
-        m->v[VR_xhat_theta_m + i] = z_next[i];
+        if (!isfinite(z_next[i])) {
+            logError(m, "controller state %d is not finite at t = %g", i, m->time);
+            return Error;
+        }
+        m->v[VR_z_theta_m_hat + i] = z_next[i];
     }
     return OK;
 }

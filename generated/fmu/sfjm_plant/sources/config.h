@@ -7,7 +7,7 @@
 #define casadi_int long long int
 
 #define MODEL_IDENTIFIER "sfjm_plant"
-#define INSTANTIATION_TOKEN "{49acd245-6864-259a-065f-44535fc2aebf}"
+#define INSTANTIATION_TOKEN "{8d7607c4-5084-6dc0-13e6-25101065d3e3}"
 #define N_VR 31
 #define SZ_ARG 6
 #define SZ_RES 1

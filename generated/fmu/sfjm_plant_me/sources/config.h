@@ -7,7 +7,7 @@
 #define casadi_int long long int
 
 #define MODEL_IDENTIFIER "sfjm_plant_me"
-#define INSTANTIATION_TOKEN "{77655160-4dd3-0cd6-b022-ffc6f2e98dcc}"
+#define INSTANTIATION_TOKEN "{40ff025c-e7b8-5bf6-c005-46d36f57c555}"
 #define N_VR 43
 #define SZ_ARG 8
 #define SZ_RES 2
