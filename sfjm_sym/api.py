@@ -310,7 +310,12 @@ def simulate(
     dt: float = 1e-3,
     compiled: bool = False,
 ) -> SimulationResult:
-    """Simulate ``scenario`` in closed loop with ``scheme`` on ``params`` (fixed-step RK4).
+    """Simulate ``scenario`` in closed loop with ``scheme`` on ``params``.
+
+    The paper's scenarios (ideal sensor, unlimited actuator) run the continuous closed loop (RK4);
+    a scenario with a measurement chain (noise, quantization, delay) or an actuator limit runs the
+    sampled loop at ``dt`` (:func:`sfjm_sym.simulation.sampled_loop.simulate_sampled`).  Metrics are
+    on the true state.
 
     Parameters
     ----------
@@ -348,9 +353,8 @@ def simulate(
     >>> sorted(k for k in r.metrics if k.startswith("theta"))
     ['theta_l_max', 'theta_l_rms', 'theta_m_max', 'theta_m_rms']
     """
-    from sfjm_sym.simulation.schemes import make_scheme
-    from sfjm_sym.simulation.simulate import closed_loop, metrics
-    from sfjm_sym.simulation.simulate import simulate as run
+    from sfjm_sym.simulation.schemes import run_scheme
+    from sfjm_sym.simulation.simulate import metrics
 
     p = load_params(params)
     sc = load_scenario(scenario)
@@ -359,7 +363,7 @@ def simulate(
         kw["gains"] = _gains_arg(gains)
     if tuning is not None:
         kw["tuning"] = resolve_tuning(p, tuning)
-    traj = run(closed_loop(sc, p, make_scheme(scheme, p, **kw)), dt=dt, t_end=t_end, compiled=compiled)
+    traj = run_scheme(sc, scheme, p, compiled=compiled, dt=dt, t_end=t_end, **kw)
     return SimulationResult(traj.t, traj.data, traj.scheme, traj.scenario, traj.params, metrics(traj))
 
 

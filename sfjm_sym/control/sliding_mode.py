@@ -80,7 +80,11 @@ class ControllerConfig:
     switching : {"sign", "sat", "tanh"}
         Switching function of (52) (Remark 15); ``eps`` is the boundary layer of sat/tanh.
     u_max : float or None
-        Optional actuator limit |u| ≤ u_max (off for the paper reproduction).
+        Actuator limit |u| ≤ u_max (a scenario's ``[actuator]``; off for the paper reproduction): the law
+        outputs the clipped u, and every integrating state sees the applied u.
+    anti_windup : bool
+        With ``u_max``: conditional integration, i.e. ∫s̃, u_n (52) and k̂_ξ (53) stop integrating in the
+        direction that drives u further into the limit (they integrate freely otherwise).
     k_xi0, u_n0 : float
         Initial adaptive gain and initial u_n.
     surface_offset_rate : float
@@ -102,6 +106,7 @@ class ControllerConfig:
     u_n0: float = 0.0
     surface_offset_rate: float = 0.0
     zero_dynamics: tuple[float, float, float] | None = None
+    anti_windup: bool = True
 
     def __post_init__(self) -> None:
         for f in fields(self):
@@ -109,6 +114,10 @@ class ControllerConfig:
             if f.name == "switching":
                 if v not in ("sign", "sat", "tanh"):
                     raise ParameterError(f"switching={v!r}; valid: 'sign', 'sat', 'tanh'")
+                continue
+            if f.name == "anti_windup":
+                if not isinstance(v, bool):
+                    raise ParameterError(f"anti_windup={v!r}; valid: true, false")
                 continue
             if f.name == "zero_dynamics":
                 if v is not None:
@@ -254,10 +263,11 @@ def zero_dynamics_check(params: Params, lam_x: np.ndarray, n: int = 201) -> dict
 class SlidingModeLaw:
     """The control law as SX expressions of its inputs (see :func:`sliding_mode_law`)."""
 
-    u: cs.SX
+    u: cs.SX  # the applied input: (51), clipped to ±u_max if the config has a limit
     sigma: cs.SX
     s: cs.SX  # s̃ = λ·e − φ (= λ·e, the printed (48), when the offset is off)
     dstate: cs.SX  # d/dt [∫s̃, u_n, k̂, φ]
+    windup: tuple[Any, Any] | None = None  # (sign of u_cmd − u: +1 above, −1 below, 0 inside; λ·β2·B) or None
 
 
 def _switch(sigma: cs.SX, cfg: ControllerConfig) -> cs.SX:
@@ -301,19 +311,36 @@ def sliding_mode_law(
     s = lam @ e - phi  # (48), shifted by φ (E21)
     gain = cfg.beta2 * (lam @ edot_u)
     u = (u_n - cfg.beta1 * s - cfg.beta3 * I_s - cfg.beta2 * (lam @ edot_model0 + c * phi)) / gain  # (51)
+    windup = None
     if cfg.u_max is not None:
-        u = cs.fmin(cfg.u_max, cs.fmax(-cfg.u_max, u))
+        u_cmd = u
+        u = cs.fmin(cfg.u_max, cs.fmax(-cfg.u_max, u_cmd))
+        windup = (cs.sign(u_cmd - u), gain) if cfg.anti_windup else None
     sdot = lam @ (edot_model0 + edot_u * u + injection) + c * phi  # dφ/dt = −c φ
     sigma = cfg.beta1 * s + cfg.beta2 * sdot + cfg.beta3 * I_s  # (49) without the f_q term (E15)
-    return SlidingModeLaw(u=u, sigma=sigma, s=s, dstate=controller_state_derivative(s, sigma, cstate, cfg))
+    dstate = controller_state_derivative(s, sigma, cstate, cfg, windup)
+    return SlidingModeLaw(u=u, sigma=sigma, s=s, dstate=dstate, windup=windup)
 
 
-def controller_state_derivative(s: cs.SX, sigma: cs.SX, cstate: cs.SX, cfg: ControllerConfig) -> cs.SX:
-    """d/dt [∫s̃, u_n, k̂_ξ, φ] = [s̃, −(k̂+η) sw(σ) − k_a σ (52), γ|σ| outside |σ| ≤ ρ (53), (57), −c φ (E21)]."""
+def controller_state_derivative(
+    s: cs.SX, sigma: cs.SX, cstate: cs.SX, cfg: ControllerConfig, windup: tuple[Any, Any] | None = None
+) -> cs.SX:
+    """d/dt [∫s̃, u_n, k̂_ξ, φ] = [s̃, −(k̂+η) sw(σ) − k_a σ (52), γ|σ| outside |σ| ≤ ρ (53), (57), −c φ (E21)].
+
+    With ``windup = (d, g)`` (the law's saturation side d ∈ {−1, 0, 1} and input gain g = β2 λ·B of (51),
+    :attr:`SlidingModeLaw.windup`): conditional integration.  Since u = (u_n − β3 ∫s̃ − ...)/g, ∫s̃ stops
+    when d·(−β3/g)·s̃ > 0, u_n when d·u̇_n/g > 0, and k̂_ξ stops while u is at the limit (d ≠ 0).
+    """
     k_hat = cstate[2]
+    dI = s
     du_n = -(k_hat + cfg.eta) * _switch(sigma, cfg) - cfg.k_a * sigma  # (52)
     dk = cs.if_else(cs.fabs(sigma) > cfg.rho, cfg.gamma * cs.fabs(sigma), 0)  # (53), (57)
-    return cs.vertcat(s, du_n, dk, -cfg.surface_offset_rate * cstate[3])
+    if windup is not None:
+        d, g = windup
+        dI = cs.if_else(d * (-cfg.beta3 / g) * dI > 0, 0, dI)
+        du_n = cs.if_else(d * du_n / g > 0, 0, du_n)
+        dk = cs.if_else(d != 0, 0, dk)
+    return cs.vertcat(dI, du_n, dk, -cfg.surface_offset_rate * cstate[3])
 
 
 def controller_state0(lam_x: np.ndarray, cfg: ControllerConfig, e0: Any) -> Any:

@@ -45,6 +45,7 @@ class LQRIntegral:
     r: float = 1.0
     name: str = "lqr"
     nz: int = 1
+    u_max: float | None = None  #: actuator limit: u clipped, the integrator stops in the direction of the limit
 
     def gain(self) -> np.ndarray:
         """K = R⁻¹ Bᵀ P of the continuous-time Riccati equation (scipy)."""
@@ -63,7 +64,12 @@ class LQRIntegral:
         K = cs.DM(self.gain())
         e = y - refs[0]
         u = -(K[:, :4] @ e) - K[:, 4] * z[0]
-        return SchemeTerms(u=u, dz=e[1])
+        dz = e[1]
+        if self.u_max is not None:
+            u_cmd, u = u, cs.fmin(self.u_max, cs.fmax(-self.u_max, u))
+            # conditional integration: du/d∫e = −K_i, so stop when the integral pushes u further out
+            dz = cs.if_else(cs.sign(u_cmd - u) * (-K[:, 4]) * dz > 0, 0, dz)
+        return SchemeTerms(u=u, dz=dz)
 
 
 @dataclass
@@ -82,6 +88,7 @@ class ConventionalSMC:
     eps: float = 0.05
     name: str = "smc"
     nz: int = 0
+    u_max: float | None = None  #: actuator limit: u clipped (no integrating state to wind up)
 
     def z0(self, scenario: Scenario, params: Params) -> np.ndarray:
         """No state."""
@@ -97,4 +104,6 @@ class ConventionalSMC:
         Bv = cs.substitute(cs.jacobian(model.f_nominal, model.u), model.p, p)
         s = lam @ (y - refs[0])
         u = (lam @ refs[1] - lam @ f0 - self.K * cs.tanh(s / self.eps)) / (lam @ Bv)
+        if self.u_max is not None:
+            u = cs.fmin(self.u_max, cs.fmax(-self.u_max, u))
         return SchemeTerms(u=u, dz=cs.SX.zeros(0), extras={"s": s})

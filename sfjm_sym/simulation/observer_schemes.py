@@ -82,6 +82,10 @@ class ImplementableScheme:
         """:meth:`initial_state` at y(0) and x_r(0) of ``scenario``."""
         return self.initial_state(_y0(scenario), _x_r0(scenario, params))
 
+    def z0_from(self, y0: np.ndarray, scenario: Scenario, params: Params) -> np.ndarray:
+        """:meth:`initial_state` at the first *measured* sample ``y0`` (noisy, quantized) and x_r(0)."""
+        return self.initial_state(np.asarray(y0, dtype=float), _x_r0(scenario, params))
+
     def _parts(self, t: cs.SX, z: cs.SX, y: cs.SX, refs: tuple[cs.SX, ...]):
         model = default_model()
         obs = implementable_observer_function(self.L)
@@ -114,7 +118,7 @@ class ImplementableScheme:
         lam = cs.DM(surface_weights(self.params, self.config)).T
         # σ at the applied u (equal to law.sigma when u = law.u, e.g. when an actuator limit clips u)
         sigma = law.sigma + self.config.beta2 * (lam @ (dxh[:4] - obs(t, xh, y, law.u, p)[0][:4]))
-        return cs.vertcat(dxh, controller_state_derivative(law.s, sigma, cst, self.config))
+        return cs.vertcat(dxh, controller_state_derivative(law.s, sigma, cst, self.config, law.windup))
 
     def terms(self, t: cs.SX, z: cs.SX, y: cs.SX, refs: tuple[cs.SX, ...], oracle: dict[str, cs.SX]) -> SchemeTerms:
         """Observer rhs and the law (51)-(53), (57) on x̂ (continuous time)."""

@@ -10,6 +10,7 @@ scheme is designed rather than read from a gains file.
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -31,11 +32,11 @@ __all__ = ["SCHEMES", "make_scheme", "run_scheme"]
 def _baseline(name: str, cls: Callable[[Params], Any]) -> Callable[..., Any]:
     """Factory of a baseline: it has no gains file and no tuning, so either is an error, not ignored."""
 
-    def factory(params: Params, gains: Any = None, tuning: Any = None) -> Any:
+    def factory(params: Params, gains: Any = None, tuning: Any = None, u_max: float | None = None) -> Any:
         for opt, val in (("--gains", gains), ("--tuning", tuning)):
             if val is not None:
                 raise SfjmError(f"{opt} applies to the schemes 'implementable' and 'paper', not the baseline {name!r}")
-        return cls(params)
+        return cls(params, u_max=u_max)
 
     return factory
 
@@ -56,11 +57,21 @@ def _read_gains(gains: str | Mapping[str, Any], scheme: str, params: Params) -> 
     return data
 
 
+def _with_limit(tn: Tuning, u_max: float | None) -> Tuning:
+    """The tuning with the actuator limit ``u_max`` in its controller (None: the tuning's own)."""
+    if u_max is None or not np.isfinite(u_max):
+        return tn
+    return replace(tn, controller=replace(tn.controller, u_max=float(u_max)))
+
+
 def _implementable(
-    params: Params, gains: str | Mapping[str, Any] | None = None, tuning: Tuning | None = None
+    params: Params,
+    gains: str | Mapping[str, Any] | None = None,
+    tuning: Tuning | None = None,
+    u_max: float | None = None,
 ) -> ImplementableScheme:
     """The implementable scheme: L from the gains file ``gains``, else designed with the tuning's weights."""
-    tn = tuning or tuning_for(params)
+    tn = _with_limit(tuning or tuning_for(params), u_max)
 
     if gains is not None:
         L = np.asarray(_read_gains(gains, "implementable", params)["gains"]["L"], dtype=float)
@@ -69,9 +80,14 @@ def _implementable(
     return ImplementableScheme(params, L, tn.controller)
 
 
-def _paper(params: Params, gains: str | Mapping[str, Any] | None = None, tuning: Tuning | None = None) -> PaperScheme:
+def _paper(
+    params: Params,
+    gains: str | Mapping[str, Any] | None = None,
+    tuning: Tuning | None = None,
+    u_max: float | None = None,
+) -> PaperScheme:
     """The paper's scheme: H1, H2, L, P_a, P_w from the gains file ``gains``, else the salvage design."""
-    tn = tuning or tuning_for(params)
+    tn = _with_limit(tuning or tuning_for(params), u_max)
 
     if gains is not None:
         data = _read_gains(gains, "paper", params)
@@ -130,8 +146,9 @@ def make_scheme(name: str, params: Params, **kw: Any) -> Any:
     params : Params
         The plant parameters the scheme is built for.
     **kw
-        ``gains`` (path of a gains file) and ``tuning`` (a :class:`~sfjm_sym.control.tuning.Tuning`),
-        for ``implementable`` and ``paper`` only.
+        ``gains`` (path of a gains file, or its payload) and ``tuning`` (a
+        :class:`~sfjm_sym.control.tuning.Tuning`), for ``implementable`` and ``paper`` only;
+        ``u_max``: the actuator limit the scheme clips its command to (with anti-windup), any scheme.
 
     Returns
     -------
@@ -150,8 +167,22 @@ def make_scheme(name: str, params: Params, **kw: Any) -> Any:
     return factory(params, **kw)
 
 
-def run_scheme(scenario: Any, name: str, params: Params, *, compiled: bool = True, **kw: Any) -> Trajectory:
-    """Simulate ``scenario`` with scheme ``name`` on ``params`` (the compiled fixed-step closed loop).
+def run_scheme(
+    scenario: Any,
+    name: str,
+    params: Params,
+    *,
+    compiled: bool = True,
+    dt: float = 1e-3,
+    t_end: float | None = None,
+    **kw: Any,
+) -> Trajectory:
+    """Simulate ``scenario`` with scheme ``name`` on ``params``: the one simulation entry.
+
+    An ideal sensor and an unlimited actuator (the paper's scenarios) give the continuous closed
+    loop (controller ODE and plant integrated together, RK4, :func:`~sfjm_sym.simulation.simulate.simulate`);
+    a scenario with a ``[measurement]`` chain or an ``[actuator]`` limit runs the sampled loop of
+    :func:`~sfjm_sym.simulation.sampled_loop.simulate_sampled`, with the limit given to the scheme.
 
     Parameters
     ----------
@@ -162,7 +193,11 @@ def run_scheme(scenario: Any, name: str, params: Params, *, compiled: bool = Tru
     params : Params
         The plant parameters.
     compiled : bool
-        Run the closed loop as compiled C (:func:`~sfjm_sym.simulation.simulate.simulate`).
+        Run the closed loop as compiled C.
+    dt : float
+        Step (continuous loop) or sample period (sampled loop), s.
+    t_end : float, optional
+        Horizon (default: the scenario's).
     **kw
         ``gains``, ``tuning`` of :func:`make_scheme`.
 
@@ -171,4 +206,10 @@ def run_scheme(scenario: Any, name: str, params: Params, *, compiled: bool = Tru
     Trajectory
         The simulated run.
     """
-    return simulate(closed_loop(scenario, params, make_scheme(name, params, **kw)), compiled=compiled)
+    from sfjm_sym.simulation.sampled_loop import simulate_sampled
+
+    if scenario.measurement.ideal and not scenario.actuator.limited:
+        scheme = make_scheme(name, params, **kw)
+        return simulate(closed_loop(scenario, params, scheme), dt=dt, t_end=t_end, compiled=compiled)
+    scheme = make_scheme(name, params, u_max=scenario.actuator.u_max if scenario.actuator.limited else None, **kw)
+    return simulate_sampled(scenario, params, scheme, dt, t_end, compiled=compiled)

@@ -31,11 +31,13 @@ __all__ = [
     "SchemeTerms",
     "SimulationError",
     "Trajectory",
+    "check_finite",
     "closed_loop",
     "metrics",
     "simulate",
     "simulate_reference",
     "steps_of",
+    "truths",
 ]
 
 
@@ -83,12 +85,28 @@ class ClosedLoop:
     X0: np.ndarray
 
 
-def _truths(model: SFJMModel, x: cs.SX, w: cs.SX, p: cs.DM) -> dict[str, cs.SX]:
+def truths(model: SFJMModel, x: cs.SX, w: cs.SX, p: cs.DM) -> dict[str, cs.SX]:
+    """The true signals an estimate is compared with: x, w (by name) and v = d_m + b u_f (Remark 3).
+
+    Parameters
+    ----------
+    model : SFJMModel
+        The plant model.
+    x, w : SX
+        State and exogenous signals.
+    p : DM
+        Parameter vector.
+
+    Returns
+    -------
+    dict of str to SX
+        By the names of :mod:`sfjm_sym.core.layout`, plus ``v``.
+    """
     ex = {n: w[i] for i, n in enumerate(layout.W.names)}
-    truths: dict[str, cs.SX] = {n: x[i] for i, n in enumerate(layout.X.names)}
-    truths.update(ex)
-    truths["v"] = model.virtual_fault_expr(w, p)
-    return truths
+    out: dict[str, cs.SX] = {n: x[i] for i, n in enumerate(layout.X.names)}
+    out.update(ex)
+    out["v"] = model.virtual_fault_expr(w, p)
+    return out
 
 
 def closed_loop(scenario: Scenario, params: Params, scheme: Scheme, model: SFJMModel | None = None) -> ClosedLoop:
@@ -101,7 +119,7 @@ def closed_loop(scenario: Scenario, params: Params, scheme: Scheme, model: SFJMM
     w = scenario.exo_expr(t)
     refs = scenario.reference_expr(t, params, order=3)
     y = model.output_expr(x, w)
-    truths = _truths(model, x, w, p)
+    tr = truths(model, x, w, p)
     terms = scheme.terms(t, z, y, refs, {"x": x, "w": w})
     xdot = model.rhs_expr(x, terms.u, w, p)
     X = cs.vertcat(x, z)
@@ -114,11 +132,11 @@ def closed_loop(scenario: Scenario, params: Params, scheme: Scheme, model: SFJMM
     logged["u"] = terms.u
     for n, e in terms.estimates.items():
         logged[n + "_hat"] = e
-        if n in truths:
-            logged[n] = truths[n]
+        if n in tr:
+            logged[n] = tr[n]
     for n, i in ((n, i) for i, n in enumerate(layout.W.names)):
         logged.setdefault(n, w[i])
-    logged["v"] = truths["v"]
+    logged["v"] = tr["v"]
     logged.update(terms.extras)
     names = list(logged)
     outputs = cs.Function("sfjm_closed_loop_outputs", [t, X], [cs.vertcat(*logged.values())], ["t", "X"], ["out"])
@@ -135,6 +153,7 @@ class Trajectory:
     scheme: str
     scenario: str
     params: str
+    u_max: float = float("inf")  #: the actuator limit the run had (for the share of samples at the limit)
 
     def to_csv(self, path: Any) -> None:
         """Write ``t`` and every logged signal as CSV columns."""
@@ -150,7 +169,20 @@ def _rk4_step(cl: ClosedLoop, dt: float) -> cs.Function:
     return cs.Function("sfjm_rk4_step", [TX], [cs.vertcat(t + dt, Xn), cl.outputs(t, X)])
 
 
-def _check(traj: np.ndarray, t: np.ndarray, names: list[str], bound: float) -> None:
+def check_finite(traj: np.ndarray, t: np.ndarray, names: list[str], bound: float) -> None:
+    """Raise a :class:`SimulationError` naming the first time and signal that is NaN, inf or beyond ``bound``.
+
+    Parameters
+    ----------
+    traj : ndarray (n, m)
+        Logged signals, one row a sample.
+    t : ndarray (n,)
+        Sample times.
+    names : list of str
+        The m signal names.
+    bound : float
+        Largest magnitude accepted.
+    """
     bad = ~np.isfinite(traj) | (np.abs(traj) > bound)
     if bad.any():
         k, j = np.argwhere(bad)[0]
@@ -196,12 +228,12 @@ def simulate(
     TXn, outs = sim(np.concatenate([[0.0], cl.X0]))
     outs = np.array(outs.full()).T  # (n, nsignals) at t_k = k dt, k = 0..n-1
     t = np.arange(n) * dt
-    _check(outs, t, cl.names, bound)
+    check_finite(outs, t, cl.names, bound)
     final = np.array(TXn.full())[:, -1]
     last = np.array(cl.outputs(final[0], final[1:]).full()).ravel()
     outs = np.vstack([outs, last])
     t = np.append(t, final[0])
-    _check(outs, t, cl.names, bound)
+    check_finite(outs, t, cl.names, bound)
     return Trajectory(
         t, {nm: outs[:, i] for i, nm in enumerate(cl.names)}, cl.scheme.name, cl.scenario.name, cl.params.name
     )
@@ -232,9 +264,22 @@ def simulate_reference(
 
 
 def metrics(traj: Trajectory) -> dict[str, Any]:
-    """Tracking (RMS, max), estimation RMS per estimated signal, max |u| and a chattering index.
+    """Tracking (RMS, max) on the true state, effort, chattering, saturation and estimation RMS.
 
-    The chattering index is the total variation of u per second, Σ|u_{k+1} − u_k| / T.
+    ``u_max`` is max |u| (V), ``u_rms`` the RMS of u, ``u_tv`` the total variation of u per second
+    Σ|u_{k+1} − u_k| / T (the chattering index), ``sat_fraction`` the share of samples with |u| at the
+    actuator limit (0 without one).
+
+    Parameters
+    ----------
+    traj : Trajectory
+        A run (continuous or sampled).
+
+    Returns
+    -------
+    dict
+        ``<x>_rms``, ``<x>_max`` per state, ``u_max``, ``u_rms``, ``u_tv``, ``sat_fraction`` and
+        ``estimation_rms`` (name → RMS error of each estimate).
     """
     d = traj.data
     out: dict[str, Any] = {}
@@ -242,9 +287,13 @@ def metrics(traj: Trajectory) -> dict[str, Any]:
         e = d[n] - d[n + "_ref"]
         out[f"{n}_rms"] = float(np.sqrt(np.mean(e**2)))
         out[f"{n}_max"] = float(np.max(np.abs(e)))
-    out["u_max"] = float(np.max(np.abs(d["u"])))
+    u = d["u"]
+    out["u_max"] = float(np.max(np.abs(u)))
+    out["u_rms"] = float(np.sqrt(np.mean(u**2)))
     T = traj.t[-1] - traj.t[0]
-    out["chattering"] = float(np.sum(np.abs(np.diff(d["u"]))) / T) if T > 0 else 0.0
+    out["u_tv"] = float(np.sum(np.abs(np.diff(u))) / T) if T > 0 else 0.0
+    limited = np.isfinite(traj.u_max)
+    out["sat_fraction"] = float(np.mean(np.abs(u) >= traj.u_max * (1 - 1e-12))) if limited else 0.0
     est = {}
     for n in d:
         if n.endswith("_hat") and n[:-4] in d:
