@@ -1,0 +1,135 @@
+"""Real sensors and a real motor driver (scenario tables [measurement], [actuator]; simulation.sampled_loop)."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+import sfjm_sym as sj
+from sfjm_sym.scenarios.sensing import Actuator, Measurement
+from sfjm_sym.simulation.simulate import metrics
+
+
+def _with(name: str, **tables) -> sj.Scenario:
+    d = sj.load_scenario(name).to_dict()
+    d.update(name=f"{name}-test", **tables)
+    return sj.load_scenario(d)
+
+
+SENSOR = {
+    "seed": 7,
+    "delay_samples": 1,
+    "noise": {"theta_m": 1e-3, "theta_l": 1e-3, "w_m": 1e-2, "w_l": 1e-2},
+    "quantization": {"theta_m": 1.534e-3, "theta_l": 1.534e-3},
+}
+
+
+def test_same_seed_same_run_other_seed_other_run():
+    sc = _with("case2-consistent", measurement=SENSOR, t_end=2.0)
+    other = _with("case2-consistent", measurement={**SENSOR, "seed": 8}, t_end=2.0)
+    a, b = (sj.simulate(sc, "classic", t_end=2.0) for _ in range(2))
+    c = sj.simulate(other, "classic", t_end=2.0)
+    assert a.metrics == b.metrics
+    np.testing.assert_array_equal(a["u"], b["u"])
+    assert a.metrics["theta_l_rms"] != c.metrics["theta_l_rms"]
+
+
+@pytest.mark.parametrize("sigma", [1e-3, 2.5e-2])
+def test_noise_standard_deviation_within_5_percent(sigma):
+    m = Measurement(seed=3, noise={"w_l": sigma, "theta_m": 2 * sigma})
+    n = m.noise_samples(20_000)
+    assert abs(n[:, 3].std() / sigma - 1) < 0.05 and abs(n[:, 0].std() / (2 * sigma) - 1) < 0.05
+    assert abs(n[:, 3].mean()) < 4 * sigma / np.sqrt(20_000) and np.all(n[:, 1] == 0)
+
+
+@pytest.mark.parametrize("delay", [0, 1, 3])
+def test_measurement_chain_in_the_loop(delay):
+    """The logged measurement (what the controller used) equals quantize(true angle + noise) `delay` samples
+    earlier, on the quantization grid; velocities pass with their noise."""
+    meas = {**SENSOR, "delay_samples": delay}
+    sc = _with("case1-corrected", measurement=meas, t_end=0.5)
+    r = sj.simulate(sc, "classic", "lqr", t_end=0.5)
+    q = 1.534e-3
+    noise = sc.measurement.noise_samples(len(r.t))
+    for i, ch in enumerate(("theta_m", "theta_l")):
+        y = r[f"y_{ch}"]
+        np.testing.assert_allclose(y / q, np.round(y / q), atol=1e-9)  # on the grid
+        expect = q * np.floor((r[ch] + noise[:, i]) / q + 0.5)
+        np.testing.assert_array_equal(y[delay:], expect[: len(expect) - delay])
+        assert np.all(y[:delay] == expect[0])  # the first measurement stands for the samples before it
+    w = r["y_w_l"][delay:]
+    np.testing.assert_allclose(w, (r["w_l"] + noise[:, 3])[: len(r.t) - delay], rtol=0, atol=1e-12)
+
+
+def test_velocity_by_backward_difference():
+    meas = {"seed": 1, "velocity": "difference", "quantization": {"theta_m": 1e-3, "theta_l": 1e-3}}
+    r = sj.simulate(_with("case1-corrected", measurement=meas, t_end=0.2), "classic", "lqr", t_end=0.2)
+    np.testing.assert_allclose(r["y_w_m"][1:], np.diff(r["y_theta_m"]) / 1e-3, atol=1e-9)
+    assert r["y_w_m"][0] == 0.0
+
+
+@pytest.mark.parametrize(
+    "table,needle",
+    [
+        ({"measurement": {"noise": {"theta_m": -1e-3}}}, "measurement.noise.theta_m"),
+        ({"measurement": {"quantization": {"theta_l": 0.0}}}, "measurement.quantization.theta_l"),
+        ({"measurement": {"quantization": {"w_m": 1e-3}}}, "unknown channel"),
+        ({"measurement": {"delay_samples": 1.5}}, "measurement.delay_samples"),
+        ({"measurement": {"delay_samples": -1}}, "measurement.delay_samples"),
+        ({"measurement": {"velocity": "guess"}}, "measurement.velocity"),
+        ({"measurement": {"sigma": 1}}, "measurement.sigma: unknown key"),
+        ({"actuator": {"u_max": 0}}, "actuator.u_max"),
+        ({"actuator": {"u_min": -1}}, "actuator.u_min: unknown key"),
+    ],
+)
+def test_bad_tables_are_one_line(table, needle):
+    with pytest.raises(sj.SfjmError, match=needle) as exc:
+        _with("case1-corrected", **table)
+    assert "\n" not in str(exc.value)
+
+
+def test_tables_round_trip():
+    sc = sj.load_scenario("case2-realistic")
+    assert sc.measurement == Measurement(**SENSOR) and sc.actuator == Actuator(12.0)
+    assert sj.load_scenario(sc.to_dict()) == sc
+
+
+def test_ideal_tables_keep_the_continuous_loop():
+    """The paper's scenarios are untouched: an ideal sensor and no limit run the continuous closed loop."""
+    sc = sj.load_scenario("case2-consistent")
+    assert sc.measurement.ideal and not sc.actuator.limited
+
+
+@pytest.fixture(scope="module")
+def realistic():
+    return {s: sj.simulate("case2-realistic", "classic", s, compiled=True) for s in ("implementable", "lqr", "smc")}
+
+
+def test_case2_realistic_tracks_within_1_5x_of_noise_free(realistic):
+    clean = sj.simulate("case2-consistent", "classic", compiled=True).metrics
+    m = realistic["implementable"].metrics
+    assert m["theta_m_rms"] <= 1.5 * clean["theta_m_rms"] and m["theta_l_rms"] <= 1.5 * clean["theta_l_rms"]
+    for r in realistic.values():
+        assert np.max(np.abs(r["u"])) <= 12.0
+        assert {"u_rms", "u_tv", "sat_fraction"} <= set(r.metrics)
+    # the effort and chattering metrics by hand
+    u, t = realistic["lqr"]["u"], realistic["lqr"].t
+    assert realistic["lqr"].metrics["u_tv"] == pytest.approx(np.abs(np.diff(u)).sum() / (t[-1] - t[0]), rel=1e-12)
+    assert realistic["lqr"].metrics["sat_fraction"] == pytest.approx(np.mean(np.abs(u) >= 12.0 * (1 - 1e-12)))
+    assert realistic["lqr"].metrics["sat_fraction"] > 0  # LQR-I hits the 12-V limit on Case 2
+
+
+def test_anti_windup_reduces_the_overshoot_when_saturating():
+    """A 0.5-V driver on Case 2 (u at the limit a third of the time): without conditional integration the
+    integrators of the sliding-mode law wind up and the link is lost; with it the error stays below 0.5 rad."""
+    sc = _with("case2-consistent", actuator={"u_max": 0.5})
+    tn = sj.tuning_for(sj.preset("classic"))
+    off = dataclasses.replace(tn, controller=dataclasses.replace(tn.controller, anti_windup=False))
+    with_aw = sj.simulate(sc, "classic", tuning=tn, compiled=True)
+    without = sj.simulate(sc, "classic", tuning=off, compiled=True)
+    assert with_aw.metrics["sat_fraction"] > 0.2 and np.max(np.abs(with_aw["u"])) <= 0.5
+    e_with = np.max(np.abs(with_aw["theta_l"] - with_aw["theta_l_ref"]))
+    e_without = np.max(np.abs(without["theta_l"] - without["theta_l_ref"]))
+    assert e_with < 0.5 < 10 * e_with < e_without
