@@ -6,13 +6,13 @@ import pytest
 from sfjm_sym.analysis.held_out import case1_at
 from sfjm_sym.control.sliding_mode import zero_dynamics_gains
 from sfjm_sym.core.errors import SfjmError
-from sfjm_sym.design.implementable import design_implementable
-from sfjm_sym.design.lmi import PRINTED_GAINS, observer_matrices, tau_bound_theorem3
 from sfjm_sym.embedded.registry import embedded_set
 from sfjm_sym.model.params import preset
 from sfjm_sym.model.plant import SFJMModel, default_model
 from sfjm_sym.observers.open_loop import open_loop_run
 from sfjm_sym.structure.transform import theorem1
+from sfjm_sym.synthesis.implementable import design_implementable
+from sfjm_sym.synthesis.lmi import PRINTED_GAINS, observer_matrices, tau_bound_theorem3
 
 P = preset("classic")
 L = np.zeros((8, 4))
