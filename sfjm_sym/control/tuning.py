@@ -22,9 +22,10 @@ import numpy as np
 
 from sfjm_sym.control.sliding_mode import ControllerConfig, surface_weights
 from sfjm_sym.core.errors import ParameterError
+from sfjm_sym.core.validation import finite_numbers
 from sfjm_sym.model.params import Params
 
-__all__ = ["DEFAULT_TUNING", "TUNINGS", "Tuning", "load_tuning", "tuning_for"]
+__all__ = ["DEFAULT_TUNING", "TUNINGS", "Tuning", "load_tuning", "noise_weights", "tuning_for"]
 
 
 @dataclass(frozen=True)
@@ -38,6 +39,10 @@ class Tuning:
         Riccati LMI (:func:`sfjm_sym.synthesis.implementable.design_implementable`).
     observer_decay : float
         Certified decay rate α of the implementable observer.
+    observer_noise_scale : 4 floats
+        Noise level s_i of (θ_m, θ_l, w_m, w_l) at which the implementable observer's measurement weight
+        r_i = 1 + (σ_i/s_i)² doubles (:func:`noise_weights`; σ from a scenario's ``[measurement.noise]``,
+        0 without one: R = I).  The default is the realistic rig's σ/√10 (docs/observer.md, "Noise").
     controller : ControllerConfig
         λ (through ω or the zero-dynamics cubic), k_a, η, γ, ρ, switching of (48)-(53), (57), the
         surface offset rate (E21);
@@ -52,6 +57,7 @@ class Tuning:
 
     observer_weights: tuple[float, ...] = (10.0, 10.0, 2.0, 2.0, 1e6, 1e4, 5e5, 1e5)
     observer_decay: float = 0.05
+    observer_noise_scale: tuple[float, ...] = (3.16e-4, 3.16e-4, 3.16e-3, 3.16e-3)
     # zero dynamics (s + 45)(s² + 7.2 s + 39): poles −45, −3.6 ± 5.1j (docs/tuning.md)
     controller: ControllerConfig = field(
         default_factory=lambda: ControllerConfig(
@@ -71,6 +77,13 @@ class Tuning:
         if len(w) != 8 or not all(isinstance(v, (int, float)) and np.isfinite(v) and v > 0 for v in w):
             raise ParameterError(f"observer_weights={self.observer_weights!r} must be 8 finite numbers > 0")
         object.__setattr__(self, "observer_weights", tuple(float(v) for v in w))
+        object.__setattr__(
+            self,
+            "observer_noise_scale",
+            finite_numbers(
+                self.observer_noise_scale, "tuning observer_noise_scale", 4, positive=True, error=ParameterError
+            ),
+        )
         for name in ("observer_decay", "paper_decay", "f_star", "d_star", "tau", "w_delta", "alpha_c"):
             v = getattr(self, name)
             if (
@@ -145,6 +158,29 @@ def tuning_for(params: Params) -> Tuning:
     True
     """
     return TUNINGS[params.tuning_base or DEFAULT_TUNING]
+
+
+def noise_weights(sigma: Any, scale: Any) -> tuple[float, ...]:
+    """Measurement weights r_i = 1 + (σ_i/s_i)² of the implementable observer's design from the noise σ.
+
+    Parameters
+    ----------
+    sigma : 4 floats
+        Noise standard deviations of (θ_m, θ_l, w_m, w_l) (a scenario's ``Measurement.sigma``).
+    scale : 4 floats
+        :attr:`Tuning.observer_noise_scale`.
+
+    Returns
+    -------
+    tuple of 4 floats
+        The diagonal of R (1 where a channel is noise-free: the design of the paper's scenarios).
+
+    Examples
+    --------
+    >>> noise_weights((1e-3, 0.0, 0.0, 0.0), (1e-3, 1.0, 1.0, 1.0))
+    (2.0, 1.0, 1.0, 1.0)
+    """
+    return tuple(1.0 + (float(s) / float(c)) ** 2 for s, c in zip(sigma, scale, strict=True))
 
 
 def load_tuning(path: str | Path, base: Tuning | None = None, params: Params | None = None) -> Tuning:

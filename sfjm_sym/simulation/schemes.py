@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from sfjm_sym.control.tuning import Tuning, tuning_for
+from sfjm_sym.control.tuning import Tuning, noise_weights, tuning_for
 from sfjm_sym.core.errors import SfjmError
 from sfjm_sym.model.params import Params
 from sfjm_sym.observers.paper import PaperObserverGains
@@ -32,7 +32,9 @@ __all__ = ["SCHEMES", "make_scheme", "run_scheme"]
 def _baseline(name: str, cls: Callable[[Params], Any]) -> Callable[..., Any]:
     """Factory of a baseline: it has no gains file and no tuning, so either is an error, not ignored."""
 
-    def factory(params: Params, gains: Any = None, tuning: Any = None, u_max: float | None = None) -> Any:
+    def factory(
+        params: Params, gains: Any = None, tuning: Any = None, u_max: float | None = None, noise: Any = None
+    ) -> Any:
         for opt, val in (("--gains", gains), ("--tuning", tuning)):
             if val is not None:
                 raise SfjmError(f"{opt} applies to the schemes 'implementable' and 'paper', not the baseline {name!r}")
@@ -69,14 +71,17 @@ def _implementable(
     gains: str | Mapping[str, Any] | None = None,
     tuning: Tuning | None = None,
     u_max: float | None = None,
+    noise: tuple[float, ...] | None = None,
 ) -> ImplementableScheme:
-    """The implementable scheme: L from the gains file ``gains``, else designed with the tuning's weights."""
+    """The implementable scheme: L from the gains file ``gains``, else designed with the tuning's weights
+    (and, with the sensor noise σ ``noise``, the measurement weights :func:`~sfjm_sym.control.tuning.noise_weights`)."""
     tn = _with_limit(tuning or tuning_for(params), u_max)
 
     if gains is not None:
         L = np.asarray(_read_gains(gains, "implementable", params)["gains"]["L"], dtype=float)
     else:
-        L = design_implementable(params, tn.observer_decay, weights=tn.observer_weights).L
+        r = None if noise is None or not any(noise) else noise_weights(noise, tn.observer_noise_scale)
+        L = design_implementable(params, tn.observer_decay, weights=tn.observer_weights, noise_weights=r).L
     return ImplementableScheme(params, L, tn.controller)
 
 
@@ -85,6 +90,7 @@ def _paper(
     gains: str | Mapping[str, Any] | None = None,
     tuning: Tuning | None = None,
     u_max: float | None = None,
+    noise: tuple[float, ...] | None = None,
 ) -> PaperScheme:
     """The paper's scheme: H1, H2, L, P_a, P_w from the gains file ``gains``, else the salvage design."""
     tn = _with_limit(tuning or tuning_for(params), u_max)
@@ -148,7 +154,9 @@ def make_scheme(name: str, params: Params, **kw: Any) -> Any:
     **kw
         ``gains`` (path of a gains file, or its payload) and ``tuning`` (a
         :class:`~sfjm_sym.control.tuning.Tuning`), for ``implementable`` and ``paper`` only;
-        ``u_max``: the actuator limit the scheme clips its command to (with anti-windup), any scheme.
+        ``u_max``: the actuator limit the scheme clips its command to (with anti-windup), any scheme;
+        ``noise``: the sensor noise σ (4 values) the implementable observer is designed for (the
+        paper scheme's design and the baselines take no noise model: their gains stay).
 
     Returns
     -------
@@ -211,5 +219,6 @@ def run_scheme(
     if scenario.measurement.ideal and not scenario.actuator.limited:
         scheme = make_scheme(name, params, **kw)
         return simulate(closed_loop(scenario, params, scheme), dt=dt, t_end=t_end, compiled=compiled)
-    scheme = make_scheme(name, params, u_max=scenario.actuator.u_max if scenario.actuator.limited else None, **kw)
+    limit = scenario.actuator.u_max if scenario.actuator.limited else None
+    scheme = make_scheme(name, params, u_max=limit, noise=scenario.measurement.sigma, **kw)
     return simulate_sampled(scenario, params, scheme, dt, t_end, compiled=compiled)

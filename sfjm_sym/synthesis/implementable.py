@@ -24,6 +24,7 @@ gains-file checker) need neither.
 
 from __future__ import annotations
 
+import dataclasses
 import time
 import warnings
 from dataclasses import dataclass
@@ -92,7 +93,12 @@ class ImplDesign:
 
 
 def design_implementable(
-    params: Params, decay: float | None = None, *, weights: tuple[float, ...] | None = None, margin: float = 1e-4
+    params: Params,
+    decay: float | None = None,
+    *,
+    weights: tuple[float, ...] | None = None,
+    margin: float = 1e-4,
+    noise_weights: tuple[float, ...] | None = None,
 ) -> ImplDesign:
     """Design the implementable observer (LMI form of the Riccati design, Clarabel).
 
@@ -105,6 +111,10 @@ def design_implementable(
         Process weights of (θ_m, θ_l, w_m, w_l, v, d_l, u_s, d_s).
     margin : float
         Relative strictness margin of the decay LMI (see :func:`decay_lmi_normalized_max_eig`).
+    noise_weights : 4 floats > 0, optional
+        Measurement weights R = diag(r) of (θ_m, θ_l, w_m, w_l) (default R = I): the design is that of
+        the whitened outputs R^(-1/2) y, so L = X⁻¹ Cᵀ R⁻¹ trusts a channel less the larger its r
+        (:func:`sfjm_sym.control.tuning.noise_weights` maps a scenario's noise σ to r).
 
     Raises
     ------
@@ -121,7 +131,13 @@ def design_implementable(
     decay = finite_number(decay, "decay", positive=True)
     margin = finite_number(margin, "margin", positive=True)
     w = finite_numbers(weights, "weights", 8, positive=True, expected="8 finite numbers > 0 (x (4), v, d_l, u_s, d_s)")
-    m = impl_matrices(params)
+    r = (1.0,) * 4 if noise_weights is None else noise_weights
+    r = finite_numbers(
+        r, "noise_weights", 4, positive=True, expected="4 finite numbers > 0 (theta_m, theta_l, w_m, w_l)"
+    )
+    m0 = impl_matrices(params)
+    Rih = np.diag(1.0 / np.sqrt(np.asarray(r, dtype=float)))  # R^(-1/2)
+    m = dataclasses.replace(m0, C=Rih @ m0.C)  # the whitened outputs
     # Preconditioning only: X = D X̃ D with D = diag(Σ_ii^(-1/2)) from the ARE of the same weights
     # (the LMIs below are congruent to the ones in the docstring; the result is re-checked in
     # original coordinates in numpy).
@@ -163,9 +179,9 @@ def design_implementable(
         )
     Xs = cast(np.ndarray, Xv.value)  # set: the status is optimal
     X = D @ (0.5 * (Xs + Xs.T)) @ D
-    L = np.linalg.solve(X, m.C.T)
+    L = np.linalg.solve(X, m.C.T) @ Rih  # X⁻¹ Cᵀ R⁻¹ in the original outputs
     e = 0.0
-    worst = decay_lmi_normalized_max_eig(m, X, L, decay, e)
+    worst = decay_lmi_normalized_max_eig(m0, X, L, decay, e)
     if worst > -margin or np.min(np.linalg.eigvalsh(X)) <= 0:
         raise InfeasibleDesign(
             f"implementable design (decay={decay}): numpy re-check of the decay LMI gives max eigenvalue "
