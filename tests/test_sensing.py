@@ -133,3 +133,41 @@ def test_anti_windup_reduces_the_overshoot_when_saturating():
     e_with = np.max(np.abs(with_aw["theta_l"] - with_aw["theta_l_ref"]))
     e_without = np.max(np.abs(without["theta_l"] - without["theta_l_ref"]))
     assert e_with < 0.5 < 10 * e_with < e_without
+
+
+def test_noise_aware_design_is_the_kalman_form_of_the_weights():
+    """R = I gives the noise-free design exactly; any R gives L = X^-1 C^T R^-1 with the certified X (numpy),
+    a stable error matrix, and a gain that shrinks as the noise grows."""
+    from sfjm_sym.observers.implementable import impl_matrices
+    from sfjm_sym.synthesis.implementable import design_implementable
+
+    p = sj.preset("classic")
+    tn = sj.tuning_for(p)
+    base = design_implementable(p, tn.observer_decay, weights=tn.observer_weights)
+    same = design_implementable(p, tn.observer_decay, weights=tn.observer_weights, noise_weights=(1.0,) * 4)
+    np.testing.assert_array_equal(same.L, base.L)
+    C = impl_matrices(p).C
+    norms = [np.linalg.norm(base.L, 2)]
+    for r in ((2.0, 2.0, 2.0, 2.0), (11.0, 11.0, 11.0, 11.0), (101.0, 101.0, 11.0, 11.0)):
+        d = design_implementable(p, tn.observer_decay, weights=tn.observer_weights, noise_weights=r)
+        np.testing.assert_allclose(d.L, np.linalg.solve(d.X, C.T) @ np.diag(1 / np.asarray(r)), rtol=1e-9, atol=1e-9)
+        assert np.max(np.linalg.eigvals(d.error_matrix()).real) < -tn.observer_decay
+        norms.append(np.linalg.norm(d.L, 2))
+    assert norms == sorted(norms, reverse=True)
+
+
+def test_noise_aware_design_trades_tracking_for_less_chattering():
+    """On case2-realistic the noise-aware observer (the default) chatters less than the R = I design, at a
+    tracking cost that stays inside 1.5x of the noise-free run (docs/observer.md, 'Noise')."""
+    from sfjm_sym.simulation.observer_schemes import ImplementableScheme
+    from sfjm_sym.simulation.sampled_loop import simulate_sampled
+    from sfjm_sym.simulation.schemes import make_scheme
+
+    p, sc = sj.preset("classic"), sj.load_scenario("case2-realistic")
+    aware = make_scheme("implementable", p, u_max=12.0, noise=sc.measurement.sigma)
+    plain = make_scheme("implementable", p, u_max=12.0)
+    assert isinstance(aware, ImplementableScheme) and np.linalg.norm(aware.L, 2) < 0.5 * np.linalg.norm(plain.L, 2)
+    ma = metrics(simulate_sampled(sc, p, aware, compiled=True))
+    mp = metrics(simulate_sampled(sc, p, plain, compiled=True))
+    assert ma["u_tv"] < 0.9 * mp["u_tv"]
+    assert mp["theta_l_rms"] < ma["theta_l_rms"] < 1.5 * 0.105

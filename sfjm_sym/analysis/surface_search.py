@@ -238,6 +238,8 @@ def search_surface(
 
 
 def _toml_value(v: Any) -> str:
+    if isinstance(v, bool):
+        return "true" if v else "false"
     if isinstance(v, str):
         return json.dumps(v)  # a TOML basic string
     if isinstance(v, (tuple, list)):

@@ -29,7 +29,7 @@ from sfjm_sym.synthesis.lmi import salvage_design
 __all__ = ["SCHEMES", "make_scheme", "run_scheme"]
 
 
-def _baseline(name: str, cls: Callable[[Params], Any]) -> Callable[..., Any]:
+def _baseline(name: str, cls: Callable[..., Any]) -> Callable[..., Any]:
     """Factory of a baseline: it has no gains file and no tuning, so either is an error, not ignored."""
 
     def factory(
