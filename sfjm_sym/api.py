@@ -206,7 +206,7 @@ def design(
     >>> import sfjm_sym as sj
     >>> g = sj.design("classic")
     >>> g.matrices["L"].shape, g.certificate["status"]
-    ((8, 4), 'certified')
+    ((8, 4), 'optimal')
     """
     from sfjm_sym.core.validation import finite_number
     from sfjm_sym.synthesis.payload import design_payload

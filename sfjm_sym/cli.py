@@ -35,7 +35,7 @@ designs, simulations, embedded C and FMUs.
 Every command runs on the parameter set "classic" unless --params names another: classic is the
 benchmark plant (a41 = 19.5) the shipped tuning and the generated C are made for; "printed" is
 the paper's Sec. IV matrix (a41 = 1.95, the soft spring), "table1" its Table 1 physics.
-Run `sfjm COMMAND --help` for a command's options."""
+Run "sfjm COMMAND --help" for the options of a command."""
 
 _PARAMS_HELP = (
     f"parameter preset ({', '.join(PRESETS)}) or a .toml/.json parameter file (default: {DEFAULT_PARAMS}; "

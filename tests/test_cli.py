@@ -148,3 +148,78 @@ def test_codegen_and_fmu_out_checked(tmp_path):
         r = sfjm(*cmd)
         assert r.returncode == 2 and ("--out" in r.stderr or "cannot create" in r.stderr), (cmd, r.stderr)
         assert "Traceback" not in r.stderr
+
+
+def test_help_is_plain_text_and_names_every_command():
+    r = sfjm("--help")
+    assert r.returncode == 0
+    assert "``" not in r.stdout and ":mod:" not in r.stdout and ":func:" not in r.stdout
+    for cmd in ("verify", "diagnose", "design", "scenarios", "simulate", "codegen", "fmu", "tune-surface", "reproduce"):
+        assert f"\n    {cmd}" in r.stdout, cmd
+    assert '"classic"' in r.stdout  # the one default parameter set, and why
+    import sfjm_sym
+
+    v = sfjm("--version")
+    assert v.returncode == 0 and v.stdout.strip() == f"sfjm-sym {sfjm_sym.__version__}"
+
+
+@pytest.mark.parametrize(
+    "args,needle",
+    [
+        (("design", "--scheme", "nosuch"), "invalid choice: 'nosuch'"),
+        (("simulate", "case1-printed", "--scheme", "nosuch"), "invalid choice: 'nosuch'"),
+        ((), "required: COMMAND"),
+        (("nosuch",), "invalid choice: 'nosuch'"),
+        (("simulate",), "required: scenario"),
+        (("verify", "--bogus"), "unrecognized arguments: --bogus"),
+        (("design", "--decay", "x"), "invalid float value: 'x'"),
+    ],
+)
+def test_every_usage_error_is_one_line_exit_2(args, needle):
+    r = sfjm(*args)
+    assert r.returncode == 2, r.stderr
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("sfjm: error:") and needle in lines[0], r.stderr
+
+
+def test_one_default_parameter_set_for_every_command():
+    from sfjm_sym.cli import DEFAULT_PARAMS, build_parser
+
+    ap = build_parser()
+    sub = next(a for a in ap._actions if a.dest == "command")
+    defaults = {
+        name: p.get_default("params") for name, p in sub.choices.items() if "params" in {a.dest for a in p._actions}
+    }
+    assert defaults and {v for k, v in defaults.items() if k not in ("codegen", "fmu")} == {DEFAULT_PARAMS}
+    assert defaults["codegen"] is None and defaults["fmu"] is None  # None: the registry's build, itself classic
+    from sfjm_sym.embedded.registry import EMBEDDED_PRESET
+
+    assert EMBEDDED_PRESET == DEFAULT_PARAMS
+
+
+def test_verify_tags_read_as_what_they_are():
+    r = sfjm("verify")
+    assert r.returncode == 0
+    tags = {line.split()[0] for line in r.stdout.splitlines()[:-1]}
+    assert tags == {"holds", "erratum"}  # no ERR / FAIL for a confirmed erratum
+    assert "FAILS" not in r.stdout and "0 fail" in r.stdout.splitlines()[-1]
+
+
+def test_a_closed_pipe_ends_quietly():
+    """`sfjm verify | head`: the reader is gone before sfjm writes (its end is closed at once)."""
+    p = subprocess.Popen(
+        [sys.executable, "-m", "sfjm_sym", "verify", "--json"], stdout=subprocess.PIPE, stderr=subprocess.PIPE
+    )
+    p.stdout.close()  # the reader is gone
+    err = p.stderr.read().decode()
+    rc = p.wait(timeout=300)
+    assert rc == 1 and err == "", err  # EPIPE: quiet, status 1 (as Python's own tools)
+
+
+def test_simulate_says_where_its_files_went(tmp_path):
+    r = sfjm("simulate", "case1-printed", "--scheme", "lqr", "--no-compile", "--out", str(tmp_path))
+    assert r.returncode == 0, r.stderr
+    csv = tmp_path / "case1-printed_lqr_classic.csv"
+    assert csv.is_file() and str(csv) in r.stdout
+    r = sfjm("simulate", "case1-printed", "--scheme", "lqr", "--no-compile")
+    assert "no files written" in r.stdout

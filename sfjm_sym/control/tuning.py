@@ -189,6 +189,34 @@ def load_tuning(path: str | Path, base: Tuning | None = None, params: Params | N
     With ``params``, the file's sliding surface is also checked against that plant (zero dynamics
     robust for all cos θ_l, :func:`sfjm_sym.control.sliding_mode.surface_weights`), so that an unstable
     choice is reported with the file's name before any design work.
+
+    Parameters
+    ----------
+    path : str or Path
+        The TOML file.
+    base : Tuning, optional
+        The tuning the file changes (default: :class:`Tuning`'s defaults, classic's).
+    params : Params, optional
+        The plant to check the surface against.
+
+    Returns
+    -------
+    Tuning
+        ``base`` with the file's values.
+
+    Raises
+    ------
+    ParameterError
+        Missing file, bad TOML, unknown key, invalid value or an unstable surface (the file named).
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     f = pathlib.Path(d) / "t.toml"
+    ...     _ = f.write_text("[controller]\\nk_a = 3.0\\n")
+    ...     load_tuning(f).controller.k_a
+    3.0
     """
     p = Path(path)
     if not p.is_file():

@@ -226,6 +226,22 @@ TABLE1_PHYSICAL = _TABLE1
 def preset(name: str) -> Params:
     """Return a preset by name.
 
+    Parameters
+    ----------
+    name : str
+        ``printed`` (the paper's Sec. IV matrix), ``classic`` (the benchmark plant, a41 = 19.5) or
+        ``table1`` (Table 1 physics, with errata E1, E3).
+
+    Returns
+    -------
+    Params
+        The preset (it names its own tuning, ``tuning_base``).
+
+    Examples
+    --------
+    >>> preset("printed").a41, preset("printed").tuning_base
+    (1.95, 'printed')
+
     Raises
     ------
     ParameterError
@@ -292,6 +308,26 @@ def load_params(spec: str | Path | Params) -> Params:
     Files are data, never evaluated: either normalized keys (``a31 = 48.6`` ...,
     optionally ``base = "printed"`` to change a few) or a ``[physical]`` table with
     J_m, J_l, m, q, k, G, k_tau (and optionally g).
+
+    Parameters
+    ----------
+    spec : str, Path or Params
+        A preset name (:data:`PRESETS`), a ``.toml``/``.json`` file, or parameters (returned as is).
+
+    Returns
+    -------
+    Params
+        The validated parameters (a file's stem is their name).
+
+    Raises
+    ------
+    ParameterError
+        Unknown preset, missing file, bad TOML/JSON, unknown key or invalid value (named).
+
+    Examples
+    --------
+    >>> load_params("classic").a41
+    19.5
     """
     if isinstance(spec, Params):
         return spec

@@ -573,6 +573,23 @@ def _load_file(path: Path) -> Scenario:
 def load_scenario(spec: str | Path | Scenario | Mapping[str, Any]) -> Scenario:
     """Resolve a scenario: a built-in name, a path to a TOML file, a dict, or a :class:`Scenario`.
 
+    Parameters
+    ----------
+    spec : str, Path, mapping or Scenario
+        A built-in name (:func:`builtin_names`), a TOML file (data, never evaluated), a dict in the
+        same layout (:func:`scenario_from_dict`) or a scenario (returned as is).
+
+    Returns
+    -------
+    Scenario
+        The validated scenario.
+
+    Examples
+    --------
+    >>> sc = load_scenario("case2-realistic")
+    >>> sc.t_end, sc.actuator.u_max, sc.measurement.delay_samples
+    (20.0, 12.0, 1)
+
     Raises
     ------
     ScenarioError
@@ -598,7 +615,18 @@ def load_scenario(spec: str | Path | Scenario | Mapping[str, Any]) -> Scenario:
 
 
 def list_scenarios() -> list[ScenarioInfo]:
-    """The built-in scenarios (name, summary, file), sorted by name."""
+    """The built-in scenarios (name, summary, file), sorted by name.
+
+    Returns
+    -------
+    list of ScenarioInfo
+        ``(name, summary, path)`` per built-in scenario (``sfjm scenarios``).
+
+    Examples
+    --------
+    >>> [i.name for i in list_scenarios()][:2]
+    ['case1-corrected', 'case1-printed']
+    """
     out = []
     for n in builtin_names():
         sc = load_scenario(n)

@@ -96,7 +96,7 @@ def delay_line(buffer: Any, y: Any, samples: int) -> tuple[Any, Any]:
     --------
     >>> out, buf = delay_line(cs.DM([1, 1, 1, 1, 2, 2, 2, 2]), cs.DM([3, 3, 3, 3]), 2)
     >>> float(out[0]), [float(v) for v in buf.full().ravel()[::4]]
-    (1.0, 2.0, 3.0)
+    (1.0, [2.0, 3.0])
     """
     if samples == 0:
         return y, buffer
@@ -169,6 +169,7 @@ def simulate_sampled(
     *,
     compiled: bool = False,
     bound: float = 1e6,
+    log_state: bool = False,
 ) -> Trajectory:
     """Run the sampled closed loop of ``scheme`` on ``scenario`` with its measurement chain and actuator.
 
@@ -188,6 +189,10 @@ def simulate_sampled(
         Generate and compile the loop as C.
     bound : float
         A logged magnitude beyond it stops the run with a :class:`SimulationError`.
+    log_state : bool
+        Also log the controller state z_k at every sample, as ``z_<name>`` (the names of
+        :data:`sfjm_sym.core.layout.Z` when the scheme's state has that layout, else ``z_0``, ``z_1``, …);
+        the software-in-the-loop comparison of the embedded C uses it.
 
     Returns
     -------
@@ -261,6 +266,10 @@ def simulate_sampled(
     for i, nm in enumerate(extra_names):
         names.append(nm)
         cols.append(logged[len(est_names) + i])
+    if log_state:
+        z_names = layout.Z.fmu_names if nz == len(layout.Z) else tuple(f"z_{i}" for i in range(nz))
+        names += list(z_names)
+        cols += [z[i] for i in range(nz)]
     S = cs.vertcat(k, x, z, buf, prev)
     step = cs.Function(
         "sfjm_sampled_loop_step", [S, noise], [cs.vertcat(k + 1, x_next, z_next, buf_next, angles), cs.vertcat(*cols)]
