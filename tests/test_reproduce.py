@@ -49,7 +49,8 @@ def test_held_out_verdicts_loss_tie_win_and_divergence():
 @pytest.mark.slow
 def test_reproduce_end_to_end(tmp_path, capsys):
     """Exit 0; every stage's data, figures and report; the report's verdicts are the issue's acceptance
-    (implementable beats both baselines in all 16 comparisons) and it reports the held-out check."""
+    (implementable beats both baselines on both angles on every scenario and preset, the rig scenarios included)
+    and it reports the held-out check."""
     from sfjm_sym.report.reproduce import PRESET_ORDER, SCENARIOS, SCHEME_ORDER, reproduce
 
     assert reproduce(tmp_path) == 0
@@ -77,12 +78,15 @@ def test_reproduce_end_to_end(tmp_path, capsys):
     assert len(summary["stages"]["held_out"]["result"]["rows"]) == 3 * 3 * 2
     assert (tmp_path / "held_out" / "held_out.png").stat().st_size > 10_000
     figs = list((tmp_path / "figures").rglob("*.png"))
-    assert len(figs) == len(PRESET_ORDER) * (2 * 5 + 2 * 11)  # Figs 2-5 + u per Case 1 scenario, 6-15 + v per Case 2
+    n_case1 = sum(s.startswith("case1") for s in SCENARIOS)
+    n_case2 = len(SCENARIOS) - n_case1
+    assert {"case1-realistic", "case2-realistic"} <= set(SCENARIOS)  # the rig scenarios are part of the main job
+    assert len(figs) == len(PRESET_ORDER) * (n_case1 * 5 + n_case2 * 11)  # Figs 2-5 + u per Case 1, 6-15 + v per Case 2
     n = (
         len(summary["stages"])
         - 2  # verify .. fmu (simulate and held_out are counted per run)
         + len(SCENARIOS) * len(SCHEME_ORDER) * len(PRESET_ORDER)
-        + 2 * len(PRESET_ORDER)  # runs + Case 1 optima
+        + n_case1 * len(PRESET_ORDER)  # runs + Case 1 optima
         + len(summary["stages"]["held_out"]["result"]["rows"])
         + 1
     )  # held-out runs + the report

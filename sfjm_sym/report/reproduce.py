@@ -24,7 +24,14 @@ from sfjm_sym.simulation.simulate import SimulationError
 
 __all__ = ["PRESET_ORDER", "SCENARIOS", "SCHEME_ORDER", "reproduce"]
 
-SCENARIOS = ("case1-printed", "case1-corrected", "case2-printed", "case2-consistent")
+SCENARIOS = (
+    "case1-printed",
+    "case1-corrected",
+    "case1-realistic",
+    "case2-printed",
+    "case2-consistent",
+    "case2-realistic",
+)
 SCHEME_ORDER = ("implementable", "paper", "lqr", "smc")
 PRESET_ORDER = ("printed", "classic")
 BEST_WEIGHTS = (0.25, 0.5, 0.75)  #: weights on θ_m of the non-causal optimum reported for Case 1 (E17)
