@@ -54,28 +54,46 @@ def read_csv(path: Path) -> np.ndarray:
 
 @lru_cache(maxsize=1)
 def python_reference() -> np.ndarray:
-    """The Python closed loop (:func:`sampled_closed_loop`) of the registry over the scenario, as SIL columns."""
+    """The Python closed loop (:func:`sampled_closed_loop`: the scenario's sensor chain with its seeded noise and
+    actuator limit) of the registry over the scenario, as SIL columns (status 0 on every sample)."""
     from sfjm_sym.embedded.registry import embedded_set
     from sfjm_sym.embedded.sampled import sampled_closed_loop
 
     es = embedded_set()
     r = sampled_closed_loop(es.scenario, es.params, es.scheme, es.dt, es.scenario.t_end)
-    return np.column_stack([r.t, r.x, r.u, r.z, r.x_ref])
+    return np.column_stack([r.t, r.x, r.u, r.z, r.x_ref, np.zeros(len(r.t))])
+
+
+def noise_file(build: Path, es: Any = None, t_end: float | None = None) -> Path:
+    """The scenario's noise samples for the C harness (``--noise``), one row per sample of [0, t_end]."""
+    from sfjm_sym.embedded.registry import embedded_set
+    from sfjm_sym.embedded.sampled import write_sil_noise
+
+    es = embedded_set() if es is None else es
+    n = round((es.scenario.t_end if t_end is None else t_end) / es.dt)
+    return write_sil_noise(build / "noise.csv", es.scenario, n)
+
+
+def run_sil(exe: Path, out: Path, *args: str) -> np.ndarray:
+    """Run a SIL harness binary (``sfjm_sil OUT.csv [T_END] [--noise F] [--bad-sample T V]``) and read its CSV."""
+    run([str(exe), str(out), *map(str, args)])
+    return read_csv(out)
 
 
 def sil_errors(c: np.ndarray, ref: np.ndarray) -> dict[str, float]:
-    """Max |C - reference| of angles, velocities, u and z over the run."""
+    """Max |C - reference| of angles, velocities, u, z, x_ref and the status column over the run."""
     assert c.shape == ref.shape, (c.shape, ref.shape)
     d = np.abs(c - ref)
-    nz = len(Z_NAMES)  # columns: t, x (4), u, z (nz), x_ref (4), as SIL_COLUMNS
-    assert c.shape[1] == len(SIL_COLUMNS) == 6 + nz + 4, c.shape
+    nz = len(Z_NAMES)  # columns: t, x (4), u, z (nz), x_ref (4), status, as SIL_COLUMNS
+    assert c.shape[1] == len(SIL_COLUMNS) == 6 + nz + 4 + 1, c.shape
     return {
         "t": float(d[:, 0].max()),
         "angles": float(d[:, 1:3].max()),
         "velocities": float(d[:, 3:5].max()),
         "u": float(d[:, 5].max()),
         "z": float(d[:, 6 : 6 + nz].max()),
-        "x_ref": float(d[:, 6 + nz :].max()),
+        "x_ref": float(d[:, 6 + nz : 10 + nz].max()),
+        "status": float(d[:, -1].max()),
     }
 
 
@@ -161,8 +179,9 @@ def cosim(built: dict[str, Path], es: Any, t_end: float) -> tuple[np.ndarray, np
     plant.exitInitializationMode()
     ctrl.exitInitializationMode()
     n = round(t_end / es.dt)
-    X, U, t = np.zeros((n, 4)), np.zeros(n), 0.0
+    X, U = np.zeros((n, 4)), np.zeros(n)
     for k in range(n):
+        t = k * es.dt  # the integer sample counter, as the FMUs and the Python reference
         X[k] = plant.getReal(x_p)
         ctrl.setReal(y_c, plant.getReal(y_p))
         ctrl.setReal(r_c, list(np.array(ref(t).full()).ravel()))
@@ -170,7 +189,6 @@ def cosim(built: dict[str, Path], es: Any, t_end: float) -> tuple[np.ndarray, np
         plant.setReal([pv["u"]], [U[k]])
         plant.doStep(t, es.dt)
         ctrl.doStep(t, es.dt)
-        t = t + es.dt
     for f in (plant, ctrl):
         f.terminate()
         f.freeInstance()

@@ -20,6 +20,7 @@ from helpers import (
     FLOAT_TARGET,
     GEN,
     make,
+    noise_file,
     python_reference,
     read_csv,
     require,
@@ -270,7 +271,7 @@ def test_sil_float_within_issue_target(sil_x86):
 
 
 def test_sil_clang_equals_gcc(tmp_path, sil_x86):
-    make(tmp_path, "sil", CC=require("clang"))
+    make(tmp_path, "sil", CC=require("clang"), SIL_ARGS=f"--noise {noise_file(tmp_path)}")
     e = sil_errors(read_csv(tmp_path / "sil.csv"), sil_x86["double"])
     assert max(e.values()) <= 1e-12, e
 
@@ -355,8 +356,19 @@ def test_codegen_for_another_plant_and_tuning(tmp_path):
     write_c(out, registry_for("printed", t))
     assert '#define SFJM_PARAM_PRESET "printed"' in (out / "sfjm_config.h").read_text()
     assert (out / "sfjm_ctrl_step.c").read_bytes() != (GEN / "sfjm_ctrl_step.c").read_bytes()
+    from sfjm_sym.embedded.registry import SIL_SCENARIO
+    from sfjm_sym.scenarios.scenario import load_scenario
+
     p = preset("printed")
-    f = controller_step_function(make_scheme("implementable", p, tuning=load_tuning(t, tuning_for(p))))
+    sc = load_scenario(SIL_SCENARIO)  # the registry's scheme: the scenario's limit, an observer for its noise
+    scheme = make_scheme(
+        "implementable",
+        p,
+        tuning=load_tuning(t, tuning_for(p)),
+        u_max=sc.actuator.u_max,
+        noise=sc.measurement.sigma,
+    )
+    f = controller_step_function(scheme)
     ext = cs.external(
         "sfjm_ctrl_step", str(_shared(out / "sfjm_ctrl_step.c", tmp_path, [*STRICT_FLAGS, *FORCED_FLAGS]))
     )

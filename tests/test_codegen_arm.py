@@ -14,6 +14,7 @@ from helpers import (
     FLOAT_TARGET,
     GEN,
     make,
+    noise_file,
     python_reference,
     read_csv,
     require,
@@ -87,8 +88,9 @@ def sil_arm(tmp_path_factory):
         OPT="-O2 -static",
     )
     out = {}
+    noise = noise_file(build)
     for v, exe in (("double", "sfjm_sil"), ("float", "sfjm_sil_f32")):
-        run([qemu, str(build / exe), str(build / f"{v}.csv")])
+        run([qemu, str(build / exe), str(build / f"{v}.csv"), "--noise", str(noise)])
         out[v] = read_csv(build / f"{v}.csv")
     return out
 

@@ -63,7 +63,9 @@ def es():
 
 @pytest.fixture(scope="session")
 def reference(es):
-    return sampled_closed_loop(es.scenario, es.params, es.scheme, es.dt, T_END)
+    """The Python reference of the FMUs: the registry's scenario (case2-realistic: 12-V limit, clipped in the
+    controller) with an ideal sensor (the closed-loop FMU and the Python co-simulation master feed y directly)."""
+    return sampled_closed_loop(es.scenario, es.params, es.scheme, es.dt, T_END, ideal_sensor=True)
 
 
 # ------------------------------------------------------------------ loading helpers
@@ -313,10 +315,13 @@ def test_closed_loop_switch_time_parameter_moves_the_fault(built, es):
         output=["u_f", "d_m"],
     )
     w = es.scenario.exo_values(r["time"])
-    # the FMU's time is accumulated (t += dt, as in sampled_closed_loop): skip the sample at 2.5 itself
-    on, off = r["time"] > 2.5 + 5e-4, r["time"] < 2.5 - 5e-4
-    assert np.all(r["u_f"][off] == 0.0) and np.any(r["u_f"][on] != 0.0)
-    np.testing.assert_allclose(r["u_f"][on], w[on, 0], rtol=0, atol=1e-9)  # t accumulation ~1e-13
+    # the FMU's time is t_k = k * dt from an integer counter: the sample at 2.5 s itself is t = 2.5 exactly,
+    # so the fault is on there (2.5 <= t) and off on the sample before
+    k = int(np.flatnonzero(r["time"] == 2.5)[0])
+    assert r["time"][k] == 2500 * es.dt == 2.5
+    on, off = r["time"] >= 2.5, r["time"] < 2.5
+    assert np.all(r["u_f"][off] == 0.0) and r["u_f"][k] != 0.0
+    np.testing.assert_allclose(r["u_f"][on], w[on, 0], rtol=0, atol=1e-12)
     np.testing.assert_allclose(r["d_m"], w[:, 1], rtol=0, atol=1e-9)
 
 
@@ -495,10 +500,26 @@ def test_container_runtime_runs_me_plant_like_fmpy(built, es, reference, tmp_pat
 
 
 def test_closed_loop_fmu_matches_c_sil(built, es, tmp_path):
-    """sfjm_closed_loop against the embedded-C SIL (generated/c, `make sil`, double): ≤ 1e-12 (measured 0)."""
-    gen = Path(__file__).resolve().parents[1] / "generated" / "c"
-    if not (gen / "Makefile").exists() or shutil.which("make") is None or shutil.which("cc") is None:
-        _missing("generated/c (embedded C) or make/cc not available")
+    """sfjm_closed_loop against the embedded-C SIL, double: ≤ 1e-12 (measured 0).  The closed-loop FMU has an
+    ideal sensor (docs/fmu.md), so the SIL is the one of the same controller (12-V limit, the same gains) emitted
+    for the registry's scenario without its [measurement] table: its harness applies an identity sensor chain."""
+    from dataclasses import replace
+
+    from sfjm_codegen.c_emit import generate
+    from sfjm_sym.embedded.registry import EmbeddedSet, _scenario_functions
+    from sfjm_sym.scenarios.sensing import Measurement
+
+    if shutil.which("make") is None or shutil.which("cc") is None:
+        _missing("make/cc not available")
+    sc = replace(es.scenario, measurement=Measurement())
+    ideal: EmbeddedSet = replace(
+        es, scenario=sc, functions={**es.functions, **_scenario_functions(sc, es.params, es.dt)}
+    )
+    gen = tmp_path / "c"
+    generate(gen, es=ideal)
+    assert (gen / "sfjm_ctrl_step.c").read_bytes().split(b"\n", 3)[3] == (
+        (DEFAULT_SOURCES.parent / "c" / "sfjm_ctrl_step.c").read_bytes().split(b"\n", 3)[3]
+    )  # the same controller as generated/c (after the banner)
     subprocess.run(["make", "-s", "-C", str(gen), f"BUILD={tmp_path}", "sil"], check=True, capture_output=True)
     sil = np.genfromtxt(tmp_path / "sil.csv", delimiter=",", names=True)
     k_xi = Z.fmu_name("k_xi_hat")  # the same name in the FMU and the SIL CSV
@@ -521,14 +542,15 @@ def test_fmus_for_another_plant_reproduce_its_sampled_closed_loop(tmp_path, caps
 
     assert len(build_fmus(tmp_path, registry_for("printed"))) == 4
     es_p = embedded_set("printed")
-    ref = sampled_closed_loop(es_p.scenario, es_p.params, es_p.scheme, es_p.dt, 2.0)
+    ref = sampled_closed_loop(es_p.scenario, es_p.params, es_p.scheme, es_p.dt, 2.0, ideal_sensor=True)
     fmu = tmp_path / "sfjm_closed_loop.fmu"
     assert "preset printed" in read_model_description(str(tmp_path / "sfjm_plant.fmu")).description
     r = simulate_fmu(str(fmu), stop_time=2.0, output_interval=es_p.dt, output=[*STATE_NAMES, "u"])
     n = len(ref.t)
     X = np.stack([r[s] for s in STATE_NAMES], 1)[:n]
     assert np.max(np.abs(X - ref.x)) <= 1e-12 and np.max(np.abs(r["u"][:n] - ref.u)) <= 1e-12
-    default = sampled_closed_loop(embedded_set().scenario, embedded_set().params, embedded_set().scheme, 1e-3, 2.0)
+    es_d = embedded_set()
+    default = sampled_closed_loop(es_d.scenario, es_d.params, es_d.scheme, 1e-3, 2.0, ideal_sensor=True)
     assert np.max(np.abs(default.u - ref.u)) > 1e-3  # it is another design, not the default one
     with pytest.raises(CodegenError, match="--params/--tuning need --out"):
         build_fmus(None, registry_for("printed"))

@@ -67,7 +67,8 @@ def test_model_aliases_are_the_table():
 def test_c_index_macros_are_the_table():
     """Every SFJM_<V>_* index macro of the committed sfjm_config.h, and nothing else, at its table index."""
     h = (GEN_C / "sfjm_config.h").read_text()
-    got = {m: int(i) for m, i in re.findall(r"#define (SFJM_[XYWZRP]_\w+) (\d+)\b", h)}
+    # integer-valued: the index macros (the plausibility ranges SFJM_Y_ANGLE_MAX 50.0 ... are floating)
+    got = {m: int(i) for m, i in re.findall(r"#define (SFJM_[XYWZRP]_\w+) (\d+)\s", h)}
     assert got == _expected_macros()
     for vec in (X, Y, W, Z, R):
         for i, s in enumerate(vec):
@@ -90,16 +91,16 @@ def test_c_emitter_names_are_the_table():
     from sfjm_codegen import c_emit
 
     assert c_emit.Z_NAMES == Z.names and c_emit.R_NAMES == R.names
-    expected = ("t", *X.names, "u", *("z_" + n for n in Z.names), *(n + "_ref" for n in X.names))
+    expected = ("t", *X.names, "u", *("z_" + n for n in Z.names), *(n + "_ref" for n in X.names), "status")
     assert c_emit.SIL_COLUMNS == expected
     assert "theta_m_ref" in expected and "z_k_xi_hat" in expected  # what the other tests parse by name
 
 
 def test_sil_csv_header_is_the_table():
-    """The header main_sil.c writes (the CSV columns) is t, x, u, z_<name>, x_ref, from the table."""
+    """The header main_sil.c writes (the CSV columns) is t, x, u, z_<name>, x_ref, from the table, and status."""
     src = (GEN_C / "main_sil.c").read_text()
     (header,) = re.findall(r'fprintf\(out, "(t,[^"]*)\\n"\);', src)
-    expected = ["t", *X.names, *U.names, *("z_" + n for n in Z.names), *R.names[: len(X)]]
+    expected = ["t", *X.names, *U.names, *("z_" + n for n in Z.names), *R.names[: len(X)], "status"]
     assert header.split(",") == expected
 
 
@@ -162,7 +163,7 @@ def test_fmu_signal_variables_have_table_units_and_descriptions(fmu):
             der = re.fullmatch(r"der\((\w+)\)", name)
             assert (
                 name.startswith("switch_")
-                or name in ("scenario", "init_from_y")
+                or name in ("scenario", "init_from_y", "u_max", "input_status")
                 or (name.endswith("_start") and base in Z.fmu_names)
                 or (der is not None and der.group(1) in X.names)
             ), f"{fmu}: {name} is neither a table entry nor a known parameter"

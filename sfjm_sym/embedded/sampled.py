@@ -18,14 +18,16 @@
 * ``sfjm_plant_step(t, x, u, w0, wh, w1) -> (x_next, y)``: RK4 of eq (2) over one period with
   the exogenous signals sampled at t, t + dt/2, t + dt; y = output at (x, w0).
 
-:func:`sampled_closed_loop` runs exactly these functions in a loop (CasADi ``mapaccum``),
-which is the Python reference of the software-in-the-loop tests.
+:func:`sampled_closed_loop` is the Python reference of the software-in-the-loop tests: the one
+sampled loop, :func:`sfjm_sym.simulation.sampled_loop.simulate_sampled`, which runs exactly these
+functions at t_k = k·dt behind the scenario's sensor chain and actuator limit, with z logged.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from pathlib import Path
 
 import casadi as cs
 import numpy as np
@@ -51,6 +53,7 @@ __all__ = [
     "controller_step_function",
     "plant_step_function",
     "sampled_closed_loop",
+    "write_sil_noise",
 ]
 
 NR = 8  #: reference sample size [x_r; ẋ_r]
@@ -122,13 +125,14 @@ def plant_step_function(params: Params, dt: float = 1e-3) -> cs.Function:
 
 @dataclass
 class SampledRun:
-    """Result of :func:`sampled_closed_loop`: t_k, x_k, u_k, z_k (k = 0..N-1) and refs."""
+    """Result of :func:`sampled_closed_loop`: t_k, x_k, u_k, z_k (k = 0..N-1), refs, and y_k as the controller got."""
 
     t: np.ndarray
     x: np.ndarray
     u: np.ndarray
     z: np.ndarray
     x_ref: np.ndarray
+    y: np.ndarray | None = None
 
     def rms(self) -> dict[str, float]:
         """RMS tracking error per state."""
@@ -140,21 +144,24 @@ def closed_loop_sample(
     ctrl: cs.Function,
     plant: cs.Function,
     dt: float,
-    t: cs.SX,
+    k: cs.SX,
     x: cs.SX,
     z: cs.SX,
     w: Callable[[cs.SX], cs.SX],
     r: cs.SX,
 ) -> tuple[cs.SX, cs.SX, cs.SX, cs.SX]:
-    """One sample of the sampled closed loop, the one definition used by :func:`sampled_closed_loop`
-    and the closed-loop FMU: y_k = output at (x_k, w(t_k)); (u_k, z_{k+1}) = ``ctrl(t_k, z_k, y_k, r_k)``;
-    x_{k+1} = ``plant`` (RK4 over [t_k, t_k + dt] with w at t_k, t_k + dt/2, t_k + dt, u_k held).
+    """One sample of the sampled closed loop with an ideal sensor, as the closed-loop FMU runs it and as
+    :func:`sfjm_sym.simulation.sampled_loop.simulate_sampled` runs it for an ideal measurement: t_k = k·dt
+    (``k`` the integer sample counter, never an accumulated sum); y_k = output at (x_k, w(t_k));
+    (u_k, z_{k+1}) = ``ctrl(t_k, z_k, y_k, r_k)``; x_{k+1} = ``plant`` (RK4 over [t_k, t_k + dt] with w at
+    k·dt, k·dt + dt/2, (k + 1)·dt, u_k held; ``ctrl`` clips u_k itself when built with a limit).
 
     Returns ``(x_next, z_next, u, y)``.
     """
-    y = plant(t, x, 0, w(t), w(t), w(t))[1]
+    t = k * dt
+    y = default_model().output_expr(x, w(t))  # as simulate_sampled builds y_true (the same SX graph)
     u, z_next = ctrl(t, z, y, r)
-    x_next = plant(t, x, u, w(t), w(t + dt / 2), w(t + dt))[0]
+    x_next = plant(t, x, u, w(t), w(t + dt / 2), w((k + 1) * dt))[0]
     return x_next, z_next, u, y
 
 
@@ -162,34 +169,64 @@ def closed_loop_initial_state(
     init: cs.Function, plant: cs.Function, t: cs.SX, x: cs.SX, w: Callable[[cs.SX], cs.SX], r: cs.SX
 ) -> cs.SX:
     """z(t_0) = ``init(y(t_0), r(t_0))`` with y the plant output at (x(t_0), w(t_0)) (as the C SIL starts)."""
-    return init(plant(t, x, 0, w(t), w(t), w(t))[1], r)
+    return init(default_model().output_expr(x, w(t)), r)
 
 
 def sampled_closed_loop(
-    scenario: Scenario, params: Params, scheme: ImplementableScheme, dt: float = 1e-3, t_end: float | None = None
+    scenario: Scenario,
+    params: Params,
+    scheme: ImplementableScheme,
+    dt: float = 1e-3,
+    t_end: float | None = None,
+    *,
+    ideal_sensor: bool = False,
 ) -> SampledRun:
-    """Plant step + controller step in a loop: the reference of the SIL tests (same functions as the C)."""
+    """The Python reference of the SIL tests: :func:`sfjm_sym.simulation.sampled_loop.simulate_sampled` (the one
+    sampled loop: integer counter t_k = k·dt, the scenario's sensor chain and actuator limit, the controller step
+    ``sfjm_ctrl_step`` of the C) with the controller state logged, as the N = t_end/dt samples k = 0..N-1.
+
+    ``ideal_sensor``: run the scenario without its ``[measurement]`` table (the closed-loop FMU's sensor).
+    """
+    from dataclasses import replace
+
+    from sfjm_sym.scenarios.sensing import Measurement
+    from sfjm_sym.simulation.sampled_loop import simulate_sampled
+
     dt = _check_dt(dt)
     t_end = scenario.t_end if t_end is None else t_end
     n = steps_of(t_end, dt)
-    ctrl = controller_step_function(scheme, dt)
-    init = controller_init_function(scheme)
-    plant = plant_step_function(params, dt)
-    T = cs.SX.sym("T")
-    x = cs.SX.sym("x", 4)
-    z = cs.SX.sym("z", scheme.nz)
-    refs = scenario.reference_expr(T, params, order=1)
-    r = cs.vertcat(refs[0], refs[1])
-    x_next, z_next, u, _y = closed_loop_sample(ctrl, plant, dt, T, x, z, scenario.exo_expr, r)
-    S = cs.vertcat(T, x, z)
-    step = cs.Function("sfjm_sampled_step", [S], [cs.vertcat(T + dt, x_next, z_next), cs.vertcat(u, refs[0])])
-    sim = step.mapaccum("sfjm_sampled_sim", n)
-    x0 = np.asarray(scenario.x0, dtype=float)
-    z0f = cs.Function("sfjm_sampled_z0", [T, x], [closed_loop_initial_state(init, plant, T, x, scenario.exo_expr, r)])
-    z0 = np.array(z0f(0.0, x0).full()).ravel()
-    S0 = np.concatenate([[0.0], x0, z0])
-    states, outs = sim(S0)
-    states = np.array(states.full()).T
-    outs = np.array(outs.full()).T
-    X = np.vstack([S0, states[:-1]])
-    return SampledRun(t=X[:, 0], x=X[:, 1:5], u=outs[:, 0], z=X[:, 5:], x_ref=outs[:, 1:5])
+    sc = replace(scenario, measurement=Measurement()) if ideal_sensor else scenario
+    tr = simulate_sampled(sc, params, scheme, dt, t_end, log_state=True)
+    d = tr.data
+    col = lambda names: np.column_stack([d[nm] for nm in names])[:n]  # noqa: E731
+    return SampledRun(
+        t=tr.t[:n],
+        x=col(layout.X.names),
+        u=d["u"][:n],
+        z=col(layout.Z.fmu_names),
+        x_ref=col([f"{nm}_ref" for nm in layout.X.names]),
+        y=col([f"y_{nm}" for nm in layout.X.names]),
+    )
+
+
+def write_sil_noise(path: str | Path, scenario: Scenario, n: int) -> Path:
+    """Write the noise of samples 0..n-1 of ``scenario`` (``scenario.measurement.noise_samples(n)``) for the
+    C harness (``sfjm_sil ... --noise PATH``): one row per sample, 4 comma-separated values (``%.17g``, exact).
+
+    Parameters
+    ----------
+    path : str or Path
+        The CSV to write.
+    scenario : Scenario
+        Its ``[measurement]`` table gives σ and the seed.
+    n : int
+        Number of samples (the harness needs one row per sample it runs).
+
+    Returns
+    -------
+    Path
+        ``path``.
+    """
+    path = Path(path)
+    np.savetxt(path, scenario.measurement.noise_samples(int(n)), delimiter=",", fmt="%.17g")
+    return path

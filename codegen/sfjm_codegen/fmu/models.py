@@ -19,7 +19,7 @@ import casadi as cs
 import numpy as np
 
 from sfjm_sym.core.layout import P, R, SignalVector, U, W, X, Y, Z, rate_unit
-from sfjm_sym.embedded.registry import EmbeddedSet, embedded_set
+from sfjm_sym.embedded.registry import PLAUSIBLE, EmbeddedSet, embedded_set
 from sfjm_sym.embedded.sampled import closed_loop_initial_state, closed_loop_sample
 from sfjm_sym.model.plant import default_model
 
@@ -219,16 +219,17 @@ def plant_cs(es: EmbeddedSet, table: SwitchTable) -> FmuSpec:
     plant = es.functions["sfjm_plant_step"]
     dt = es.dt
     exo = _exo_function(es, table)
-    t, on = cs.SX.sym("t"), cs.SX.sym("on")
+    k, on = cs.SX.sym("k"), cs.SX.sym("on")  # k: the integer sample counter, t_k = k*dt (as simulate_sampled)
     x, u = cs.SX.sym("x", NX), cs.SX.sym("u")
     w_in, T = cs.SX.sym("w_in", NW), cs.SX.sym("T", table.n)
+    t, t_half, t1 = k * dt, k * dt + dt / 2, (k + 1) * dt
     w0 = exo(t, t, T, on, w_in)
-    x_next = plant(t, x, u, w0, exo(t + dt / 2, t + dt / 2, T, on, w_in), exo(t + dt, t + dt, T, on, w_in))[0]
-    y = plant(t, x, 0, w0, w0, w0)[1]
+    x_next = plant(t, x, u, w0, exo(t_half, t_half, T, on, w_in), exo(t1, t1, T, on, w_in))[0]
+    y = default_model().output_expr(x, w0)
     step = cs.Function(
-        "sfjm_fmu_plant_step", [t, x, u, w_in, T, on], [x_next], ["t", "x", "u", "w_in", "T", "on"], ["x_next"]
+        "sfjm_fmu_plant_step", [k, x, u, w_in, T, on], [x_next], ["k", "x", "u", "w_in", "T", "on"], ["x_next"]
     )
-    out = cs.Function("sfjm_fmu_plant_output", [t, x, w_in, T, on], [y], ["t", "x", "w_in", "T", "on"], ["y"])
+    out = cs.Function("sfjm_fmu_plant_output", [k, x, w_in, T, on], [y], ["k", "x", "w_in", "T", "on"], ["y"])
     variables = (
         _states(es.scenario.x0)
         + _outputs_y()
@@ -245,9 +246,9 @@ def plant_cs(es: EmbeddedSet, table: SwitchTable) -> FmuSpec:
         + f"""
 static Status model_initialize(ModelInstance *m) {{ return check_switches(m); }}
 
-/* y(t) = sfjm_plant_step(t, x, ., w(t), w(t), w(t)).y with w = scenario(t) + w_in */
+/* y(t_k) = output of eq (2) at (x, w(t_k)), w = scenario(t_k) + w_in, t_k = k * dt (k = m->sample) */
 static Status model_update(ModelInstance *m) {{
-    m->arg[0] = &m->time;
+    m->arg[0] = &m->sample;
     m->arg[1] = &m->v[{_VR_X}];
     m->arg[2] = &m->v[{_VR_W}];
     m->arg[3] = &m->v[{vr_macro(table.params[0].name)}];
@@ -256,11 +257,12 @@ static Status model_update(ModelInstance *m) {{
     return callCasadi(m, sfjm_fmu_plant_output, "sfjm_fmu_plant_output");
 }}
 
-/* x <- RK4 step of sfjm_plant_step over FIXED_SOLVER_STEP from m->time, u and w_in held */
+/* x <- RK4 step of sfjm_plant_step over FIXED_SOLVER_STEP from t_k = k * dt (w at k*dt, k*dt + dt/2,
+   (k+1)*dt; k = m->sample), u and w_in held */
 static Status model_step(ModelInstance *m) {{
     double x_next[{NX}];
     int i;
-    m->arg[0] = &m->time;
+    m->arg[0] = &m->sample;
     m->arg[1] = &m->v[{_VR_X}];
     m->arg[2] = &m->v[{_VR_U}];
     m->arg[3] = &m->v[{_VR_W}];
@@ -294,15 +296,41 @@ static Status model_step(ModelInstance *m) {{
 
 
 # ------------------------------------------------------------------ sfjm_controller (FMI 2.0 CS)
+def _guarded(vars_: list[Var]) -> list[Var]:
+    """The controller's inputs with the plausibility bound of their unit (registry.PLAUSIBLE) as their guard."""
+    for v in vars_:
+        v.guard = PLAUSIBLE[v.unit or ""]
+    return vars_
+
+
 def controller_cs(es: EmbeddedSet) -> FmuSpec:
     ctrl, init = es.functions["sfjm_ctrl_step"], es.functions["sfjm_ctrl_init"]
     z_start = np.array(init(np.zeros(NX), np.zeros(es.nr)).full()).ravel()
+    u_max = float(es.u_max) if np.isfinite(es.u_max) else 1.7976931348623157e308
     variables = (
-        signal_vars(Y, "input", "continuous", "held over the sample", 0.0)
-        + signal_vars(R, "input", "continuous", "r = [x_r; dx_r/dt], held over the sample", 0.0)
-        + [_u("output", "u_k = u(z_k, y_k, r_k) of (51), zero-order hold")]
+        _guarded(signal_vars(Y, "input", "continuous", "held over the sample", 0.0))
+        + _guarded(signal_vars(R, "input", "continuous", "r = [x_r; dx_r/dt], held over the sample", 0.0))
+        + [_u("output", "u_k = u(z_k, y_k, r_k) of (51) clipped to +-u_max, zero-order hold")]
         + signal_vars(Z, "output", "continuous")
         + [
+            Var(
+                "input_status",
+                "output",
+                "discrete",
+                "input guard of the last evaluation: 0, or the sum of 2^i for every rejected y entry i and "
+                f"2^({NX}+j) for every rejected r entry j (not finite or beyond its plausibility range): then "
+                "the state is kept and u is the last good command (sfjm_controller_step's return code)",
+                "1",
+            ),
+            Var(
+                "u_max",
+                "parameter",
+                "fixed",
+                "actuator limit: u is clipped to [-u_max, u_max] inside the compiled controller (with "
+                "anti-windup); read-only: it is compiled in, a different value is refused at initialisation",
+                "V",
+                u_max,
+            ),
             Var(
                 "init_from_y",
                 "parameter",
@@ -312,7 +340,7 @@ def controller_cs(es: EmbeddedSet) -> FmuSpec:
                 None,
                 True,
                 type="Boolean",
-            )
+            ),
         ]
         + [
             Var(
@@ -330,11 +358,38 @@ def controller_cs(es: EmbeddedSet) -> FmuSpec:
     u = ctrl(t, z, y, r)[0]
     deps: dict[str, list[str] | None] = {_U: _deps(u, {**_scalars(Y.fmu_names, y), **_scalars(R.fmu_names, r)})}
     deps.update({n: [] for n in Z.fmu_names})
+    deps["input_status"] = [*Y.fmu_names, *R.fmu_names]
     model_c = f"""
+/* the input guard (as sfjm_controller_step of the embedded C): bit i for y entry i, bit {NX} + j for r entry j */
+static int input_bits(ModelInstance *m) {{
+    int i, bad = 0;
+    for (i = 0; i < {NX}; i++) {{
+        double v = m->v[{_VR_Y} + i], g = VAR_INFO[{_VR_Y} + i].guard;
+        if (!(v <= g && v >= -g)) bad |= 1 << i;
+    }}
+    for (i = 0; i < {es.nr}; i++) {{
+        double v = m->v[{_VR_R} + i], g = VAR_INFO[{_VR_R} + i].guard;
+        if (!(v <= g && v >= -g)) bad |= 1 << ({NX} + i);
+    }}
+    m->v[VR_input_status] = (double)bad;
+    return bad;
+}}
+
 static Status model_initialize(ModelInstance *m) {{
     int i;
+    if (m->v[VR_u_max] != VAR_INFO[VR_u_max].start) {{
+        logError(m, "u_max = %g: the limit is compiled into the controller (%g V); build the FMU for another "
+                    "limit (sfjm fmu)", m->v[VR_u_max], VAR_INFO[VR_u_max].start);
+        return Error;
+    }}
+    m->v[{_VR_U}] = 0.0;  /* the last good command before the first sample */
     if (m->v[VR_init_from_y] != 0.0) {{
         double z0[{es.nz}];
+        if (input_bits(m) != 0) {{
+            logError(m, "cannot initialise from a measurement or reference that is not finite or implausible "
+                        "(input_status %d)", (int)m->v[VR_input_status]);
+            return Error;
+        }}
         m->arg[0] = &m->v[{_VR_Y}];
         m->arg[1] = &m->v[{_VR_R}];
         m->res[0] = z0;
@@ -346,8 +401,9 @@ static Status model_initialize(ModelInstance *m) {{
     return OK;
 }}
 
-/* u = sfjm_ctrl_step(t, z, y, r).u with the current inputs */
+/* u = sfjm_ctrl_step(t, z, y, r).u with the current inputs; a rejected input keeps u (the last good command) */
 static Status model_update(ModelInstance *m) {{
+    if (input_bits(m) != 0) return OK;
     m->arg[0] = &m->time;
     m->arg[1] = &m->v[{_VR_Z}];
     m->arg[2] = &m->v[{_VR_Y}];
@@ -357,10 +413,19 @@ static Status model_update(ModelInstance *m) {{
     return callCasadi(m, sfjm_ctrl_step, "sfjm_ctrl_step");
 }}
 
-/* one sample: (u_k, z_k+1) = sfjm_ctrl_step(t_k, z_k, y_k, r_k) */
+/* one sample: (u_k, z_k+1) = sfjm_ctrl_step(t_k, z_k, y_k, r_k); a rejected input: z and u kept, warning */
 static Status model_step(ModelInstance *m) {{
     double z_next[{es.nz}];
-    int i;
+    int i, bad = input_bits(m);
+    if (bad != 0) {{
+        for (i = 0; i < {NX + es.nr}; i++) {{
+            int vr = i < {NX} ? {_VR_Y} + i : {_VR_R} + i - {NX};
+            if (bad & (1 << i))
+                logWarning(m, "t = %.17g: input %s = %g rejected (not finite or beyond %g): state kept, u held at "
+                              "%g", m->time, VAR_INFO[vr].name, m->v[vr], VAR_INFO[vr].guard, m->v[{_VR_U}]);
+        }}
+        return Warning;
+    }}
     m->arg[0] = &m->time;
     m->arg[1] = &m->v[{_VR_Z}];
     m->arg[2] = &m->v[{_VR_Y}];
@@ -383,7 +448,8 @@ static Status model_step(ModelInstance *m) {{
         kind="fmi2-cs",
         description=(
             "Implementable observer + sliding-mode controller (scheme implementable), sampled at "
-            f"{es.dt!r} s; gains compiled in (gains hash {es.gains_hash()[:16]})"
+            f"{es.dt!r} s, u clipped at {es.u_max!r} V with anti-windup, guarded inputs; gains compiled in "
+            f"(gains hash {es.gains_hash()[:16]})"
         ),
         variables=variables,
         functions=[ctrl, init],
@@ -398,18 +464,19 @@ static Status model_step(ModelInstance *m) {{
 # ------------------------------------------------------------------ sfjm_closed_loop (FMI 2.0 CS)
 def closed_loop_cs(es: EmbeddedSet, table: SwitchTable) -> FmuSpec:
     plant, ctrl, init = (es.functions[k] for k in ("sfjm_plant_step", "sfjm_ctrl_step", "sfjm_ctrl_init"))
-    ref = es.functions["sfjm_sil_ref"]
     dt = es.dt
-    t, x, z, T = cs.SX.sym("t"), cs.SX.sym("x", NX), cs.SX.sym("z", es.nz), cs.SX.sym("T", table.n)
+    k, x, z, T = cs.SX.sym("k"), cs.SX.sym("x", NX), cs.SX.sym("z", es.nz), cs.SX.sym("T", table.n)
     w = lambda tt: exo_gated(es.scenario, table, tt, tt, T)  # noqa: E731
-    r = ref(t)
-    x_next, z_next, u, y = closed_loop_sample(ctrl, plant, dt, t, x, z, w, r)  # as sampled_closed_loop
-    step = cs.Function("sfjm_fmu_cl_step", [t, x, z, T], [x_next, z_next], ["t", "x", "z", "T"], ["x_next", "z_next"])
+    t = k * dt  # k: the integer sample counter (as simulate_sampled)
+    refs = es.scenario.reference_expr(t, es.params, order=1)
+    r = cs.vertcat(refs[0], refs[1])
+    x_next, z_next, u, y = closed_loop_sample(ctrl, plant, dt, k, x, z, w, r)  # as sampled_closed_loop
+    step = cs.Function("sfjm_fmu_cl_step", [k, x, z, T], [x_next, z_next], ["k", "x", "z", "T"], ["x_next", "z_next"])
     outs = cs.Function(
-        "sfjm_fmu_cl_outputs", [t, x, z, T], [u, y, r[:NX], w(t)], ["t", "x", "z", "T"], ["u", "y", "x_ref", "w"]
+        "sfjm_fmu_cl_outputs", [k, x, z, T], [u, y, r[:NX], w(t)], ["k", "x", "z", "T"], ["u", "y", "x_ref", "w"]
     )
     z0 = cs.Function(
-        "sfjm_fmu_cl_init", [t, x, T], [closed_loop_initial_state(init, plant, t, x, w, r)], ["t", "x", "T"], ["z0"]
+        "sfjm_fmu_cl_init", [k, x, T], [closed_loop_initial_state(init, plant, t, x, w, r)], ["k", "x", "T"], ["z0"]
     )
     variables = (
         _states(es.scenario.x0)
@@ -427,7 +494,7 @@ def closed_loop_cs(es: EmbeddedSet, table: SwitchTable) -> FmuSpec:
 /* z(0) = sfjm_ctrl_init(y(0), r(0)), y(0) the plant output at the start time and state */
 static Status model_initialize(ModelInstance *m) {{
     if (check_switches(m) != OK) return Error;
-    m->arg[0] = &m->time;
+    m->arg[0] = &m->sample;
     m->arg[1] = &m->v[{_VR_X}];
     m->arg[2] = &m->v[{vr_macro(table.params[0].name)}];
     m->res[0] = &m->v[{_VR_Z}];
@@ -435,7 +502,7 @@ static Status model_initialize(ModelInstance *m) {{
 }}
 
 static Status model_update(ModelInstance *m) {{
-    m->arg[0] = &m->time;
+    m->arg[0] = &m->sample;
     m->arg[1] = &m->v[{_VR_X}];
     m->arg[2] = &m->v[{_VR_Z}];
     m->arg[3] = &m->v[{vr_macro(table.params[0].name)}];
@@ -449,7 +516,7 @@ static Status model_update(ModelInstance *m) {{
 static Status model_step(ModelInstance *m) {{
     double x_next[{NX}], z_next[{es.nz}];
     int i;
-    m->arg[0] = &m->time;
+    m->arg[0] = &m->sample;
     m->arg[1] = &m->v[{_VR_X}];
     m->arg[2] = &m->v[{_VR_Z}];
     m->arg[3] = &m->v[{vr_macro(table.params[0].name)}];

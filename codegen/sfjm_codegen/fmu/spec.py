@@ -81,6 +81,7 @@ class Var:
     initial: str | None = None  # None: the FMI default for (causality, variability)
     type: str = "Float64"  # Float64 | Boolean
     derivative_of: str | None = None  # ME: name of the state this is the derivative of
+    guard: float = 0.0  # > 0: a guarded input: a value that is not finite or beyond ±guard is stored with a warning
     vr: int = -1
 
     def settable(self, kind: FmiKind) -> str:
@@ -394,17 +395,21 @@ class FmuSpec:
                 "static const unsigned DER_VR[NX] = {" + ", ".join(str(by_state[s.name].vr) for s in self.states) + "};"
             )
             lines.append("")
-        lines.append("/* variable table indexed by value reference: name, type, settable-in states, start */")
+        lines.append(
+            "/* variable table indexed by value reference: name, type, settable-in states, start, kind, guard"
+            " (> 0: plausibility bound of a guarded input) */"
+        )
         lines.append("#define VAR_TABLE { \\")
         if self.kind == "fmi3-me":
-            lines.append('    {"time", TYPE_FLOAT64, 0, 0.0, "independent"}, \\')
+            lines.append('    {"time", TYPE_FLOAT64, 0, 0.0, "independent", 0.0}, \\')
         else:
-            lines.append('    {NULL, TYPE_FLOAT64, 0, 0.0, ""}, \\')
+            lines.append('    {NULL, TYPE_FLOAT64, 0, 0.0, "", 0.0}, \\')
         for v in self.variables:
             start = 0.0 if v.start is None else float(v.start)
             typ = "TYPE_FLOAT64" if v.type == "Float64" else "TYPE_BOOLEAN"
             lines.append(
-                f'    {{"{v.name}", {typ}, {v.settable(self.kind)}, {start!r}, "{v.causality}, {v.variability}"}}, \\'
+                f'    {{"{v.name}", {typ}, {v.settable(self.kind)}, {start!r}, "{v.causality}, {v.variability}", '
+                f"{float(v.guard)!r}}}, \\"
             )
         lines.append("}")
         lines += ["", "#endif", ""]

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="sfjm_controller" description="Implementable observer + sliding-mode controller (scheme implementable), sampled at 0.001 s; gains compiled in (gains hash 164518420fc01e73)" generationTool="sfjm-sym sfjm_codegen.fmu (CasADi 3.8.2)" variableNamingConvention="structured" guid="{0bacedce-99af-3d4c-9255-e4a98eec1c4c}" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="sfjm_controller" description="Implementable observer + sliding-mode controller (scheme implementable), sampled at 0.001 s, u clipped at 12.0 V with anti-windup, guarded inputs; gains compiled in (gains hash 7a775b9717199f12)" generationTool="sfjm-sym sfjm_codegen.fmu (CasADi 3.8.2)" variableNamingConvention="structured" guid="{dbdb8d0a-d20b-1f17-ad1b-92f21c1ac472}" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="sfjm_controller" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false">
     <SourceFiles>
       <File name="sfjm_controller.c"/>
@@ -68,7 +68,7 @@
       <Real start="0.0" unit="rad/s2"/>
     </ScalarVariable>
     <!-- index 13 -->
-    <ScalarVariable name="u" valueReference="13" description="motor command; u_k = u(z_k, y_k, r_k) of (51), zero-order hold" causality="output" variability="continuous">
+    <ScalarVariable name="u" valueReference="13" description="motor command; u_k = u(z_k, y_k, r_k) of (51) clipped to +-u_max, zero-order hold" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
     <!-- index 14 -->
@@ -120,55 +120,63 @@
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="init_from_y" valueReference="26" description="true: z(0) = sfjm_ctrl_init(y(0), r(0)) (x_hat(0) = y(0), the paper's initialisation); false: z(0) = the *_start parameters" causality="parameter" variability="fixed">
-      <Boolean start="true"/>
+    <ScalarVariable name="input_status" valueReference="26" description="input guard of the last evaluation: 0, or the sum of 2^i for every rejected y entry i and 2^(4+j) for every rejected r entry j (not finite or beyond its plausibility range): then the state is kept and u is the last good command (sfjm_controller_step's return code)" causality="output" variability="discrete">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="z_theta_m_hat_start" valueReference="27" description="start value of z_theta_m_hat, the observer estimate of the motor angle, if init_from_y = false" causality="parameter" variability="fixed">
-      <Real start="0.0" unit="rad"/>
+    <ScalarVariable name="u_max" valueReference="27" description="actuator limit: u is clipped to [-u_max, u_max] inside the compiled controller (with anti-windup); read-only: it is compiled in, a different value is refused at initialisation" causality="parameter" variability="fixed">
+      <Real start="12.0" unit="V"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="z_theta_l_hat_start" valueReference="28" description="start value of z_theta_l_hat, the observer estimate of the link angle, if init_from_y = false" causality="parameter" variability="fixed">
-      <Real start="0.0" unit="rad"/>
+    <ScalarVariable name="init_from_y" valueReference="28" description="true: z(0) = sfjm_ctrl_init(y(0), r(0)) (x_hat(0) = y(0), the paper's initialisation); false: z(0) = the *_start parameters" causality="parameter" variability="fixed">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="z_w_m_hat_start" valueReference="29" description="start value of z_w_m_hat, the observer estimate of the motor speed, if init_from_y = false" causality="parameter" variability="fixed">
-      <Real start="0.0" unit="rad/s"/>
-    </ScalarVariable>
-    <!-- index 30 -->
-    <ScalarVariable name="z_w_l_hat_start" valueReference="30" description="start value of z_w_l_hat, the observer estimate of the link speed, if init_from_y = false" causality="parameter" variability="fixed">
-      <Real start="0.0" unit="rad/s"/>
-    </ScalarVariable>
-    <!-- index 31 -->
-    <ScalarVariable name="z_v_hat_start" valueReference="31" description="start value of z_v_hat, the estimate of the virtual fault v = d_m + b u_f, if init_from_y = false" causality="parameter" variability="fixed">
-      <Real start="0.0" unit="rad/s2"/>
-    </ScalarVariable>
-    <!-- index 32 -->
-    <ScalarVariable name="z_d_l_hat_start" valueReference="32" description="start value of z_d_l_hat, the estimate of the link-side disturbance d_l, if init_from_y = false" causality="parameter" variability="fixed">
-      <Real start="0.0" unit="rad/s2"/>
-    </ScalarVariable>
-    <!-- index 33 -->
-    <ScalarVariable name="z_u_s_hat_start" valueReference="33" description="start value of z_u_s_hat, the estimate of the sensor fault u_s, if init_from_y = false" causality="parameter" variability="fixed">
-      <Real start="0.0" unit="1"/>
-    </ScalarVariable>
-    <!-- index 34 -->
-    <ScalarVariable name="z_d_s_hat_start" valueReference="34" description="start value of z_d_s_hat, the estimate of the output disturbance d_s, if init_from_y = false" causality="parameter" variability="fixed">
-      <Real start="0.0" unit="1"/>
-    </ScalarVariable>
-    <!-- index 35 -->
-    <ScalarVariable name="z_int_s_start" valueReference="35" description="start value of z_int_s, the integral of the sliding variable s, if init_from_y = false" causality="parameter" variability="fixed">
+    <ScalarVariable name="z_theta_m_hat_start" valueReference="29" description="start value of z_theta_m_hat, the observer estimate of the motor angle, if init_from_y = false" causality="parameter" variability="fixed">
       <Real start="0.0" unit="rad"/>
     </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="z_theta_l_hat_start" valueReference="30" description="start value of z_theta_l_hat, the observer estimate of the link angle, if init_from_y = false" causality="parameter" variability="fixed">
+      <Real start="0.0" unit="rad"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="z_w_m_hat_start" valueReference="31" description="start value of z_w_m_hat, the observer estimate of the motor speed, if init_from_y = false" causality="parameter" variability="fixed">
+      <Real start="0.0" unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="z_w_l_hat_start" valueReference="32" description="start value of z_w_l_hat, the observer estimate of the link speed, if init_from_y = false" causality="parameter" variability="fixed">
+      <Real start="0.0" unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="z_v_hat_start" valueReference="33" description="start value of z_v_hat, the estimate of the virtual fault v = d_m + b u_f, if init_from_y = false" causality="parameter" variability="fixed">
+      <Real start="0.0" unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="z_d_l_hat_start" valueReference="34" description="start value of z_d_l_hat, the estimate of the link-side disturbance d_l, if init_from_y = false" causality="parameter" variability="fixed">
+      <Real start="0.0" unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="z_u_s_hat_start" valueReference="35" description="start value of z_u_s_hat, the estimate of the sensor fault u_s, if init_from_y = false" causality="parameter" variability="fixed">
+      <Real start="0.0" unit="1"/>
+    </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="z_u_n_start" valueReference="36" description="start value of z_u_n, the u_n of (52), if init_from_y = false" causality="parameter" variability="fixed">
-      <Real start="0.0" unit="V"/>
+    <ScalarVariable name="z_d_s_hat_start" valueReference="36" description="start value of z_d_s_hat, the estimate of the output disturbance d_s, if init_from_y = false" causality="parameter" variability="fixed">
+      <Real start="0.0" unit="1"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="z_k_xi_hat_start" valueReference="37" description="start value of z_k_xi_hat, the adaptive gain k_xi of (53), if init_from_y = false" causality="parameter" variability="fixed">
-      <Real start="0.0" unit="V/s"/>
+    <ScalarVariable name="z_int_s_start" valueReference="37" description="start value of z_int_s, the integral of the sliding variable s, if init_from_y = false" causality="parameter" variability="fixed">
+      <Real start="0.0" unit="rad"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="z_phi_start" valueReference="38" description="start value of z_phi, the sliding-surface offset phi = s(0) exp(-c t) (erratum E21), if init_from_y = false" causality="parameter" variability="fixed">
+    <ScalarVariable name="z_u_n_start" valueReference="38" description="start value of z_u_n, the u_n of (52), if init_from_y = false" causality="parameter" variability="fixed">
+      <Real start="0.0" unit="V"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="z_k_xi_hat_start" valueReference="39" description="start value of z_k_xi_hat, the adaptive gain k_xi of (53), if init_from_y = false" causality="parameter" variability="fixed">
+      <Real start="0.0" unit="V/s"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="z_phi_start" valueReference="40" description="start value of z_phi, the sliding-surface offset phi = s(0) exp(-c t) (erratum E21), if init_from_y = false" causality="parameter" variability="fixed">
       <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
   </ModelVariables>
@@ -187,6 +195,7 @@
       <Unknown index="23" dependencies=""/>
       <Unknown index="24" dependencies=""/>
       <Unknown index="25" dependencies=""/>
+      <Unknown index="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="13"/>
@@ -202,6 +211,7 @@
       <Unknown index="23"/>
       <Unknown index="24"/>
       <Unknown index="25"/>
+      <Unknown index="26"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -2,8 +2,9 @@
  *
  * The model advances in fixed steps of FIXED_SOLVER_STEP (config.h): fmi2DoStep accepts
  * communication steps that are positive integer multiples of it and runs model_step that
- * many times, accumulating the internal time by t = t + FIXED_SOLVER_STEP (the arithmetic
- * of the Python reference sfjm_sym.discrete.sampled_closed_loop).
+ * many times.  Time is never accumulated: an integer sample counter k (m->sample, exact in a
+ * double up to 2^53) gives t_k = k * FIXED_SOLVER_STEP, the arithmetic of the Python reference
+ * (sfjm_sym.simulation.sampled_loop.simulate_sampled); the start time must be a sample instant.
  *
  * Every misuse (unknown value reference, wrong type, a call in the wrong state, a
  * variable that may not be set now, a bad step size) returns fmi2Error and logs a
@@ -91,8 +92,15 @@ fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fm
         logError(m, "fmi2SetupExperiment: invalid start/stop time");
         return fmi2Error;
     }
-    m->startTime = startTime;
-    m->time = startTime;
+    m->sample = floor(startTime / FIXED_SOLVER_STEP + 0.5);
+    if (fabs(m->sample * FIXED_SOLVER_STEP - startTime) > stepTolerance(startTime)) {
+        logError(m, "fmi2SetupExperiment: start time %.17g is not a multiple of the fixed step %.17g s",
+                 startTime, FIXED_SOLVER_STEP);
+        m->sample = 0.0;
+        return fmi2Error;
+    }
+    m->startTime = m->sample * FIXED_SOLVER_STEP;
+    m->time = m->startTime;
     m->stopTimeDefined = stopTimeDefined ? 1 : 0;
     m->stopTime = stopTime;
     return fmi2OK;
@@ -124,6 +132,7 @@ fmi2Status fmi2Reset(fmi2Component c) {
     GET_INSTANCE("fmi2Reset", Instantiated | InitializationMode | StepComplete | Terminated | ModelError)
     m->state = Instantiated;
     m->time = 0.0;
+    m->sample = 0.0;
     m->startTime = 0.0;
     setStartValues(m);
     return fmi2OK;
@@ -235,6 +244,7 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint, fmi2R
                       fmi2Boolean noSetFMUStatePriorToCurrentPoint) {
     double nf;
     long k, n;
+    int warned = 0;
     GET_INSTANCE("fmi2DoStep", CS_RUNNING)
     (void)noSetFMUStatePriorToCurrentPoint;
     if (!(communicationStepSize > 0.0) || !isfinite(communicationStepSize)) {
@@ -254,11 +264,14 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint, fmi2R
         return fmi2Error;
     }
     for (k = 0; k < n; k++) {
-        if (model_step(m) != OK) { m->state = ModelError; return fmi2Error; }
-        m->time = m->time + FIXED_SOLVER_STEP;
+        Status s = model_step(m);
+        if (s > Warning) { m->state = ModelError; return fmi2Error; }
+        if (s == Warning) warned = 1;
+        m->sample = m->sample + 1.0;
+        m->time = m->sample * FIXED_SOLVER_STEP;   /* t_k = k * dt, never t += dt */
     }
     m->dirty = 1;
-    return fmi2OK;
+    return warned ? fmi2Warning : fmi2OK;
 }
 
 /* ------------------------------------------------------------------ status */

@@ -20,7 +20,7 @@ static Status check_switches(ModelInstance *m) {
 /* z(0) = sfjm_ctrl_init(y(0), r(0)), y(0) the plant output at the start time and state */
 static Status model_initialize(ModelInstance *m) {
     if (check_switches(m) != OK) return Error;
-    m->arg[0] = &m->time;
+    m->arg[0] = &m->sample;
     m->arg[1] = &m->v[VR_theta_m];
     m->arg[2] = &m->v[VR_switch_u_f_1];
     m->res[0] = &m->v[VR_z_theta_m_hat];
@@ -28,7 +28,7 @@ static Status model_initialize(ModelInstance *m) {
 }
 
 static Status model_update(ModelInstance *m) {
-    m->arg[0] = &m->time;
+    m->arg[0] = &m->sample;
     m->arg[1] = &m->v[VR_theta_m];
     m->arg[2] = &m->v[VR_z_theta_m_hat];
     m->arg[3] = &m->v[VR_switch_u_f_1];
@@ -42,7 +42,7 @@ static Status model_update(ModelInstance *m) {
 static Status model_step(ModelInstance *m) {
     double x_next[4], z_next[12];
     int i;
-    m->arg[0] = &m->time;
+    m->arg[0] = &m->sample;
     m->arg[1] = &m->v[VR_theta_m];
     m->arg[2] = &m->v[VR_z_theta_m_hat];
     m->arg[3] = &m->v[VR_switch_u_f_1];

@@ -38,6 +38,7 @@ typedef struct {
     int settable;       /* mask of ModelState in which fmiXSet* may write it */
     double start;
     const char *kind;   /* causality/variability, for messages */
+    double guard;       /* > 0: a guarded input (accepted with a warning when not finite or |v| > guard) */
 } VarInfo;
 
 static const VarInfo VAR_INFO[N_VR] = VAR_TABLE;  /* config.h */
@@ -50,6 +51,7 @@ typedef struct ModelInstance {
     int loggingOn;
     ModelState state;
     double time;
+    double sample;              /* co-simulation: the integer sample counter k (time = k * FIXED_SOLVER_STEP) */
     double startTime;
     double stopTime;
     int stopTimeDefined;
@@ -90,7 +92,7 @@ static void sfjmLog(ModelInstance *m, Status status, const char *category, const
     va_list ap;
     size_t i;
     if (!m || !m->log) return;
-    if (status < Error && !m->loggingOn) return;   /* errors are always reported */
+    if (status < Warning && !m->loggingOn) return;   /* warnings and errors are always reported */
     va_start(ap, fmt);
     vsnprintf(buf, sizeof buf, fmt, ap);
     va_end(ap);
@@ -100,6 +102,7 @@ static void sfjmLog(ModelInstance *m, Status status, const char *category, const
 }
 
 #define logError(m, ...) sfjmLog((m), Error, "logStatusError", __VA_ARGS__)
+#define logWarning(m, ...) sfjmLog((m), Warning, "logStatusWarning", __VA_ARGS__)
 #define logEvent(m, ...) sfjmLog((m), OK, "logEvents", __VA_ARGS__)
 
 /* Is the instance in one of the states of `mask`?  Otherwise log and return 0. */
@@ -148,6 +151,7 @@ static Status getValues(ModelInstance *m, const char *f, VarType type, const uns
 static Status setValues(ModelInstance *m, const char *f, VarType type, const unsigned *vr, size_t n,
                         const double *in) {
     size_t i;
+    Status status = OK;
     if (!allowedIn(m, f, Instantiated | InitializationMode | EventMode | ContinuousTimeMode | StepComplete))
         return Error;
     if (n > 0 && (!vr || !in)) { logError(m, "%s: NULL array", f); return Error; }
@@ -158,6 +162,16 @@ static Status setValues(ModelInstance *m, const char *f, VarType type, const uns
                      VAR_INFO[vr[i]].name, vr[i], VAR_INFO[vr[i]].kind, stateName(m->state));
             return Error;
         }
+        if (type == TYPE_FLOAT64 && VAR_INFO[vr[i]].guard > 0.0) {
+            double g = VAR_INFO[vr[i]].guard;
+            if (!(in[i] <= g && in[i] >= -g)) {  /* stored: the model holds its output and state (guard) */
+                logWarning(m, "%s: input %s = %g is not finite or outside |%s| <= %g: the controller keeps its "
+                           "state and holds its last good command while it stays bad", f, VAR_INFO[vr[i]].name,
+                           in[i], VAR_INFO[vr[i]].name, g);
+                status = Warning;
+            }
+            continue;
+        }
         if (type == TYPE_FLOAT64 && !isfinite(in[i])) {
             logError(m, "%s: value of %s (value reference %u) is not finite", f, VAR_INFO[vr[i]].name, vr[i]);
             return Error;
@@ -165,7 +179,7 @@ static Status setValues(ModelInstance *m, const char *f, VarType type, const uns
     }
     for (i = 0; i < n; i++) m->v[vr[i]] = in[i];
     m->dirty = 1;
-    return OK;
+    return status;
 }
 
 /* Evaluate a CasADi-generated function with the instance's work memory. */

@@ -19,9 +19,9 @@ static Status check_switches(ModelInstance *m) {
 
 static Status model_initialize(ModelInstance *m) { return check_switches(m); }
 
-/* y(t) = sfjm_plant_step(t, x, ., w(t), w(t), w(t)).y with w = scenario(t) + w_in */
+/* y(t_k) = output of eq (2) at (x, w(t_k)), w = scenario(t_k) + w_in, t_k = k * dt (k = m->sample) */
 static Status model_update(ModelInstance *m) {
-    m->arg[0] = &m->time;
+    m->arg[0] = &m->sample;
     m->arg[1] = &m->v[VR_theta_m];
     m->arg[2] = &m->v[VR_u_f];
     m->arg[3] = &m->v[VR_switch_u_f_1];
@@ -30,11 +30,12 @@ static Status model_update(ModelInstance *m) {
     return callCasadi(m, sfjm_fmu_plant_output, "sfjm_fmu_plant_output");
 }
 
-/* x <- RK4 step of sfjm_plant_step over FIXED_SOLVER_STEP from m->time, u and w_in held */
+/* x <- RK4 step of sfjm_plant_step over FIXED_SOLVER_STEP from t_k = k * dt (w at k*dt, k*dt + dt/2,
+   (k+1)*dt; k = m->sample), u and w_in held */
 static Status model_step(ModelInstance *m) {
     double x_next[4];
     int i;
-    m->arg[0] = &m->time;
+    m->arg[0] = &m->sample;
     m->arg[1] = &m->v[VR_theta_m];
     m->arg[2] = &m->v[VR_u];
     m->arg[3] = &m->v[VR_u_f];
