@@ -832,6 +832,12 @@ def manifest(p: Plan, files: dict[str, str]) -> str:
         "controller_config": es.scheme.config.as_dict(),
         "tuning": es.tuning.as_dict(),
         "sil_scenario": es.scenario.name,
+        "sil_measurement": es.scenario.measurement.to_dict(),
+        "u_max": es.u_max if np.isfinite(es.u_max) else None,
+        "input_guard": {
+            "plausible_max_by_unit": dict(PLAUSIBLE),
+            "status_bits": "y[i] -> 1 << i, r[j] -> 1 << (SFJM_NY + j)",
+        },
         "sample_period": es.dt,
         "options": p.opts.as_dict(),
         "flags": list(STRICT_FLAGS + FORCED_FLAGS),
