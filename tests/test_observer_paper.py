@@ -117,3 +117,61 @@ def test_gain_shape_errors():
         PaperObserverGains(G["H1"], G["H2"], np.array([[1.2]]), G["P_a"], G["P_w"])
     with pytest.raises(SfjmError, match="P_w"):
         PaperObserverGains(G["H1"], G["H2"], G["L"], G["P_a"], -np.eye(2))
+
+
+# ------------------------------------------------------------------ û_s of the paper scheme (issue 13)
+def _paper_run(dt, t_end, estimate_filter=None):
+    from dataclasses import replace
+
+    from sfjm_sym.scenarios.scenario import load_scenario
+    from sfjm_sym.simulation.schemes import make_scheme
+    from sfjm_sym.simulation.simulate import closed_loop, simulate
+
+    p = preset("classic")
+    sch = make_scheme("paper", p)
+    if estimate_filter is not None:
+        sch = replace(sch, estimate_filter=estimate_filter)
+    return sch, simulate(closed_loop(load_scenario("case2-consistent"), p, sch), dt=dt, t_end=t_end, compiled=True)
+
+
+def test_boundary_layer_of_47_is_too_stiff_for_rk4_at_1ms():
+    """The cause of the wrong û_s: inside the boundary layer of (47) (e_q → 0) the observer Jacobian has
+    an eigenvalue near −(f* + τ)/α_c·λ_max(B_fᵀP_aB_f) ≈ −1e5 s⁻¹ with the salvage P_a, far outside
+    RK4's stability interval at dt = 1 ms (|λ|dt ≤ 2.79), so f̂_q sampled on the grid chatters."""
+    from sfjm_sym.simulation.schemes import make_scheme
+
+    p = preset("classic")
+    g = make_scheme("paper", p).gains
+    po = paper_observer(g)
+    f = po.function
+    ins = f.sx_in()
+    J = cs.Function("J", ins, [cs.jacobian(f(*ins)[0], ins[1])])
+    zq = np.array([0.8, 0.8, 0.0, 0.1, 0.2, 0.3])
+    xo = np.concatenate([[0.0, 0.0, 0.0, 0.0], zq - 1e-9])  # e_q = 1e-9: inside the layer
+    Jk = np.array(J(0.0, xo, 0.0, zq[3:], 0.0, p.vector(), zq, np.array([0.3, 0.2])).full())
+    lam = np.linalg.eigvals(Jk)
+    Bf = augmented_system().numeric(p.vector())["B_f"]
+    layer = (g.f_star + g.tau) / g.alpha_c * np.max(np.linalg.eigvalsh(Bf.T @ g.P_a @ Bf))
+    assert np.min(lam.real) < -2.79 / 1e-3
+    assert np.min(lam.real) == pytest.approx(-layer, rel=0.1)
+
+
+def test_u_s_estimate_of_paper_scheme():
+    """û_s = f̂_q[2] of (47) estimates u_s: resolved (dt = 2e-5) the instantaneous f̂_q (T_f = 2 ms) is right
+    to 0.01 where u_s = 0 ([0.5, 3.9] s); at dt = 1 ms the same read-out is off by > 1 (the grid sample of a
+    chattering injection, 11.8 before the filter), and the equivalent-injection filter (T_f = 30 ms, the
+    default) brings the full-run RMS error from 11.1 to about 0.11 without changing the tracking."""
+    _, fine = _paper_run(2e-5, 3.9, estimate_filter=0.002)
+    k = fine.t >= 0.5
+    assert np.max(np.abs(fine.data["u_s"][k])) == 0.0
+    assert np.sqrt(np.mean(fine.data["u_s_hat"][k] ** 2)) < 0.01
+    _, coarse = _paper_run(1e-3, 3.9, estimate_filter=0.002)
+    k = coarse.t >= 0.5
+    assert np.sqrt(np.mean(coarse.data["u_s_hat"][k] ** 2)) > 1.0
+    from sfjm_sym.simulation.simulate import metrics
+
+    _, run = _paper_run(1e-3, None)
+    m = metrics(run)
+    assert m["estimation_rms"]["u_s"] < 0.15  # was 11.1 with the instantaneous f̂_q
+    assert m["estimation_rms"]["v"] < 2.2  # was 6.45; resolved (dt = 1e-5): 1.46
+    assert m["theta_l_rms"] == pytest.approx(0.0863, abs=2e-4)  # the loop does not use the filter

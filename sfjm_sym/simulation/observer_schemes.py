@@ -136,17 +136,30 @@ class ImplementableScheme:
 class PaperScheme:
     """The paper's composite observer (22)-(25), (47) with oracle inputs (E12) + the same controller.
 
-    State ``z = [ẑ_p (2); g (2); ẑ_q (6); s3; z3 (3); ∫s̃; u_n; k̂_ξ; φ]`` (18): the observer state of
-    :mod:`sfjm_sym.observers.paper`, the output integrals s3, z3 (ṡ3 = s1, ż3 = s2, E9) and the
-    controller states.  The oracle inputs are the true z_q = [z2; z3] and d_p = [d_l; d_s].
-    Simulation only.
+    State ``z = [ẑ_p (2); g (2); ẑ_q (6); s3; z3 (3); ∫s̃; u_n; k̂_ξ; φ; f̄_q (3)]`` (18): the observer
+    state of :mod:`sfjm_sym.observers.paper`, the output integrals s3, z3 (ṡ3 = s1, ż3 = s2, E9), the
+    controller states and the low-pass filtered injection f̄_q.  The oracle inputs are the true
+    z_q = [z2; z3] and d_p = [d_l; d_s].  Simulation only.
+
+    The logged fault estimates are the *equivalent injection* f̄_q, f̄̇_q = (f̂_q − f̄_q)/T_f
+    (``estimate_filter`` = T_f), not the instantaneous f̂_q of (47): inside the boundary layer of
+    (47) the injection has the gain (f* + τ)/α_c·B_fᵀP_aB_f, whose Jacobian eigenvalue is −1.0e5 s⁻¹
+    with the salvage P_a (classic, α_c = 1), so fixed-step RK4 at dt = 1 ms (|λ|dt ≈ 100 > 2.8)
+    cannot enter the layer and f̂_q chatters between the layer's edges (‖f̂_q‖ ≈ f* + τ = 12.5).
+    A sample of f̂_q at the grid points then read û_s ≈ ±12.2 with u_s = 0 or 1 (RMS error 11.1),
+    while the step average that the observer state integrates is the right one (at dt = 1e-5 f̂_q
+    itself gives an û_s RMS error of 0.0014).  The filter state is integrated with the same RK4
+    stages, so it sees that step average: at dt = 1 ms, T_f = 0.03 s gives an û_s RMS error of 0.11
+    on case2-consistent / classic (T_f = 0.01: 0.23, the chattering ripple passes; 0.1: 0.25, lag).
+    The loop (u, x̂, d̂_p) does not use f̄_q, so the tracking is unchanged.
     """
 
     params: Params
     gains: PaperObserverGains
     config: ControllerConfig = field(default_factory=ControllerConfig)
     name: str = "paper"
-    nz: int = 14 + NC  # observer xo (10), s3, z3 (3) + controller states
+    nz: int = 14 + NC + 3  # observer xo (10), s3, z3 (3) + controller states + filtered f̂_q (3)
+    estimate_filter: float = 0.03  #: T_f [s] of the equivalent-injection filter f̄_q (logged estimates only)
 
     def z0(self, scenario: Scenario, params: Params) -> np.ndarray:
         """ẑ(0) = ϕ y(0), s3 = z3 = 0 (so ŝ_p, ŝ_q start exact), g = 0, controller states as implementable's."""
@@ -154,7 +167,8 @@ class PaperScheme:
         z = np.array(augmented_system().th.phi.full()) @ y0
         xo = np.concatenate([[z[0], 0.0], [0.0, 0.0], z[1:], np.zeros(3)])
         lam = surface_weights(params, self.config)
-        return np.concatenate([xo, np.zeros(4), controller_state0(lam, self.config, y0 - _x_r0(scenario, params))])
+        c0 = controller_state0(lam, self.config, y0 - _x_r0(scenario, params))
+        return np.concatenate([xo, np.zeros(4), c0, np.zeros(3)])
 
     def terms(self, t: cs.SX, z: cs.SX, y: cs.SX, refs: tuple[cs.SX, ...], oracle: dict[str, cs.SX]) -> SchemeTerms:
         """Observer (22)-(25), (47) with oracle injections, and the law (51)-(53), (57)."""
@@ -162,7 +176,7 @@ class PaperScheme:
         aug, obs = po.aug, po.function
         phi, psi = cs.DM(aug.th.phi), cs.DM(aug.th.psi)
         p = cs.DM(self.params.vector())
-        xo, s3, z3, cst = z[:10], z[10], z[10 + 1 : 14], z[14:]
+        xo, s3, z3, cst, f_bar = z[:10], z[10], z[10 + 1 : 14], z[14 : 14 + NC], z[14 + NC :]
         s = psi @ y
         zx = phi @ oracle["x"]
         oracle_z_q = cs.vertcat(zx[1:], z3)
@@ -184,12 +198,14 @@ class PaperScheme:
         )
         out = obs(t, xo, s3, z3, law.u, p, oracle_z_q, oracle_d_p)
         f_q_hat, d_p_hat = out[1], out[2]
-        Bf_fq = cs.substitute(po.blocks["B_f"], aug.model.p, p) @ f_q_hat
+        # logged estimates: the equivalent injection f̄_q (see the class docstring); B_f f̄_q's w_m row
+        # is v̂ = d̂_m + b·û_f (E6), its third column û_s
+        Bf_fq = cs.substitute(po.blocks["B_f"], aug.model.p, p) @ f_bar
         est = {n: x_hat[i] for i, n in enumerate(X.names)}
-        est.update({"v": Bf_fq[2], "u_s": f_q_hat[2], "d_l": d_p_hat[0], "d_s": d_p_hat[1]})
+        est.update({"v": Bf_fq[2], "u_s": f_bar[2], "d_l": d_p_hat[0], "d_s": d_p_hat[1]})
         return SchemeTerms(
             u=law.u,
-            dz=cs.vertcat(out[0], s[0], s[1:], law.dstate),
+            dz=cs.vertcat(out[0], s[0], s[1:], law.dstate, (f_q_hat - f_bar) / self.estimate_filter),
             estimates=est,
             extras={"sigma": law.sigma, "s": law.s, "k_xi_hat": cst[2], "phi": cst[3]},
         )
