@@ -118,11 +118,7 @@ def main() -> int:
     run = sampled_closed_loop(p.es.scenario, p.es.params, p.es.scheme, p.es.dt, 5.001)
     k = 5000
     ref = np.array(p.es.functions["sfjm_sil_ref"](run.t[k]).full()).ravel()
-    y = np.array(
-        p.es.functions["sfjm_plant_step"](
-            run.t[k], run.x[k], 0, *[np.array(p.es.functions["sfjm_sil_exo"](run.t[k]).full()).ravel()] * 3
-        )[1].full()
-    ).ravel()
+    y = run.y[k]  # the measurement the controller got there (the scenario's sensor chain)
     z = run.z[k]
     args = [np.array([run.t[k]]), z, y, ref]
     cli = [repr(float(v)) for v in (*z, *y, *ref)]
