@@ -216,6 +216,8 @@ def _exo_function(es: EmbeddedSet, table: SwitchTable):
 
 # ------------------------------------------------------------------ sfjm_plant (FMI 2.0 CS)
 def plant_cs(es: EmbeddedSet, table: SwitchTable) -> FmuSpec:
+    """The plant as FMI 2.0 co-simulation: ``sfjm_plant_step`` over each 1-ms sample, u an input, the scenario's
+    exogenous signals gated by the (settable) switch times of ``table``."""
     plant = es.functions["sfjm_plant_step"]
     dt = es.dt
     exo = _exo_function(es, table)
@@ -304,6 +306,8 @@ def _guarded(vars_: list[Var]) -> list[Var]:
 
 
 def controller_cs(es: EmbeddedSet) -> FmuSpec:
+    """The implementable controller as FMI 2.0 co-simulation: ``sfjm_ctrl_step`` at each sample, y and r inputs,
+    u and the state z outputs, the input guard of the C (warning and hold on a bad input)."""
     ctrl, init = es.functions["sfjm_ctrl_step"], es.functions["sfjm_ctrl_init"]
     z_start = np.array(init(np.zeros(NX), np.zeros(es.nr)).full()).ravel()
     u_max = float(es.u_max) if np.isfinite(es.u_max) else 1.7976931348623157e308
@@ -463,6 +467,8 @@ static Status model_step(ModelInstance *m) {{
 
 # ------------------------------------------------------------------ sfjm_closed_loop (FMI 2.0 CS)
 def closed_loop_cs(es: EmbeddedSet, table: SwitchTable) -> FmuSpec:
+    """Plant and controller in one FMI 2.0 co-simulation FMU: the sampled closed loop of the registry's
+    scenario (ideal sensor; docs/fmu.md), one :func:`~sfjm_sym.embedded.sampled.closed_loop_sample` per step."""
     plant, ctrl, init = (es.functions[k] for k in ("sfjm_plant_step", "sfjm_ctrl_step", "sfjm_ctrl_init"))
     dt = es.dt
     k, x, z, T = cs.SX.sym("k"), cs.SX.sym("x", NX), cs.SX.sym("z", es.nz), cs.SX.sym("T", table.n)
@@ -557,6 +563,8 @@ static Status model_step(ModelInstance *m) {{
 
 # ------------------------------------------------------------------ sfjm_plant_me (FMI 3.0 ME)
 def plant_me(es: EmbeddedSet, table: SwitchTable) -> FmuSpec:
+    """The plant as FMI 3.0 model exchange: eq (2)'s right-hand side, settable parameters, switch times as
+    time events."""
     from sfjm_sym.model.params import _NON_NEGATIVE, _STRICTLY_POSITIVE  # the same validity rules as Params
 
     model = default_model()

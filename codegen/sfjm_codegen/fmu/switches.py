@@ -54,6 +54,7 @@ class SwitchTable:
         return len(self.params)
 
     def defaults(self) -> np.ndarray:
+        """The switch times' default values, in parameter order."""
         return np.array([p.value for p in self.params], dtype=float)
 
 
