@@ -113,7 +113,7 @@ def main() -> int:
     f_reg = p.es.functions["sfjm_ctrl_step"]
     f = emitted_function(p, "sfjm_ctrl_step")  # exactly what generated/c holds
     # a representative operating point: sample 5000 (t = 5 s) of the Python closed loop
-    from sfjm_sym.embedded.sampled import sampled_closed_loop
+    from sfjm_sym.embedded.sil_reference import sampled_closed_loop
 
     run = sampled_closed_loop(p.es.scenario, p.es.params, p.es.scheme, p.es.dt, 5.001)
     k = 5000

@@ -1,7 +1,7 @@
 """FMU benchmark (not a test; prints, asserts nothing about wall time).
 
 Wall time of fmpy simulating 20 s (Case 2) of each FMU, as a ratio to the Python closed loop
-:func:`sfjm_sym.embedded.sampled.sampled_closed_loop` (CasADi mapaccum) measured in the same run.
+:func:`sfjm_sym.embedded.sil_reference.sampled_closed_loop` (CasADi mapaccum) measured in the same run.
 Median of N runs each (one warm-up).  FMUs are built fresh into a temporary folder.
 
 * ``sfjm_closed_loop``: fmpy CS master, output every 1 ms;
@@ -26,7 +26,7 @@ from fmpy import simulate_fmu
 
 from sfjm_codegen.fmu.build import build_all
 from sfjm_sym.embedded.registry import embedded_set
-from sfjm_sym.embedded.sampled import sampled_closed_loop
+from sfjm_sym.embedded.sil_reference import sampled_closed_loop
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from timing import median_time

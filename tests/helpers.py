@@ -57,7 +57,7 @@ def python_reference() -> np.ndarray:
     """The Python closed loop (:func:`sampled_closed_loop`: the scenario's sensor chain with its seeded noise and
     actuator limit) of the registry over the scenario, as SIL columns (status 0 on every sample)."""
     from sfjm_sym.embedded.registry import embedded_set
-    from sfjm_sym.embedded.sampled import sampled_closed_loop
+    from sfjm_sym.embedded.sil_reference import sampled_closed_loop
 
     es = embedded_set()
     r = sampled_closed_loop(es.scenario, es.params, es.scheme, es.dt, es.scenario.t_end)
@@ -67,7 +67,7 @@ def python_reference() -> np.ndarray:
 def noise_file(build: Path, es: Any = None, t_end: float | None = None) -> Path:
     """The scenario's noise samples for the C harness (``--noise``), one row per sample of [0, t_end]."""
     from sfjm_sym.embedded.registry import embedded_set
-    from sfjm_sym.embedded.sampled import write_sil_noise
+    from sfjm_sym.embedded.sil_reference import write_sil_noise
 
     es = embedded_set() if es is None else es
     n = round((es.scenario.t_end if t_end is None else t_end) / es.dt)

@@ -3,7 +3,8 @@
 import numpy as np
 
 from sfjm_sym.embedded.registry import embedded_set
-from sfjm_sym.embedded.sampled import plant_step_function, sampled_closed_loop
+from sfjm_sym.embedded.sampled import plant_step_function
+from sfjm_sym.embedded.sil_reference import sampled_closed_loop
 from sfjm_sym.model.params import preset
 from sfjm_sym.scenarios.scenario import load_scenario
 from sfjm_sym.simulation.schemes import make_scheme

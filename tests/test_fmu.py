@@ -41,7 +41,7 @@ from sfjm_codegen.fmu.build import build_all, build_fmus  # noqa: E402
 from sfjm_codegen.fmu.switches import check_against_registry, switch_table  # noqa: E402
 from sfjm_sym.core.layout import Z  # noqa: E402
 from sfjm_sym.embedded.registry import embedded_set  # noqa: E402
-from sfjm_sym.embedded.sampled import sampled_closed_loop  # noqa: E402
+from sfjm_sym.embedded.sil_reference import sampled_closed_loop  # noqa: E402
 from sfjm_sym.model.plant import EXO_NAMES, STATE_NAMES, default_model  # noqa: E402
 
 DEFAULT_SOURCES = default_out("fmu", "tests")

@@ -2,7 +2,7 @@
 the input guard of the embedded controller (double and float) and of the controller FMU.
 
 The SIL harness (generated/c/main_sil.c) reads the scenario's noise samples from a file written by the Python
-side; its reference is :func:`sfjm_sym.embedded.sampled.sampled_closed_loop` (simulate_sampled with z logged).
+side; its reference is :func:`sfjm_sym.embedded.sil_reference.sampled_closed_loop` (simulate_sampled with z logged).
 """
 
 from __future__ import annotations
@@ -19,7 +19,7 @@ from helpers import GEN, make, noise_file, python_reference, require, run, run_s
 from sfjm_codegen.c_emit import SIL_COLUMNS, generate
 from sfjm_codegen.options import FLOAT_FLAGS, FORCED_FLAGS, STRICT_FLAGS
 from sfjm_sym.embedded.registry import PLAUSIBLE, embedded_set
-from sfjm_sym.embedded.sampled import sampled_closed_loop, write_sil_noise
+from sfjm_sym.embedded.sil_reference import sampled_closed_loop, write_sil_noise
 
 COL = {n: i for i, n in enumerate(SIL_COLUMNS)}
 

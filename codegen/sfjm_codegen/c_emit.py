@@ -473,7 +473,7 @@ _MAIN_SIL = r"""{banner}/* Software-in-the-loop: the closed loop of SFJM_SIL_SCE
  * Usage: sfjm_sil [OUT.csv|-] [T_END] [--noise NOISE.csv] [--bad-sample T VALUE]
  *   (default: stdout, SFJM_SIL_T_END s, no noise)
  *   --noise NOISE.csv   noise sample k (4 comma-separated values, already scaled by sigma) on row k,
- *                       one row per sample (sfjm_sym.embedded.sampled.write_sil_noise)
+ *                       one row per sample (sfjm_sym.embedded.sil_reference.write_sil_noise)
  *   --bad-sample T V    every entry of y the controller gets at the sample nearest t = T is V
  *                       (nan, inf, -inf or a number; the sensor chain's memory is not touched)
  * Sample k (integer counter, t_k = k * SFJM_TS, never accumulated): y_true = plant output at (x_k, w(t_k));
@@ -659,7 +659,7 @@ int main(int argc, char **argv) {{
 
 
 def render_main_sil(p: Plan) -> str:
-    """``main_sil.c``: the closed loop of :func:`sfjm_sym.embedded.sampled.sampled_closed_loop` in C."""
+    """``main_sil.c``: the closed loop of :func:`sfjm_sym.embedded.sil_reference.sampled_closed_loop` in C."""
     return _MAIN_SIL.format(banner=p.banner(), header=",".join(SIL_COLUMNS))
 
 

@@ -6,7 +6,7 @@
  * Usage: sfjm_sil [OUT.csv|-] [T_END] [--noise NOISE.csv] [--bad-sample T VALUE]
  *   (default: stdout, SFJM_SIL_T_END s, no noise)
  *   --noise NOISE.csv   noise sample k (4 comma-separated values, already scaled by sigma) on row k,
- *                       one row per sample (sfjm_sym.embedded.sampled.write_sil_noise)
+ *                       one row per sample (sfjm_sym.embedded.sil_reference.write_sil_noise)
  *   --bad-sample T V    every entry of y the controller gets at the sample nearest t = T is V
  *                       (nan, inf, -inf or a number; the sensor chain's memory is not touched)
  * Sample k (integer counter, t_k = k * SFJM_TS, never accumulated): y_true = plant output at (x_k, w(t_k));

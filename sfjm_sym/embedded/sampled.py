@@ -26,34 +26,25 @@ functions at t_k = k·dt behind the scenario's sensor chain and actuator limit, 
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
-from pathlib import Path
 
 import casadi as cs
-import numpy as np
 
-from sfjm_sym.core import layout
 from sfjm_sym.core.errors import SfjmError
 from sfjm_sym.core.integrators import INCREMENTS, rk4_step, stage_sampled
 from sfjm_sym.core.validation import finite_number
 from sfjm_sym.model.params import Params
 from sfjm_sym.model.plant import default_model
-from sfjm_sym.scenarios.scenario import Scenario
 from sfjm_sym.simulation.observer_schemes import ImplementableScheme
-from sfjm_sym.simulation.simulate import steps_of
 
 __all__ = [
     "NR",
     "NZ",
-    "SampledRun",
     "closed_loop_initial_state",
     "closed_loop_sample",
     "controller_delta_function",
     "controller_init_function",
     "controller_step_function",
     "plant_step_function",
-    "sampled_closed_loop",
-    "write_sil_noise",
 ]
 
 NR = 8  #: reference sample size [x_r; ẋ_r]
@@ -123,23 +114,6 @@ def plant_step_function(params: Params, dt: float = 1e-3) -> cs.Function:
     )
 
 
-@dataclass
-class SampledRun:
-    """Result of :func:`sampled_closed_loop`: t_k, x_k, u_k, z_k (k = 0..N-1), refs, and y_k as the controller got."""
-
-    t: np.ndarray
-    x: np.ndarray
-    u: np.ndarray
-    z: np.ndarray
-    x_ref: np.ndarray
-    y: np.ndarray | None = None
-
-    def rms(self) -> dict[str, float]:
-        """RMS tracking error per state."""
-        e = self.x - self.x_ref
-        return {n: float(np.sqrt(np.mean(e[:, i] ** 2))) for i, n in enumerate(layout.X.names)}
-
-
 def closed_loop_sample(
     ctrl: cs.Function,
     plant: cs.Function,
@@ -170,63 +144,3 @@ def closed_loop_initial_state(
 ) -> cs.SX:
     """z(t_0) = ``init(y(t_0), r(t_0))`` with y the plant output at (x(t_0), w(t_0)) (as the C SIL starts)."""
     return init(default_model().output_expr(x, w(t)), r)
-
-
-def sampled_closed_loop(
-    scenario: Scenario,
-    params: Params,
-    scheme: ImplementableScheme,
-    dt: float = 1e-3,
-    t_end: float | None = None,
-    *,
-    ideal_sensor: bool = False,
-) -> SampledRun:
-    """The Python reference of the SIL tests: :func:`sfjm_sym.simulation.sampled_loop.simulate_sampled` (the one
-    sampled loop: integer counter t_k = k·dt, the scenario's sensor chain and actuator limit, the controller step
-    ``sfjm_ctrl_step`` of the C) with the controller state logged, as the N = t_end/dt samples k = 0..N-1.
-
-    ``ideal_sensor``: run the scenario without its ``[measurement]`` table (the closed-loop FMU's sensor).
-    """
-    from dataclasses import replace
-
-    from sfjm_sym.scenarios.sensing import Measurement
-    from sfjm_sym.simulation.sampled_loop import simulate_sampled
-
-    dt = _check_dt(dt)
-    t_end = scenario.t_end if t_end is None else t_end
-    n = steps_of(t_end, dt)
-    sc = replace(scenario, measurement=Measurement()) if ideal_sensor else scenario
-    tr = simulate_sampled(sc, params, scheme, dt, t_end, log_state=True)
-    d = tr.data
-    col = lambda names: np.column_stack([d[nm] for nm in names])[:n]  # noqa: E731
-    return SampledRun(
-        t=tr.t[:n],
-        x=col(layout.X.names),
-        u=d["u"][:n],
-        z=col(layout.Z.fmu_names),
-        x_ref=col([f"{nm}_ref" for nm in layout.X.names]),
-        y=col([f"y_{nm}" for nm in layout.X.names]),
-    )
-
-
-def write_sil_noise(path: str | Path, scenario: Scenario, n: int) -> Path:
-    """Write the noise of samples 0..n-1 of ``scenario`` (``scenario.measurement.noise_samples(n)``) for the
-    C harness (``sfjm_sil ... --noise PATH``): one row per sample, 4 comma-separated values (``%.17g``, exact).
-
-    Parameters
-    ----------
-    path : str or Path
-        The CSV to write.
-    scenario : Scenario
-        Its ``[measurement]`` table gives σ and the seed.
-    n : int
-        Number of samples (the harness needs one row per sample it runs).
-
-    Returns
-    -------
-    Path
-        ``path``.
-    """
-    path = Path(path)
-    np.savetxt(path, scenario.measurement.noise_samples(int(n)), delimiter=",", fmt="%.17g")
-    return path

@@ -118,7 +118,7 @@ def _design(out: Path) -> dict[str, Any]:
 def _sampled_reference() -> np.ndarray:
     """The Python closed loop of the embedded registry (controller step + plant step), SIL columns."""
     from sfjm_sym.embedded.registry import embedded_set
-    from sfjm_sym.embedded.sampled import sampled_closed_loop
+    from sfjm_sym.embedded.sil_reference import sampled_closed_loop
 
     es = embedded_set()
     r = sampled_closed_loop(es.scenario, es.params, es.scheme, es.dt, es.scenario.t_end)

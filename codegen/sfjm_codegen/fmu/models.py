@@ -4,7 +4,7 @@
 * ``sfjm_plant_me``   FMI 3.0 ME: the continuous plant ``sfjm_plant_rhs`` with time events.
 * ``sfjm_controller`` FMI 2.0 CS: ``sfjm_ctrl_step`` sampled at 1 ms.
 * ``sfjm_closed_loop`` FMI 2.0 CS: plant + controller with Case 2 built in (the loop of
-  :func:`sfjm_sym.embedded.sampled.sampled_closed_loop`).
+  :func:`sfjm_sym.embedded.sil_reference.sampled_closed_loop`).
 
 Every CasADi function emitted here is a composition of registry / model functions called
 symbolically (no math is rewritten); the only new construction is the switch-time gating of
