@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 from dataclasses import replace
+from functools import lru_cache
 from typing import Any
 
 import numpy as np
@@ -19,7 +20,7 @@ from sfjm_sym.control.tuning import Tuning, noise_weights, tuning_for
 from sfjm_sym.core.errors import SfjmError
 from sfjm_sym.model.params import Params
 from sfjm_sym.observers.paper import PaperObserverGains
-from sfjm_sym.simulation.baselines import ConventionalSMC, LQRIntegral
+from sfjm_sym.simulation.baselines import ADRC, LQG, ConventionalSMC, LQRIntegral, ObserverLQR
 from sfjm_sym.simulation.observer_schemes import ImplementableScheme, PaperScheme
 from sfjm_sym.simulation.simulate import Trajectory, closed_loop, simulate
 from sfjm_sym.synthesis.gains import parse_gains, read_gains
@@ -29,18 +30,61 @@ from sfjm_sym.synthesis.lmi import salvage_design
 __all__ = ["SCHEMES", "make_scheme", "run_scheme"]
 
 
-def _baseline(name: str, cls: Callable[..., Any]) -> Callable[..., Any]:
-    """Factory of a baseline: it has no gains file and no tuning, so either is an error, not ignored."""
+def _no_gains_or_tuning(name: str, gains: Any, tuning: Any) -> None:
+    """A baseline has no gains file and no tuning: either is an error, not ignored."""
+    for opt, val in (("--gains", gains), ("--tuning", tuning)):
+        if val is not None:
+            raise SfjmError(
+                f"{opt} applies to the schemes 'implementable', 'paper' and 'observer-lqr', not the baseline {name!r}"
+            )
+
+
+def _baseline(name: str, cls: Callable[..., Any], *, noise_aware: bool = False) -> Callable[..., Any]:
+    """Factory of a baseline without an implementable observer (``knobs``: the class's knob fields, else the
+    defaults of :data:`~sfjm_sym.simulation.baselines.BASELINE_KNOBS`; ``noise`` passed on if ``noise_aware``)."""
 
     def factory(
-        params: Params, gains: Any = None, tuning: Any = None, u_max: float | None = None, noise: Any = None
+        params: Params,
+        gains: Any = None,
+        tuning: Any = None,
+        u_max: float | None = None,
+        noise: Any = None,
+        knobs: Mapping[str, float] | None = None,
     ) -> Any:
-        for opt, val in (("--gains", gains), ("--tuning", tuning)):
-            if val is not None:
-                raise SfjmError(f"{opt} applies to the schemes 'implementable' and 'paper', not the baseline {name!r}")
-        return cls(params, u_max=u_max)
+        _no_gains_or_tuning(name, gains, tuning)
+        kw: dict[str, Any] = dict(knobs or {})
+        if noise_aware:
+            kw["noise"] = None if noise is None else tuple(float(v) for v in noise)
+        return cls(params, u_max=u_max, **kw)
 
     return factory
+
+
+def _observer_lqr(
+    params: Params,
+    gains: str | Mapping[str, Any] | None = None,
+    tuning: Tuning | None = None,
+    u_max: float | None = None,
+    noise: tuple[float, ...] | None = None,
+    knobs: Mapping[str, float] | None = None,
+) -> ObserverLQR:
+    """The ablation ``observer-lqr``: the implementable scheme's L (the same gains file, or the same design with
+    the tuning's weights and the noise model) feeding an LQR-I with the knobs ``knobs``."""
+    noise_t = None if noise is None else tuple(float(v) for v in noise)
+    if gains is None:
+        L = _designed_observer_gain(params, tuning, noise_t)
+    else:
+        L = _implementable(params, gains, tuning, u_max, noise_t).L
+    kw: dict[str, Any] = dict(knobs or {})
+    return ObserverLQR(params, L=L, u_max=u_max, noise=noise_t, **kw)
+
+
+@lru_cache(maxsize=32)
+def _designed_observer_gain(params: Params, tuning: Tuning | None, noise: tuple[float, ...] | None) -> np.ndarray:
+    """L of :func:`_implementable` without a gains file (cached: a search builds the scheme once per evaluation)."""
+    L = _implementable(params, None, tuning, None, noise).L
+    L.setflags(write=False)
+    return L
 
 
 def _read_gains(gains: str | Mapping[str, Any], scheme: str, params: Params) -> dict[str, Any]:
@@ -117,12 +161,16 @@ def _paper(
     return PaperScheme(params, gains_, tn.controller)
 
 
-#: scheme name -> factory ``factory(params, gains=None, tuning=None)``
+#: scheme name -> factory ``factory(params, gains=None, tuning=None, u_max=None, noise=None)`` (the new
+#: baselines also take ``knobs``, docs/baselines.md)
 _FACTORIES: dict[str, Callable[..., Any]] = {
     "lqr": _baseline("lqr", LQRIntegral),
     "smc": _baseline("smc", ConventionalSMC),
     "implementable": _implementable,
     "paper": _paper,
+    "adrc": _baseline("adrc", ADRC, noise_aware=True),
+    "lqg": _baseline("lqg", LQG, noise_aware=True),
+    "observer-lqr": _observer_lqr,
 }
 
 
@@ -137,7 +185,7 @@ def SCHEMES() -> list[str]:
     Examples
     --------
     >>> SCHEMES()
-    ['lqr', 'smc', 'implementable', 'paper']
+    ['lqr', 'smc', 'implementable', 'paper', 'adrc', 'lqg', 'observer-lqr']
     """
     return list(_FACTORIES)
 
@@ -153,10 +201,14 @@ def make_scheme(name: str, params: Params, **kw: Any) -> Any:
         The plant parameters the scheme is built for.
     **kw
         ``gains`` (path of a gains file, or its payload) and ``tuning`` (a
-        :class:`~sfjm_sym.control.tuning.Tuning`), for ``implementable`` and ``paper`` only;
+        :class:`~sfjm_sym.control.tuning.Tuning`), for ``implementable``, ``paper`` and ``observer-lqr``
+        (whose observer is the implementable one) only;
         ``u_max``: the actuator limit the scheme clips its command to (with anti-windup), any scheme;
-        ``noise``: the sensor noise σ (4 values) the implementable observer is designed for (the
-        paper scheme's design and the baselines take no noise model: their gains stay).
+        ``noise``: the sensor noise σ (4 values) the implementable observer (also that of ``observer-lqr``)
+        and the Kalman filter of ``lqg`` are designed for (the paper scheme's design, ``lqr``, ``smc`` and
+        ``adrc`` take no noise model: their gains stay);
+        ``knobs``: for ``adrc``, ``lqg``, ``observer-lqr``, knob name → value instead of the defaults of
+        :data:`~sfjm_sym.simulation.baselines.BASELINE_KNOBS` (docs/baselines.md).
 
     Returns
     -------

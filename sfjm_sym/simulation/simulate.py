@@ -263,23 +263,37 @@ def simulate_reference(
     return out
 
 
-def metrics(traj: Trajectory) -> dict[str, Any]:
-    """Tracking (RMS, max) on the true state, effort, chattering, saturation and estimation RMS.
+def metrics(traj: Trajectory, workspace: float = 2 * np.pi) -> dict[str, Any]:
+    """Tracking (RMS, max) on the true state, effort, chattering, saturation, estimation RMS and status.
 
     ``u_max`` is max |u| (V), ``u_rms`` the RMS of u, ``u_tv`` the total variation of u per second
     Σ|u_{k+1} − u_k| / T (the chattering index), ``sat_fraction`` the share of samples with |u| at the
-    actuator limit (0 without one).
+    actuator limit (0 without one).  ``status`` is ``"lost"`` when |θ_m| or |θ_l| leaves the workspace
+    |θ| ≤ ``workspace`` at some sample (``status_reason`` names the angle and the first such time),
+    else ``"ok"`` (``status_reason`` None).
 
     Parameters
     ----------
     traj : Trajectory
         A run (continuous or sampled).
+    workspace : float
+        Largest |angle| (rad) of the arm's workspace (default 2π: one turn either way).
 
     Returns
     -------
     dict
-        ``<x>_rms``, ``<x>_max`` per state, ``u_max``, ``u_rms``, ``u_tv``, ``sat_fraction`` and
-        ``estimation_rms`` (name → RMS error of each estimate).
+        ``<x>_rms``, ``<x>_max`` per state, ``u_max``, ``u_rms``, ``u_tv``, ``sat_fraction``,
+        ``estimation_rms`` (name → RMS error of each estimate), ``status`` and ``status_reason``.
+
+    Examples
+    --------
+    >>> t = np.linspace(0.0, 1.0, 11)
+    >>> d = {n: np.zeros(11) for n in layout.X.names}
+    >>> d.update({n + "_ref": np.zeros(11) for n in layout.X.names}, u=np.zeros(11))
+    >>> d["theta_l"] = 10.0 * t
+    >>> m = metrics(Trajectory(t, d, "s", "c", "p"))
+    >>> m["status"], m["status_reason"]
+    ('lost', 'theta_l left the workspace |theta| <= 6.283 rad at t = 0.7 s (theta_l = 7 rad)')
     """
     d = traj.data
     out: dict[str, Any] = {}
@@ -299,4 +313,16 @@ def metrics(traj: Trajectory) -> dict[str, Any]:
         if n.endswith("_hat") and n[:-4] in d:
             est[n[:-4]] = float(np.sqrt(np.mean((d[n] - d[n[:-4]]) ** 2)))
     out["estimation_rms"] = est
+    out["status"], out["status_reason"] = "ok", None
+    exits = [
+        (int(np.argmax(np.abs(d[n]) > workspace)), n)
+        for n in ("theta_m", "theta_l")
+        if np.any(np.abs(d[n]) > workspace)
+    ]
+    if exits:
+        k, n = min(exits)
+        out["status"] = "lost"
+        out["status_reason"] = (
+            f"{n} left the workspace |theta| <= {workspace:.4g} rad at t = {traj.t[k]:.4g} s ({n} = {d[n][k]:.4g} rad)"
+        )
     return out
