@@ -115,13 +115,14 @@ def _design(out: Path) -> dict[str, Any]:
     return rows
 
 
-def _sampled_reference() -> np.ndarray:
-    """The Python closed loop of the embedded registry (controller step + plant step), SIL columns."""
+def _sampled_reference(ideal_sensor: bool = False) -> np.ndarray:
+    """The Python closed loop of the embedded registry (controller step + plant step), SIL columns: with the
+    scenario's sensor chain (as the C harness fed its noise file), or with an ideal sensor (the closed-loop FMU)."""
     from sfjm_sym.embedded.registry import embedded_set
     from sfjm_sym.embedded.sil_reference import sampled_closed_loop
 
     es = embedded_set()
-    r = sampled_closed_loop(es.scenario, es.params, es.scheme, es.dt, es.scenario.t_end)
+    r = sampled_closed_loop(es.scenario, es.params, es.scheme, es.dt, es.scenario.t_end, ideal_sensor=ideal_sensor)
     return np.column_stack([r.t, r.x, r.u, r.z, r.x_ref])
 
 
@@ -138,9 +139,16 @@ def _c(out: Path) -> dict[str, Any]:
     if not (shutil.which("make") and (shutil.which("cc") or shutil.which("gcc"))):
         res["sil"] = "not run: make or a C compiler is missing"
         return res
+    from sfjm_sym.embedded.registry import embedded_set
+    from sfjm_sym.embedded.sil_reference import write_sil_noise
+
     build = cdir / "build"
+    build.mkdir(parents=True, exist_ok=True)
+    es = embedded_set()
+    noise = write_sil_noise(build / "noise.csv", es.scenario, round(es.scenario.t_end / es.dt)).resolve()
+    args = f"SIL_ARGS={es.scenario.t_end:g} --noise {noise}"  # the same seeded noise as the Python run
     r = subprocess.run(
-        ["make", "-s", "-C", str(cdir), f"BUILD={build.resolve()}", "sil"], capture_output=True, text=True
+        ["make", "-s", "-C", str(cdir), f"BUILD={build.resolve()}", args, "sil"], capture_output=True, text=True
     )
     if r.returncode != 0:
         raise SfjmError(f"building the C SIL harness failed: {r.stderr.strip().splitlines()[-1:]}")
@@ -174,7 +182,7 @@ def _fmu(out: Path) -> dict[str, Any]:
         sim = simulate_fmu(
             str(cl), fmi_type="CoSimulation", stop_time=20.0, output_interval=1e-3, output=["theta_m", "theta_l"]
         )
-        ref = _sampled_reference()
+        ref = _sampled_reference(ideal_sensor=True)  # the closed-loop FMU's sensor is ideal (docs/fmu.md)
         n = min(len(sim), len(ref))
         res["closed_loop_vs_python_max_abs"] = float(
             max(np.abs(sim["theta_m"][:n] - ref[:n, 1]).max(), np.abs(sim["theta_l"][:n] - ref[:n, 2]).max())
