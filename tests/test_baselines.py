@@ -219,13 +219,13 @@ def test_new_baselines_run_fast_subset(name, scen, pname):
     _check_run(name, pname, scen)
 
 
+REST = [(scen, pname) for scen in builtin_names() for pname in PRESETS if (scen, pname) not in FAST]
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("name", NEW)
-@pytest.mark.parametrize("pname", PRESETS)
-@pytest.mark.parametrize("scen", builtin_names())
-def test_new_baselines_run_on_every_builtin_scenario(name, pname, scen):
-    if (scen, pname) in FAST:
-        pytest.skip("in the fast subset")
+@pytest.mark.parametrize("scen,pname", REST)
+def test_new_baselines_run_on_every_other_builtin_scenario(name, scen, pname):
     _check_run(name, pname, scen)
 
 
