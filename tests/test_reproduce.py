@@ -2,6 +2,7 @@
 
 import json
 import math
+import re
 
 import numpy as np
 import pytest
@@ -65,6 +66,8 @@ def test_reproduce_end_to_end(tmp_path, capsys):
         "## held-out reference frequencies",
     ):
         assert section in report, section
+    assert not re.search(r"^\s*[{}\[\]]\s*$|^\s*\"\w+\":", report, re.M), "report.md holds a data dump"
+    assert "< 0: infeasible" in report and "bit for bit" in report
     verdicts = [
         line
         for line in report.splitlines()
@@ -119,3 +122,36 @@ def test_reproduce_reports_divergence_and_other_failures_apart(tmp_path, monkeyp
     assert "implementable diverged, lqr failed" in verdicts
     report = rp._report(tmp_path, {"stages": {"simulate": {"result": rows}}}, ("implementable", "lqr"))
     assert "(failed): no design for lqr" in report and "(diverged): state theta_l beyond 1e3" in report
+
+
+def test_report_sections_are_prose_and_tables():
+    """The design, C and FMU sections are sentences and tables of the numbers, not data dumps."""
+    from sfjm_sym.report import reproduce as rp
+
+    design = {
+        "classic": {
+            "lmi31_t_star": -0.858,
+            "paper_salvage": {"H1_norm": 251.4, "H2_norm": 980.9, "A_e_max_re": -3.88, "decay": 1.0},
+            "implementable": {"L_norm": 1032.6, "slowest_pole": -0.299, "decay": 0.05},
+            "zero_limit": {
+                "zero": [0.5, 0.0],
+                "poorly_estimated_direction": {"v": 0.93, "d_l": -0.37, "u_s": -0.006, "d_s": 0.006},
+                "hinf_lower_bound_w": 2.0,
+            },
+        }
+    }
+    text = "\n".join(
+        rp._design_lines(design)
+        + rp._c_lines(
+            {
+                "dir": "c",
+                "files": 27,
+                "sil_max_abs_diff": {"angles": 0.0, "u": 0.0},
+                "sil_rms": {"theta_m": 0.0525, "theta_l": 0.124},
+            }
+        )
+        + rp._fmu_lines({"validate_fmu": {"sfjm_plant": 0}, "closed_loop_vs_python_max_abs": 0.0})
+    )
+    assert "| classic | -0.858 < 0: infeasible | 251 / 981 |" in text
+    assert "max |Δθ| = 0 rad" in text and "| sfjm_plant | 0 |" in text
+    assert "{" not in text and '":' not in text

@@ -330,6 +330,72 @@ def _verdicts(rows: dict[str, Any]) -> list[str]:
     return lines
 
 
+#: what each preset is and where its numbers come from (report.md's first table)
+PRESET_NOTES: dict[str, str] = {
+    "printed": "the paper's Sec. IV matrices as printed (a41 = k/J_l = 1.95: a soft spring, a41 < c_g)",
+    "classic": "the printed motor row with the stiff spring of the classic SFJM benchmark (a41 = 19.5); the tuned "
+    "preset, the embedded C and the FMUs",
+    "table1": "Table 1's physical parameters with errata E1 (G) and E3 (q = b/2) normalized (a41 = 19.35, c_g = 34.3)",
+}
+
+
+def _design_lines(rows: dict[str, Any]) -> list[str]:
+    """The design section as sentences and a table (no data dumps)."""
+    out = [
+        "## design (`gains-*.json`)",
+        "",
+        "LMI (31) of Theorem 2, made dimension-consistent (E10), is solved as max t such that LMI ≤ −t·I: a "
+        "negative optimum t* certifies that no P, P_w exist (E11, E13). The paper scheme then runs on the salvage "
+        "design (31 without its e_w block, docs/observer.md); the implementable observer is the Riccati-LMI design "
+        "of measured signals. The +0.5 invariant zero (E7) bounds what any observer can estimate along its "
+        "direction (H∞ lower bound from w to the estimate error).",
+        "",
+        "| preset | LMI (31): t* | salvage ‖H1‖ / ‖H2‖ | salvage max Re eig A_e | implementable ‖L‖ | "
+        "slowest error pole | zero | poorly estimated direction (v, d_l, u_s, d_s) | H∞ bound |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
+    for name, r in rows.items():
+        ps, im, zl = r["paper_salvage"], r["implementable"], r["zero_limit"]
+        feas = "infeasible" if r["lmi31_t_star"] < 0 else "feasible"
+        d = zl["poorly_estimated_direction"]
+        out.append(
+            f"| {name} | {r['lmi31_t_star']:.3f} < 0: {feas} | {ps['H1_norm']:.3g} / {ps['H2_norm']:.3g} | "
+            f"{ps['A_e_max_re']:.3g} (decay {ps['decay']:g}) | {im['L_norm']:.4g} | {im['slowest_pole']:.3g} "
+            f"(decay {im['decay']:g}) | {zl['zero'][0]:+g} | "
+            + ", ".join(f"{d[k]:+.3f}" for k in ("v", "d_l", "u_s", "d_s"))
+            + f" | {zl['hinf_lower_bound_w']:g} |"
+        )
+    return [*out, ""]
+
+
+def _c_lines(r: dict[str, Any]) -> list[str]:
+    """The embedded-C section as sentences."""
+    out = ["## embedded C (`c/`)", "", f"{r['files']} files generated into `{r['dir']}`."]
+    if "sil_max_abs_diff" in r:
+        d, rms = r["sil_max_abs_diff"], r["sil_rms"]
+        out.append(
+            f"The software-in-the-loop harness (double, the registry's scenario with its seeded noise file) against "
+            f"the Python sampled closed loop: max |Δθ| = {d['angles']:.3g} rad, max |Δu| = {d['u']:.3g} V "
+            f"(0 is bit for bit); its tracking RMS θ_m / θ_l = {rms['theta_m']:.4g} / {rms['theta_l']:.4g} rad."
+        )
+    else:
+        out.append(f"The SIL harness was {r.get('sil', 'not run')}.")
+    return [*out, ""]
+
+
+def _fmu_lines(r: dict[str, Any]) -> list[str]:
+    """The FMU section as sentences and a table."""
+    out = ["## FMUs (`fmu/`)", "", "| FMU | fmpy validate_fmu problems |", "|---|---|"]
+    out += [f"| {k} | {v} |" for k, v in r["validate_fmu"].items()]
+    if "closed_loop_vs_python_max_abs" in r:
+        out += [
+            "",
+            f"The closed-loop FMU co-simulated by fmpy against the Python sampled loop (ideal sensor): max |Δθ| = "
+            f"{r['closed_loop_vs_python_max_abs']:.3g} rad.",
+        ]
+    return [*out, ""]
+
+
 def _report(out: Path, summary: dict[str, Any], schemes: tuple[str, ...]) -> str:
     st = summary["stages"]
     lines = [
@@ -337,6 +403,14 @@ def _report(out: Path, summary: dict[str, Any], schemes: tuple[str, ...]) -> str
         "",
         "Chen & Guo, *Sliding Mode Fault Tolerant Tracking Control for a Single-Link Flexible Joint "
         "Manipulator System* (IEEE Access). Errata ids refer to `docs/errata.md`.",
+        "",
+        "| preset | what it is |",
+        "|---|---|",
+        *(f"| {n} | {PRESET_NOTES[n]} |" for n in PRESETS if n in PRESET_NOTES),
+        "",
+        "Scenarios: `case1-*` and `case2-*` are Sec. IV's Case 1 and Case 2 (docs/scenarios.md); `*-realistic` "
+        "measure them with noise, 4096-count encoders and one sample of delay through a 12-V driver (not in the "
+        "paper).",
         "",
     ]
     if "verify" in st:
@@ -358,18 +432,11 @@ def _report(out: Path, summary: dict[str, Any], schemes: tuple[str, ...]) -> str
             )
         lines.append("")
     if "design" in st:
-        lines += [
-            "## design (`gains-*.json`)",
-            "",
-            "```",
-            json.dumps(st["design"]["result"], indent=1)[:3000],
-            "```",
-            "",
-        ]
+        lines += _design_lines(st["design"]["result"])
     if "c" in st:
-        lines += ["## embedded C (`c/`)", "", "```", json.dumps(st["c"]["result"], indent=1), "```", ""]
+        lines += _c_lines(st["c"]["result"])
     if "fmu" in st:
-        lines += ["## FMUs (`fmu/`)", "", "```", json.dumps(st["fmu"]["result"], indent=1), "```", ""]
+        lines += _fmu_lines(st["fmu"]["result"])
     if "simulate" in st:
         rows = st["simulate"]["result"]
         lines += ["## closed-loop simulations (`simulations/*.csv`, `metrics.json`, `figures/`)", ""]
