@@ -1,0 +1,78 @@
+"""The README's result tables are the metrics: each printed number equals the run to its last printed digit."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pytest
+
+import sfjm_sym as sj
+
+README = (Path(__file__).resolve().parents[1] / "README.md").read_text()
+
+#: README row label -> scheme name
+SCHEMES = {
+    "implementable": "implementable",
+    "implementable (noise-aware observer)": "implementable",
+    "paper (oracle)": "paper",
+    "LQR-I baseline": "lqr",
+    "SMC baseline (no observer)": "smc",
+}
+
+
+def _table(header_start: str) -> list[list[str]]:
+    """The rows of the README table whose header line starts with ``header_start``."""
+    lines = README.splitlines()
+    i = next(k for k, line in enumerate(lines) if line.startswith(header_start))
+    rows = []
+    for line in lines[i + 2 :]:
+        if not line.startswith("|"):
+            break
+        rows.append([c.strip() for c in line.strip("|").split("|")])
+    return rows
+
+
+def _close(printed: str, value: float, scale: float = 1.0) -> bool:
+    """``printed`` (e.g. '0.105', '5.8', '0.6 %') equals ``value * scale`` to half a unit of its last digit."""
+    text = printed.replace("%", "").strip()
+    decimals = len(text.split(".")[1]) if "." in text else 0
+    return abs(float(text) - value * scale) <= 0.5 * 10.0**-decimals + 1e-12
+
+
+CASE2 = _table("| scheme | θ_m [rad] | θ_l [rad] | û_s | d̂_s |")
+RIG = _table("| scheme | θ_m [rad] | θ_l [rad] | u_tv [V/s] | time at 12 V |")
+
+
+@pytest.fixture(scope="module")
+def runs():
+    out = {}
+    for scen in ("case2-consistent", "case2-realistic"):
+        for s in set(SCHEMES.values()):
+            out[scen, s] = sj.simulate(scen, "classic", s, compiled=True).metrics
+    return out
+
+
+def test_tables_are_found():
+    assert [r[0] for r in CASE2] == ["implementable", "paper (oracle)", "LQR-I baseline", "SMC baseline (no observer)"]
+    assert len(RIG) == 4 and all(len(r) == 5 for r in CASE2 + RIG)
+    assert not _close("0.105", 0.1056) and _close("0.105", 0.1054)  # the comparison can fail
+
+
+@pytest.mark.parametrize("row", CASE2, ids=[r[0] for r in CASE2])
+def test_case2_consistent_table_equals_the_metrics(runs, row):
+    m = runs["case2-consistent", SCHEMES[row[0]]]
+    assert _close(row[1], m["theta_m_rms"]) and _close(row[2], m["theta_l_rms"]), (row, m)
+    for cell, est in zip(row[3:], ("u_s", "d_s"), strict=True):
+        if re.fullmatch(r"[0-9.]+", cell):
+            assert _close(cell, m["estimation_rms"][est]), (row, est, m["estimation_rms"])
+        else:
+            assert est not in m["estimation_rms"] or cell == "—", (row, est)
+
+
+@pytest.mark.parametrize("row", RIG, ids=[r[0] for r in RIG])
+def test_rig_table_equals_the_metrics(runs, row):
+    m = runs["case2-realistic", SCHEMES[row[0]]]
+    assert _close(row[1], m["theta_m_rms"]) and _close(row[2], m["theta_l_rms"]), (row, m)
+    assert _close(row[3], m["u_tv"]), (row, m["u_tv"])
+    assert _close(row[4], m["sat_fraction"], 100.0), (row, m["sat_fraction"])
