@@ -32,7 +32,11 @@ SCENARIOS = (
     "case2-consistent",
     "case2-realistic",
 )
-SCHEME_ORDER = ("implementable", "paper", "lqr", "smc")
+SCHEME_ORDER = ("implementable", "paper", "lqr", "smc", "observer-lqr", "lqg", "adrc")
+#: the baselines the implementable scheme is compared with, metric by metric (docs/baselines.md)
+BASELINES = ("lqr", "smc", "observer-lqr", "lqg", "adrc")
+#: relative RMS difference below which a comparison is a tie
+TIE_REL = 1e-3
 PRESET_ORDER = ("printed", "classic")
 BEST_WEIGHTS = (0.25, 0.5, 0.75)  #: weights on θ_m of the non-causal optimum reported for Case 1 (E17)
 HELD_OUT_SCHEMES = ("implementable", "lqr", "smc")  #: schemes of the held-out frequency check
@@ -218,13 +222,16 @@ def _simulate(out: Path, progress: _Progress, schemes: tuple[str, ...], compiled
                     progress.step(f"simulate {key}: {status}")
                     continue
                 m = metrics(tr)
-                rows[key] = {"status": "ok", "metrics": m, "wall_s": time.perf_counter() - t0}
+                rows[key] = {"status": m["status"], "metrics": m, "wall_s": time.perf_counter() - t0}
+                if m["status"] != "ok":  # lost: reported with its reason, never as an RMS that hides it
+                    rows[key]["error"] = m["status_reason"]
                 if case_number(scen) == 1:
                     from sfjm_sym.analysis.best_possible import inconsistency_bound
 
                     rows[key]["e17_bound_10_20s"] = inconsistency_bound(tr, params, (10.0, 20.0))
                 tr.to_csv(sim_dir / f"{scen}_{sname}_{pname}.csv")
-                trajs.append(tr)
+                if m["status"] == "ok":  # the figures are scaled to the runs that stay in the workspace
+                    trajs.append(tr)
                 progress.step(f"simulate {key}: theta_l RMS {m['theta_l_rms']:.3g} rad")
             if case_number(scen) == 1:
                 from sfjm_sym.analysis.best_possible import best_possible
@@ -302,31 +309,77 @@ def _table(rows: dict[str, Any], schemes: tuple[str, ...]) -> list[str]:
     return lines
 
 
-def _verdicts(rows: dict[str, Any]) -> list[str]:
-    """Implementable vs the baselines, per scenario and preset, metric by metric."""
-    lines = ["| scenario | preset | implementable vs lqr | implementable vs smc |", "|---|---|---|---|"]
+def _verdict(me: dict[str, Any] | None, mb: dict[str, Any] | None, base: str) -> str:
+    """One comparison cell: beats / ties / loses per angle (with the numbers), or who was lost."""
+    if me is None or mb is None:
+        return "–"
+    if me["status"] != "ok" or mb["status"] != "ok":
+        who = [f"implementable {me['status']}"] if me["status"] != "ok" else []
+        who += [f"{base} {mb['status']}"] if mb["status"] != "ok" else []
+        return ", ".join(who)
+    parts = []
+    for a, sym in (("theta_m", "θ_m"), ("theta_l", "θ_l")):
+        x, y = me["metrics"][a + "_rms"], mb["metrics"][a + "_rms"]
+        if abs(x - y) <= TIE_REL * max(x, y):
+            parts.append(f"ties {sym} ({x:.3g})")
+        elif x > y:
+            parts.append(f"loses {sym} ({x:.3g} vs {y:.3g})")
+    return "beats on θ_m and θ_l" if not parts else "; ".join(parts)
+
+
+def _verdicts(rows: dict[str, Any], baselines: tuple[str, ...] = BASELINES) -> list[str]:
+    """Implementable vs every baseline, per scenario and preset, metric by metric (ties within 0.1 %)."""
+    present = [b for b in baselines if any(k.split("/")[1] == b for k in rows)]
+    lines = [
+        "| scenario | preset | " + " | ".join(f"vs {b}" for b in present) + " |",
+        "|---|---|" + "---|" * len(present),
+    ]
     for pname in PRESET_ORDER:
         for scen in SCENARIOS:
             me = rows.get(f"{scen}/implementable/{pname}")
-            cells = []
-            for base in ("lqr", "smc"):
-                mb = rows.get(f"{scen}/{base}/{pname}")
-                if me is None or mb is None:
-                    cells.append("–")
-                elif me["status"] != "ok":
-                    cells.append(
-                        f"implementable {me['status']}" + ("" if mb["status"] == "ok" else f", {base} {mb['status']}")
-                    )
-                elif mb["status"] != "ok":
-                    cells.append(f"{base} {mb['status']}")
-                else:
-                    lost = [
-                        f"{a} ({me['metrics'][a + '_rms']:.3g} vs {mb['metrics'][a + '_rms']:.3g})"
-                        for a in ("theta_m", "theta_l")
-                        if me["metrics"][a + "_rms"] >= mb["metrics"][a + "_rms"]
-                    ]
-                    cells.append("beats on θ_m and θ_l" if not lost else "loses " + ", ".join(lost))
+            cells = [_verdict(me, rows.get(f"{scen}/{b}/{pname}"), b) for b in present]
             lines.append(f"| {scen} | {pname} | " + " | ".join(cells) + " |")
+    return lines
+
+
+def _effort(rows: dict[str, Any], schemes: tuple[str, ...]) -> list[str]:
+    """max |u| [V], u_rms [V] and u_tv [V/s] (the chattering index) of every run."""
+    lines = [
+        "| scenario | preset | " + " | ".join(f"{s}: max\\|u\\| / u_rms / u_tv" for s in schemes) + " |",
+        "|---|---|" + "---|" * len(schemes),
+    ]
+    for pname in PRESET_ORDER:
+        for scen in SCENARIOS:
+            cells = []
+            for s in schemes:
+                r = rows.get(f"{scen}/{s}/{pname}")
+                if r is None or "metrics" not in r:
+                    cells.append("–" if r is None else r["status"])
+                    continue
+                m = r["metrics"]
+                cells.append(
+                    f"{m['u_max']:.3g} / {m['u_rms']:.3g} / {m['u_tv']:.3g}"
+                    + ("" if r["status"] == "ok" else " (lost)")
+                )
+            lines.append(f"| {scen} | {pname} | " + " | ".join(cells) + " |")
+    return lines
+
+
+def _estimation(rows: dict[str, Any], schemes: tuple[str, ...]) -> list[str]:
+    """RMS estimation error of the fault/disturbance estimates of every scheme that has them (Case 2)."""
+    names = ("v", "d_l", "u_s", "d_s")
+    lines = [
+        "| scenario | preset | scheme | " + " | ".join(f"{n} error RMS" for n in names) + " |",
+        "|---|---|---|" + "---|" * len(names),
+    ]
+    for pname in PRESET_ORDER:
+        for scen in SCENARIOS:
+            for s in schemes:
+                r = rows.get(f"{scen}/{s}/{pname}")
+                est = r["metrics"]["estimation_rms"] if r is not None and "metrics" in r else {}
+                if scen.startswith("case2") and any(n in est for n in names):
+                    vals = " | ".join(f"{est[n]:.3g}" if n in est else "–" for n in names)
+                    lines.append(f"| {scen} | {pname} | {s} | {vals} |")
     return lines
 
 
@@ -441,7 +494,22 @@ def _report(out: Path, summary: dict[str, Any], schemes: tuple[str, ...]) -> str
         rows = st["simulate"]["result"]
         lines += ["## closed-loop simulations (`simulations/*.csv`, `metrics.json`, `figures/`)", ""]
         lines += _table(rows, schemes) + [""]
-        lines += ["Implementable scheme against the baselines (RMS over 20 s):", ""] + _verdicts(rows) + [""]
+        lines += [
+            "Implementable scheme against every baseline (RMS over 20 s on the true state; a tie is within 0.1 %; "
+            "a lost run left the 2π workspace, docs/baselines.md):",
+            "",
+            *_verdicts(rows),
+            "",
+            "Control effort and chattering (max |u| [V], u_rms [V], u_tv = Σ|Δu|/T [V/s]):",
+            "",
+            *_effort(rows, schemes),
+            "",
+            "Fault and disturbance estimation, Case 2 (RMS error of each estimate a scheme produces; v = d_m + b·u_f, "
+            "the identifiable combination, E6):",
+            "",
+            *_estimation(rows, schemes),
+            "",
+        ]
         b17 = {k: v["e17_bound_10_20s"] for k, v in rows.items() if "e17_bound_10_20s" in v}
         if b17:
             lines += [
@@ -482,7 +550,8 @@ def _report(out: Path, summary: dict[str, Any], schemes: tuple[str, ...]) -> str
         div = [k for k, r in rows.items() if r["status"] != "ok"]
         if div:
             lines += [
-                "Runs that diverged (stopped with the time and signal named) or failed (e.g. a design error):",
+                "Runs that were lost (left the workspace; not drawn in the figures), diverged (stopped with the time "
+                "and signal named) or failed (e.g. a design error):",
                 "",
             ]
             lines += [f"- `{k}` ({rows[k]['status']}): {rows[k]['error']}" for k in div] + [""]
