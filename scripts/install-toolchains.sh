@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Install (idempotently) the Debian packages the C code-generation tests need:
 #   clang, gcc-arm-none-eabi (+ newlib), gcc-arm-linux-gnueabihf (+ libc6-dev-armhf-cross),
-#   qemu-user, valgrind, binutils, cmake (fmpy's FMU rebuild test).
+#   qemu-user, qemu-system-arm (processor in the loop on mps2-an386), cppcheck (MISRA C:2012 addon),
+#   valgrind, binutils, cmake (fmpy's FMU rebuild test).
 # Installs only what is missing; runs apt-get update at most once; no-op when all are present.
 # Usage: scripts/install-toolchains.sh      (as root, or with sudo available)
 set -euo pipefail
@@ -12,6 +13,8 @@ declare -A want=(
     [arm-none-eabi-gcc]=gcc-arm-none-eabi
     [arm-linux-gnueabihf-gcc]=gcc-arm-linux-gnueabihf
     [qemu-arm]=qemu-user
+    [qemu-system-arm]=qemu-system-arm
+    [cppcheck]=cppcheck
     [valgrind]=valgrind
     [nm]=binutils
     [gcc]=gcc

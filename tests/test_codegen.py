@@ -25,6 +25,7 @@ from helpers import (
     read_csv,
     require,
     run,
+    run_sil,
     sil_errors,
     stack_usage,
     worst_step_stack,
@@ -106,7 +107,8 @@ def test_config_header_macros():
 
 
 def _c_files():
-    return sorted(p for p in GEN.glob("*.c"))
+    """Every host C file (pil_sys.c is bare-metal Cortex-M code: built with the same flags by ``make pil``)."""
+    return sorted(p for p in GEN.glob("*.c") if not p.name.startswith("pil_"))
 
 
 def _flags_for(path: Path) -> list[str]:
@@ -274,6 +276,28 @@ def test_sil_clang_equals_gcc(tmp_path, sil_x86):
     make(tmp_path, "sil", CC=require("clang"), SIL_ARGS=f"--noise {noise_file(tmp_path)}")
     e = sil_errors(read_csv(tmp_path / "sil.csv"), sil_x86["double"])
     assert max(e.values()) <= 1e-12, e
+
+
+def _sil_binary(build: Path, *defines: str) -> Path:
+    """main_sil.c + the library and SIL sources, built with the strict flags and configuration macros ``defines``."""
+    exe = build / ("sfjm_sil" + "".join(d.lower().replace("-dsfjm_sil", "") for d in defines))
+    srcs = [str(GEN / "main_sil.c"), *(str(p) for p in sorted(GEN.glob("sfjm_*.c")))]
+    run([require("gcc"), *STRICT_FLAGS, *FORCED_FLAGS, "-O2", *defines, *srcs, "-o", str(exe), "-lm"])
+    return exe
+
+
+@pytest.mark.parametrize("variant", ["double", "float"])
+def test_output_then_update_equals_step_bit_for_bit(variant, tmp_path, sil_x86):
+    """sfjm_controller_output + sfjm_controller_update (the interrupt split, -DSFJM_SIL_SPLIT) reproduce
+    sfjm_controller_step bit for bit over the closed-loop run, also through a rejected sample (input guard)."""
+    f32 = ["-DSFJM_SIL_F32"] if variant == "float" else []
+    split, plain = _sil_binary(tmp_path, *f32, "-DSFJM_SIL_SPLIT"), _sil_binary(tmp_path, *f32)
+    noise = noise_file(tmp_path)
+    got = run_sil(split, tmp_path / "split.csv", "--noise", noise)
+    assert np.array_equal(got, sil_x86[variant])  # %.17g: equal text <=> equal binary values
+    bad = ("--noise", noise, "--bad-sample", "3.5", "nan")
+    a, b = run_sil(split, tmp_path / "split_bad.csv", *bad), run_sil(plain, tmp_path / "plain_bad.csv", *bad)
+    assert (a[:, -1] != 0).sum() == 1 and np.array_equal(a, b)
 
 
 def test_float_files_are_single_precision_text():

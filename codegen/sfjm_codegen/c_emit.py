@@ -30,6 +30,7 @@ from sfjm_sym.core.layout import R, SignalVector, U, W, X, Y, Z
 from sfjm_sym.embedded.registry import PLAUSIBLE, EmbeddedSet, embedded_set
 
 from .options import FLOAT_FLAGS, FORCED_FLAGS, STRICT_FLAGS, VARIANTS, CodegenError, CodegenOptions
+from .pil import PIL_FILES
 
 __all__ = [
     "CONTROLLER_FUNCTIONS",
@@ -314,10 +315,12 @@ def render_guard_macros(p: Plan) -> list[str]:
         limits = ", ".join(f"SFJM_{vec.letter.upper()}_{_GUARD_KIND[sig.unit]}_MAX" for sig in vec)
         L.append(f"#define SFJM_{vec.letter.upper()}_LIMITS {{{limits}}}  /* per entry, {vec.letter} order */")
     L += [
-        "/* status bits returned by sfjm_controller_step[_f32]: y[i] rejected, r[j] rejected */",
+        "/* status bits returned by sfjm_controller_step[_f32] / _output[_f32]: y[i] rejected, r[j] rejected;",
+        " * SFJM_STATUS_SKIPPED: sfjm_controller_update[_f32] had no accepted output to complete */",
         "#define SFJM_STATUS_OK 0",
         "#define SFJM_BAD_Y(i) (1 << (i))",
         "#define SFJM_BAD_R(j) (1 << (SFJM_NY + (j)))",
+        "#define SFJM_STATUS_SKIPPED (1 << (SFJM_NY + SFJM_NR))",
         "",
     ]
     return L
@@ -383,11 +386,13 @@ extern "C" {{
 
 /* The controller's whole state: caller-owned (static, stack or a struct member), no globals.
  * z: controller state (SFJM_Z_* indices); {scratch_doc}
- * u_last: the last good command, output when the input guard rejects a sample (0 after init). */
+ * u_last: the last good command, output when the input guard rejects a sample (0 after init).
+ * pending: 1 between an accepted sfjm_controller_output{suf} and its sfjm_controller_update{suf}, else 0. */
 typedef struct sfjm_controller{suf} {{
   {T} z[SFJM_NZ];
   {T} {scratch}[SFJM_NZ];{extra_member}
   {T} u_last;
+  int pending;
 }} sfjm_controller{suf};
 
 /* z := sfjm_ctrl_init{suf}(y0, r0): y0 the first measured output, r0 the reference sample at the
@@ -400,9 +405,23 @@ int sfjm_controller_init{suf}(sfjm_controller{suf} *c, const {T} y0[SFJM_NY], co
  * y: measured output, r: reference sample [x_r; dx_r/dt] (SFJM_R_* indices).
  * Returns SFJM_STATUS_OK (0), or the input guard's bits SFJM_BAD_Y(i) | SFJM_BAD_R(j) of every entry
  * that is not finite or outside |v| <= SFJM_Y_LIMITS / SFJM_R_LIMITS: then z is kept and
- * u := u_last, the last good command. */
+ * u := u_last, the last good command.
+ * Equal, bit for bit, to sfjm_controller_output{suf} followed by sfjm_controller_update{suf} with the
+ * same arguments (one evaluation of u and the state increment instead of two). */
 int sfjm_controller_step{suf}(sfjm_controller{suf} *c, {T} t, const {T} y[SFJM_NY], const {T} r[SFJM_NR],
                         {T} *u);
+
+/* The step split for an interrupt: first the command (the input guard and u only, the least work between
+ * the sample and the actuator), then the state update (e.g. after writing u to the actuator, or from a
+ * lower-priority context before the next sample).
+ * output: returns and sets u as sfjm_controller_step{suf}; z is not touched. */
+int sfjm_controller_output{suf}(sfjm_controller{suf} *c, {T} t, const {T} y[SFJM_NY], const {T} r[SFJM_NR],
+                        {T} *u);
+
+/* update: z := z_next of the sample given to the preceding sfjm_controller_output{suf} (pass the same t, y, r).
+ * Returns SFJM_STATUS_OK; SFJM_STATUS_SKIPPED (z kept) when there is no accepted output to complete
+ * (the output rejected its sample, or it was already updated). */
+int sfjm_controller_update{suf}(sfjm_controller{suf} *c, {T} t, const {T} y[SFJM_NY], const {T} r[SFJM_NR]);
 
 #ifdef __cplusplus
 }} /* extern "C" */
@@ -414,52 +433,103 @@ int sfjm_controller_step{suf}(sfjm_controller{suf} *c, {T} t, const {T} y[SFJM_N
 _INIT_C = """int sfjm_controller_init{suf}(sfjm_controller{suf} *c, const {T} y0[SFJM_NY], const {T} r0[SFJM_NR]) {{
   const {T} *arg[sfjm_ctrl_init{suf}_SZ_ARG];
   {T} *res[sfjm_ctrl_init{suf}_SZ_RES];
-{reset}  c->u_last = 0;
+{reset}  c->u_last = {zero};
+  c->pending = 0;
   arg[0] = y0;
   arg[1] = r0;
   res[0] = c->z;
-  return sfjm_ctrl_init{suf}(arg, res, 0, 0, 0);
+  return sfjm_ctrl_init{suf}(arg, res, NULL, NULL, 0);
 }}
 """
 #: what the compensated (Kahan) wrapper's init does before the common part: clear the compensation
-_INIT_RESET_COMP = "  int i;\n  for (i = 0; i < SFJM_NZ; ++i) c->comp[i] = 0;\n"
+_INIT_RESET_COMP = "  int i;\n  for (i = 0; i < SFJM_NZ; ++i) {{\n    c->comp[i] = {zero};\n  }}\n"
 
-_WRAPPER_C = """{banner}#include "sfjm_ctrl{suf}.h"
+_WRAPPER_C = """{banner}#include <stddef.h>
+#include "sfjm_ctrl{suf}.h"
 #include "sfjm_ctrl_{core}{suf}.h"
 #include "sfjm_ctrl_init{suf}.h"
 
-{init}
-int sfjm_controller_step{suf}(sfjm_controller{suf} *c, {T} t, const {T} y[SFJM_NY], const {T} r[SFJM_NR],
-                        {T} *u) {{
+/* the input guard: the status bits of the rejected entries; !(|v| <= lim) is also true for NaN and +-inf */
+static int input_guard(const {T} y[SFJM_NY], const {T} r[SFJM_NR]) {{
   static const {T} y_lim[SFJM_NY] = SFJM_Y_LIMITS;
   static const {T} r_lim[SFJM_NR] = SFJM_R_LIMITS;
+  int i;
+  int bad = SFJM_STATUS_OK;
+  for (i = 0; i < SFJM_NY; ++i) {{
+    if (!((y[i] <= y_lim[i]) && (y[i] >= -y_lim[i]))) {{
+      bad |= SFJM_BAD_Y(i);
+    }}
+  }}
+  for (i = 0; i < SFJM_NR; ++i) {{
+    if (!((r[i] <= r_lim[i]) && (r[i] >= -r_lim[i]))) {{
+      bad |= SFJM_BAD_R(i);
+    }}
+  }}
+  return bad;
+}}
+
+/* the CasADi step with the sample (t, y, r): u into res_u, the state output into res_z (either may be NULL) */
+static int evaluate(sfjm_controller{suf} *c, {T} t, const {T} y[SFJM_NY], const {T} r[SFJM_NR], {T} *res_u,
+                    {T} *res_z) {{
   const {T} *arg[sfjm_ctrl_{core}{suf}_SZ_ARG];
   {T} *res[sfjm_ctrl_{core}{suf}_SZ_RES];
-  int i, rc, bad = SFJM_STATUS_OK;
-  /* input guard: !(|v| <= lim) is also true for NaN and +-inf */
-  for (i = 0; i < SFJM_NY; ++i)
-    if (!(y[i] <= y_lim[i] && y[i] >= -y_lim[i])) bad |= SFJM_BAD_Y(i);
-  for (i = 0; i < SFJM_NR; ++i)
-    if (!(r[i] <= r_lim[i] && r[i] >= -r_lim[i])) bad |= SFJM_BAD_R(i);
-  if (bad != SFJM_STATUS_OK) {{
-    *u = c->u_last;  /* hold the last good command, keep z */
-    return bad;
-  }}
   arg[0] = &t;
   arg[1] = c->z;
   arg[2] = y;
   arg[3] = r;
-  res[0] = u;
-  res[1] = {res1}
-  rc = sfjm_ctrl_{core}{suf}(arg, res, 0, 0, 0);
-{update}  c->u_last = *u;
+  res[0] = res_u;
+  res[1] = res_z;
+  return sfjm_ctrl_{core}{suf}(arg, res, NULL, NULL, 0);
+}}
+
+/* {update_doc} */
+static void advance(sfjm_controller{suf} *c) {{
+{update}}}
+
+{init}
+int sfjm_controller_step{suf}(sfjm_controller{suf} *c, {T} t, const {T} y[SFJM_NY], const {T} r[SFJM_NR],
+                        {T} *u) {{
+  int rc = input_guard(y, r);
+  c->pending = 0;
+  if (rc != SFJM_STATUS_OK) {{
+    *u = c->u_last; /* hold the last good command, keep z */
+  }} else {{
+    rc = evaluate(c, t, y, r, u, c->{scratch});
+    advance(c);
+    c->u_last = *u;
+  }}
+  return rc;
+}}
+
+int sfjm_controller_output{suf}(sfjm_controller{suf} *c, {T} t, const {T} y[SFJM_NY], const {T} r[SFJM_NR],
+                        {T} *u) {{
+  int rc = input_guard(y, r);
+  c->pending = 0;
+  if (rc != SFJM_STATUS_OK) {{
+    *u = c->u_last; /* hold the last good command, keep z */
+  }} else {{
+    rc = evaluate(c, t, y, r, u, NULL); /* u only: the compiler drops what only the state needs */
+    c->u_last = *u;
+    c->pending = 1;
+  }}
+  return rc;
+}}
+
+int sfjm_controller_update{suf}(sfjm_controller{suf} *c, {T} t, const {T} y[SFJM_NY], const {T} r[SFJM_NR]) {{
+  int rc = SFJM_STATUS_SKIPPED;
+  if (c->pending != 0) {{
+    c->pending = 0;
+    rc = evaluate(c, t, y, r, NULL, c->{scratch});
+    advance(c);
+  }}
   return rc;
 }}
 """
 #: state update of the double wrapper: z := z_next (CasADi outputs must not alias its inputs)
-_UPDATE_COPY = "  for (i = 0; i < SFJM_NZ; ++i) c->z[i] = c->z_next[i];\n"
+_UPDATE_COPY = "  int i;\n  for (i = 0; i < SFJM_NZ; ++i) {\n    c->z[i] = c->z_next[i];\n  }\n"
 #: state update of the single-precision wrapper: z += dz with compensated (Kahan) summation
-_UPDATE_KAHAN = """  for (i = 0; i < SFJM_NZ; ++i) {{  /* z += dz, compensated (Kahan) */
+_UPDATE_KAHAN = """  int i;
+  for (i = 0; i < SFJM_NZ; ++i) {{
     {T} d = c->dz[i] - c->comp[i];
     {T} s = c->z[i] + d;
     c->comp[i] = (s - c->z[i]) - d;
@@ -470,7 +540,14 @@ _UPDATE_KAHAN = """  for (i = 0; i < SFJM_NZ; ++i) {{  /* z += dz, compensated (
 _MAIN_SIL = r"""{banner}/* Software-in-the-loop: the closed loop of SFJM_SIL_SCENARIO (controller, plant, sensors), CSV.
  *   make sil      -> sfjm_sil      double controller
  *   make sil_f32  -> sfjm_sil_f32  single-precision controller (-DSFJM_SIL_F32), double plant
- * Usage: sfjm_sil [OUT.csv|-] [T_END] [--noise NOISE.csv] [--bad-sample T VALUE]
+ *   make pil      -> sfjm_pil.elf  the float build on QEMU mps2-an386 (Cortex-M4F, -DSFJM_PIL, pil_sys.c)
+ * Configuration macros (nothing else differs between the builds):
+ *   SFJM_SIL_F32    the single-precision controller (sfjm_controller_*_f32)
+ *   SFJM_SIL_SPLIT  each sample through sfjm_controller_output + sfjm_controller_update instead of _step
+ *   SFJM_PIL        bare-metal target (pil_sys.h): adds --cost COST.csv, the SysTick ticks of every sample's
+ *                   _step, _output and _update (the last two on a copy of the state, checked bit for bit
+ *                   against _step; exit status 3 if they differ)
+ * Usage: sfjm_sil [OUT.csv|-] [T_END] [--noise NOISE.csv] [--bad-sample T VALUE] [--cost COST.csv]
  *   (default: stdout, SFJM_SIL_T_END s, no noise)
  *   --noise NOISE.csv   noise sample k (4 comma-separated values, already scaled by sigma) on row k,
  *                       one row per sample (sfjm_sym.embedded.sil_reference.write_sil_noise)
@@ -487,17 +564,24 @@ _MAIN_SIL = r"""{banner}/* Software-in-the-loop: the closed loop of SFJM_SIL_SCE
 #include <stdlib.h>
 #include <string.h>
 #include "sfjm.h"
+#ifdef SFJM_PIL
+#include "pil_sys.h"
+#endif
 
 #ifdef SFJM_SIL_F32
 typedef float ctrl_real;
 #define CTRL_T sfjm_controller_f32
 #define CTRL_INIT sfjm_controller_init_f32
 #define CTRL_STEP sfjm_controller_step_f32
+#define CTRL_OUTPUT sfjm_controller_output_f32
+#define CTRL_UPDATE sfjm_controller_update_f32
 #else
 typedef double ctrl_real;
 #define CTRL_T sfjm_controller
 #define CTRL_INIT sfjm_controller_init
 #define CTRL_STEP sfjm_controller_step
+#define CTRL_OUTPUT sfjm_controller_output
+#define CTRL_UPDATE sfjm_controller_update
 #endif
 
 #define SIL_DELAY_SLOTS (SFJM_SIL_DELAY_SAMPLES > 0 ? SFJM_SIL_DELAY_SAMPLES : 1)
@@ -562,8 +646,47 @@ static int parse_value(const char *s, double *v) {{
 }}
 
 static int usage(void) {{
-  fprintf(stderr, "usage: sfjm_sil [OUT.csv|-] [T_END] [--noise NOISE.csv] [--bad-sample T VALUE]\n");
+  fprintf(stderr, "usage: sfjm_sil [OUT.csv|-] [T_END] [--noise NOISE.csv] [--bad-sample T VALUE] [--cost COST.csv]\n");
   return 2;
+}}
+
+/* the controller's sample: _step, or _output + _update (SFJM_SIL_SPLIT); on the target with a cost file, the
+ * SysTick ticks of _step and of _output, _update on a copy of the state (row: k, step, output, update) */
+static int control(CTRL_T *c, ctrl_real t, const ctrl_real y[SFJM_NY], const ctrl_real r[SFJM_NR], ctrl_real *u,
+                   FILE *cost, long k) {{
+  int status;
+#ifdef SFJM_PIL
+  if (cost) {{
+    CTRL_T twin = *c;
+    ctrl_real u_split;
+    uint32_t c0, c1, c2, c3;
+    int status_split;
+    c0 = pil_now();
+    status = CTRL_STEP(c, t, y, r, u);
+    c1 = pil_now();
+    status_split = CTRL_OUTPUT(&twin, t, y, r, &u_split);
+    c2 = pil_now();
+    (void)CTRL_UPDATE(&twin, t, y, r);
+    c3 = pil_now();
+    if (status_split != status || memcmp(&u_split, u, sizeof u_split) != 0 || memcmp(twin.z, c->z, sizeof c->z) != 0) {{
+      fprintf(stderr, "sfjm_sil: output + update differ from step at sample %ld\n", k);
+      exit(3);
+    }}
+    fprintf(cost, "%ld,%lu,%lu,%lu\n", k, (unsigned long)pil_ticks(c0, c1), (unsigned long)pil_ticks(c1, c2),
+            (unsigned long)pil_ticks(c2, c3));
+    return status;
+  }}
+#else
+  (void)cost;
+  (void)k;
+#endif
+#ifdef SFJM_SIL_SPLIT
+  status = CTRL_OUTPUT(c, t, y, r, u); /* u goes to the actuator here */
+  (void)CTRL_UPDATE(c, t, y, r);
+#else
+  status = CTRL_STEP(c, t, y, r, u);
+#endif
+  return status;
 }}
 
 int main(int argc, char **argv) {{
@@ -576,7 +699,7 @@ int main(int argc, char **argv) {{
   double bad_t = 0.0, bad_value = 0.0, u;
   ctrl_real yc[SFJM_NY], rc[SFJM_NR], uc;
   double zk[SFJM_NZ];
-  FILE *out = stdout, *noise_file = 0;
+  FILE *out = stdout, *noise_file = 0, *cost = 0;
   const char *out_name = 0;
   long k, n, k_bad = -1;
   int i, j, head = 0, npos = 0, status;
@@ -593,6 +716,14 @@ int main(int argc, char **argv) {{
       if (parse_value(argv[j + 2], &bad_value) != 0) return usage();
       k_bad = (long)floor(bad_t / SFJM_TS + 0.5);
       j += 2;
+#ifdef SFJM_PIL
+    }} else if (strcmp(argv[j], "--cost") == 0) {{
+      if (++j >= argc) return usage();
+      cost = fopen(argv[j], "w");
+      if (!cost) {{ fprintf(stderr, "sfjm_sil: cannot write %s\n", argv[j]); return 1; }}
+      fprintf(cost, "k,step,output,update\n");
+      pil_timer_start();
+#endif
     }} else if (npos == 0) {{
       out_name = argv[j];
       ++npos;
@@ -642,7 +773,7 @@ int main(int argc, char **argv) {{
     fprintf(out, "%.17g", t);
     for (i = 0; i < SFJM_NX; ++i) fprintf(out, ",%.17g", x[i]);
     for (i = 0; i < SFJM_NZ; ++i) zk[i] = (double)ctrl.z[i];
-    status = CTRL_STEP(&ctrl, (ctrl_real)t, yc, rc, &uc); /* z advances to z_{{k+1}} (kept if rejected) */
+    status = control(&ctrl, (ctrl_real)t, yc, rc, &uc, cost, k); /* z advances to z_{{k+1}} (kept if rejected) */
     u = fmin(SFJM_U_MAX, fmax(-SFJM_U_MAX, (double)uc)); /* the driver; the controller already clips */
     fprintf(out, ",%.17g", u);
     plant(t, x, u, w0, wh, w1, x_next, y);
@@ -652,6 +783,7 @@ int main(int argc, char **argv) {{
     for (i = 0; i < SFJM_NX; ++i) x[i] = x_next[i];
   }}
   if (noise_file) fclose(noise_file);
+  if (cost) fclose(cost);
   if (out != stdout) fclose(out);
   return 0;
 }}
@@ -687,7 +819,45 @@ $(BUILD)/m4/%.o: %.c | $(BUILD)/m4
 m4: $(M4_OBJ)
 \t$(M4_SIZE) $(M4_OBJ)
 \tcat $(M4_OBJ:%.o=%.su)
+
+# processor in the loop: main_sil.c (-DSFJM_SIL_F32 -DSFJM_PIL) + the float controller + the double plant
+# (soft-float) as one bare-metal image for QEMU mps2-an386; files through semihosting, relative to this folder
+$(BUILD)/pil/%.o: %.c | $(BUILD)/pil
+\t$(M4_CC) $(PIL_CFLAGS) -c $< -o $@
+
+$(BUILD)/pil/main_sil_f32.o: main_sil.c | $(BUILD)/pil
+\t$(M4_CC) $(PIL_CFLAGS) -DSFJM_SIL_F32 -c $< -o $@
+
+$(BUILD)/pil/pil_startup_an386.o: pil_startup_an386.s | $(BUILD)/pil
+\t$(M4_CC) $(M4_FLAGS) -c $< -o $@
+
+$(BUILD)/sfjm_pil.elf: $(BUILD)/pil/main_sil_f32.o $(PIL_OBJ) pil_an386.ld
+\t$(M4_CC) $(M4_FLAGS) --specs=rdimon.specs -nostartfiles -T pil_an386.ld -Wl,--gc-sections \\
+\t  -Wl,-Map=$(BUILD)/sfjm_pil.map $(filter %.o,$^) -o $@ -lm
+
+pil: $(BUILD)/sfjm_pil.elf
+\t$(QEMU_SYSTEM_ARM) $(PIL_QEMU) -icount shift=$(PIL_ICOUNT) \\
+\t  -semihosting-config $(call pil_cmdline,sfjm_sil_f32 $(BUILD)/pil_f32.csv $(PIL_ARGS)) -kernel $<
+
+PIL_COST_CMDLINE = sfjm_sil_f32 $(BUILD)/pil_cost_run.csv $(PIL_ARGS) --cost $(BUILD)/pil_cost.csv
+pil_cost: $(BUILD)/sfjm_pil.elf
+\t$(QEMU_SYSTEM_ARM) $(PIL_QEMU) -icount shift=10 \\
+\t  -semihosting-config $(call pil_cmdline,$(PIL_COST_CMDLINE)) \\
+\t  -kernel $<
+\t$(M4_SIZE) $< $(PIL_OBJ)
 """
+
+_MK_PIL_VARS = f"""
+QEMU_SYSTEM_ARM ?= qemu-system-arm
+PIL_ARGS ?= $(SIL_ARGS)
+PIL_ICOUNT ?= 0
+PIL_CFLAGS = $(CFLAGS) {" ".join(FLOAT_FLAGS)} $(M4_FLAGS) -ffunction-sections -fdata-sections -fstack-usage -DSFJM_PIL
+PIL_QEMU = -M mps2-an386 -nographic -monitor none -serial none
+# the semihosting command line (argv of main_sil.c): words -> arg=WORD,... (no commas or spaces in paths)
+pil_empty :=
+pil_space := $(pil_empty) $(pil_empty)
+pil_comma := ,
+pil_cmdline = enable=on,target=native,$(subst $(pil_space),$(pil_comma),$(addprefix arg=,$(strip $(1))))"""
 
 _MK = """# Generated by `sfjm codegen` (preset {preset}, gains {gains}). Do not edit.
 #   make                 $(BUILD)/libsfjm.a and the SIL harness(es) {targets}
@@ -704,19 +874,19 @@ BUILD ?= build
 M4_CC ?= arm-none-eabi-gcc
 M4_FLAGS ?= -mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard -mthumb
 M4_SIZE ?= arm-none-eabi-size
-SIL_ARGS ?=
+SIL_ARGS ?={pil_vars}
 
 LIB_SRC = {lib}
 SIL_SRC = {sil}
 F32_SRC = {f32}
 LIB_OBJ = $(LIB_SRC:%.c=$(BUILD)/%.o)
 SIL_OBJ = $(SIL_SRC:%.c=$(BUILD)/%.o)
-M4_OBJ = $(F32_SRC:%.c=$(BUILD)/m4/%.o)
+M4_OBJ = $(F32_SRC:%.c=$(BUILD)/m4/%.o){pil_obj}
 
 .PHONY: all sil {phony}clean
 all: $(BUILD)/libsfjm.a {targets}
 
-$(BUILD) $(BUILD)/m4:
+$(BUILD) $(BUILD)/m4{pil_dir}:
 \tmkdir -p $@
 
 $(BUILD)/%.o: %.c | $(BUILD)
@@ -751,11 +921,21 @@ def render_makefile(p: Plan) -> str:
         f32_help=(
             "\n#   make sil_f32         run the float-controller SIL: $(BUILD)/sil_f32.csv"
             "\n#   make m4              float controller objects for Cortex-M4F (arm-none-eabi-gcc), sizes"
+            "\n#   make pil             processor in the loop: the float SIL on QEMU mps2-an386 (Cortex-M4F),"
+            '\n#                        $(BUILD)/pil_f32.csv; make pil PIL_ARGS="20 --noise noise.csv"'
+            "\n#   make pil_cost        the same with -icount shift=10 and --cost $(BUILD)/pil_cost.csv (SysTick"
+            "\n#                        ticks per call; 25.6 ticks = 1 instruction, docs/embedded.md), sizes"
             if f32
             else ""
         ),
-        phony="sil_f32 m4 " if f32 else "",
+        phony="sil_f32 m4 pil pil_cost " if f32 else "",
         f32_rules=_MK_F32 if f32 else "",
+        pil_vars=_MK_PIL_VARS if f32 else "",
+        pil_obj="\nPIL_OBJ = $(F32_SRC:%.c=$(BUILD)/pil/%.o) $(SIL_SRC:%.c=$(BUILD)/pil/%.o) $(BUILD)/pil/pil_sys.o "
+        "$(BUILD)/pil/pil_startup_an386.o"
+        if f32
+        else "",
+        pil_dir=" $(BUILD)/pil" if f32 else "",
     )
 
 
@@ -779,9 +959,12 @@ def render_support(p: Plan, function_headers: list[str]) -> dict[str, str]:
         "main_sil.c": render_main_sil(p),
         "Makefile": render_makefile(p),
     }
+    if "float" in p.opts.variants:  # the bare-metal files of `make pil` (sfjm_codegen/pil)
+        files.update({name: p.banner() + text for name, text in PIL_FILES.items()})
     for v in p.opts.variants:
         T, suf = VARIANTS[v]
-        kw = dict(banner=p.banner(), suf=suf, SUF=suf.upper(), T=T, ts_suf="_F32" if suf else "")
+        zero = "0.0f" if v == "float" else "0.0"
+        kw = dict(banner=p.banner(), suf=suf, SUF=suf.upper(), T=T, ts_suf="_F32" if suf else "", zero=zero)
         if v == "double":
             kw.update(
                 scratch="z_next", scratch_doc="z_next: scratch of the step (kept here, off the stack).", extra_member=""
@@ -789,7 +972,7 @@ def render_support(p: Plan, function_headers: list[str]) -> dict[str, str]:
             files[f"sfjm_ctrl{suf}.c"] = _WRAPPER_C.format(
                 init=_INIT_C.format(reset="", **kw),
                 core="step",
-                res1="c->z_next; /* CasADi outputs must not alias its inputs */",
+                update_doc="z := z_next (CasADi outputs must not alias its inputs)",
                 update=_UPDATE_COPY,
                 **kw,
             )
@@ -801,9 +984,9 @@ def render_support(p: Plan, function_headers: list[str]) -> dict[str, str]:
                 extra_member=f"\n  {T} comp[SFJM_NZ];",
             )
             files[f"sfjm_ctrl{suf}.c"] = _WRAPPER_C.format(
-                init=_INIT_C.format(reset=_INIT_RESET_COMP, **kw),
+                init=_INIT_C.format(reset=_INIT_RESET_COMP.format(zero=zero), **kw),
                 core="delta",
-                res1="c->dz;",
+                update_doc="z += dz, compensated (Kahan)",
                 update=_UPDATE_KAHAN.format(T=T),
                 **kw,
             )

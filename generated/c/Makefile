@@ -3,6 +3,10 @@
 #   make sil             run the double SIL: $(BUILD)/sil.csv
 #   make sil_f32         run the float-controller SIL: $(BUILD)/sil_f32.csv
 #   make m4              float controller objects for Cortex-M4F (arm-none-eabi-gcc), sizes
+#   make pil             processor in the loop: the float SIL on QEMU mps2-an386 (Cortex-M4F),
+#                        $(BUILD)/pil_f32.csv; make pil PIL_ARGS="20 --noise noise.csv"
+#   make pil_cost        the same with -icount shift=10 and --cost $(BUILD)/pil_cost.csv (SysTick
+#                        ticks per call; 25.6 ticks = 1 instruction, docs/embedded.md), sizes
 #   make BUILD=/tmp/b CC=clang OPT=-Os   out-of-tree, any C99 compiler
 #   make sil SIL_ARGS="20 --noise noise.csv"   arguments of the harness (main_sil.c)
 # The flag set: -std=c99 -Wall -Wextra -pedantic -Werror -Wno-unused-parameter
@@ -16,6 +20,16 @@ M4_CC ?= arm-none-eabi-gcc
 M4_FLAGS ?= -mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard -mthumb
 M4_SIZE ?= arm-none-eabi-size
 SIL_ARGS ?=
+QEMU_SYSTEM_ARM ?= qemu-system-arm
+PIL_ARGS ?= $(SIL_ARGS)
+PIL_ICOUNT ?= 0
+PIL_CFLAGS = $(CFLAGS) -Wdouble-promotion $(M4_FLAGS) -ffunction-sections -fdata-sections -fstack-usage -DSFJM_PIL
+PIL_QEMU = -M mps2-an386 -nographic -monitor none -serial none
+# the semihosting command line (argv of main_sil.c): words -> arg=WORD,... (no commas or spaces in paths)
+pil_empty :=
+pil_space := $(pil_empty) $(pil_empty)
+pil_comma := ,
+pil_cmdline = enable=on,target=native,$(subst $(pil_space),$(pil_comma),$(addprefix arg=,$(strip $(1))))
 
 LIB_SRC = sfjm_ctrl_step.c sfjm_ctrl_init.c sfjm_ctrl.c sfjm_ctrl_delta_f32.c sfjm_ctrl_init_f32.c sfjm_ctrl_f32.c
 SIL_SRC = sfjm_plant_step.c sfjm_sil_exo.c sfjm_sil_ref.c sfjm_sil_sample.c sfjm_sil_measure.c
@@ -23,11 +37,12 @@ F32_SRC = sfjm_ctrl_delta_f32.c sfjm_ctrl_init_f32.c sfjm_ctrl_f32.c
 LIB_OBJ = $(LIB_SRC:%.c=$(BUILD)/%.o)
 SIL_OBJ = $(SIL_SRC:%.c=$(BUILD)/%.o)
 M4_OBJ = $(F32_SRC:%.c=$(BUILD)/m4/%.o)
+PIL_OBJ = $(F32_SRC:%.c=$(BUILD)/pil/%.o) $(SIL_SRC:%.c=$(BUILD)/pil/%.o) $(BUILD)/pil/pil_sys.o $(BUILD)/pil/pil_startup_an386.o
 
-.PHONY: all sil sil_f32 m4 clean
+.PHONY: all sil sil_f32 m4 pil pil_cost clean
 all: $(BUILD)/libsfjm.a $(BUILD)/sfjm_sil $(BUILD)/sfjm_sil_f32
 
-$(BUILD) $(BUILD)/m4:
+$(BUILD) $(BUILD)/m4 $(BUILD)/pil:
 	mkdir -p $@
 
 $(BUILD)/%.o: %.c | $(BUILD)
@@ -54,6 +69,32 @@ $(BUILD)/m4/%.o: %.c | $(BUILD)/m4
 m4: $(M4_OBJ)
 	$(M4_SIZE) $(M4_OBJ)
 	cat $(M4_OBJ:%.o=%.su)
+
+# processor in the loop: main_sil.c (-DSFJM_SIL_F32 -DSFJM_PIL) + the float controller + the double plant
+# (soft-float) as one bare-metal image for QEMU mps2-an386; files through semihosting, relative to this folder
+$(BUILD)/pil/%.o: %.c | $(BUILD)/pil
+	$(M4_CC) $(PIL_CFLAGS) -c $< -o $@
+
+$(BUILD)/pil/main_sil_f32.o: main_sil.c | $(BUILD)/pil
+	$(M4_CC) $(PIL_CFLAGS) -DSFJM_SIL_F32 -c $< -o $@
+
+$(BUILD)/pil/pil_startup_an386.o: pil_startup_an386.s | $(BUILD)/pil
+	$(M4_CC) $(M4_FLAGS) -c $< -o $@
+
+$(BUILD)/sfjm_pil.elf: $(BUILD)/pil/main_sil_f32.o $(PIL_OBJ) pil_an386.ld
+	$(M4_CC) $(M4_FLAGS) --specs=rdimon.specs -nostartfiles -T pil_an386.ld -Wl,--gc-sections \
+	  -Wl,-Map=$(BUILD)/sfjm_pil.map $(filter %.o,$^) -o $@ -lm
+
+pil: $(BUILD)/sfjm_pil.elf
+	$(QEMU_SYSTEM_ARM) $(PIL_QEMU) -icount shift=$(PIL_ICOUNT) \
+	  -semihosting-config $(call pil_cmdline,sfjm_sil_f32 $(BUILD)/pil_f32.csv $(PIL_ARGS)) -kernel $<
+
+PIL_COST_CMDLINE = sfjm_sil_f32 $(BUILD)/pil_cost_run.csv $(PIL_ARGS) --cost $(BUILD)/pil_cost.csv
+pil_cost: $(BUILD)/sfjm_pil.elf
+	$(QEMU_SYSTEM_ARM) $(PIL_QEMU) -icount shift=10 \
+	  -semihosting-config $(call pil_cmdline,$(PIL_COST_CMDLINE)) \
+	  -kernel $<
+	$(M4_SIZE) $< $(PIL_OBJ)
 
 clean:
 	rm -rf $(BUILD)

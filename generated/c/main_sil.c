@@ -3,7 +3,14 @@
 /* Software-in-the-loop: the closed loop of SFJM_SIL_SCENARIO (controller, plant, sensors), CSV.
  *   make sil      -> sfjm_sil      double controller
  *   make sil_f32  -> sfjm_sil_f32  single-precision controller (-DSFJM_SIL_F32), double plant
- * Usage: sfjm_sil [OUT.csv|-] [T_END] [--noise NOISE.csv] [--bad-sample T VALUE]
+ *   make pil      -> sfjm_pil.elf  the float build on QEMU mps2-an386 (Cortex-M4F, -DSFJM_PIL, pil_sys.c)
+ * Configuration macros (nothing else differs between the builds):
+ *   SFJM_SIL_F32    the single-precision controller (sfjm_controller_*_f32)
+ *   SFJM_SIL_SPLIT  each sample through sfjm_controller_output + sfjm_controller_update instead of _step
+ *   SFJM_PIL        bare-metal target (pil_sys.h): adds --cost COST.csv, the SysTick ticks of every sample's
+ *                   _step, _output and _update (the last two on a copy of the state, checked bit for bit
+ *                   against _step; exit status 3 if they differ)
+ * Usage: sfjm_sil [OUT.csv|-] [T_END] [--noise NOISE.csv] [--bad-sample T VALUE] [--cost COST.csv]
  *   (default: stdout, SFJM_SIL_T_END s, no noise)
  *   --noise NOISE.csv   noise sample k (4 comma-separated values, already scaled by sigma) on row k,
  *                       one row per sample (sfjm_sym.embedded.sil_reference.write_sil_noise)
@@ -20,17 +27,24 @@
 #include <stdlib.h>
 #include <string.h>
 #include "sfjm.h"
+#ifdef SFJM_PIL
+#include "pil_sys.h"
+#endif
 
 #ifdef SFJM_SIL_F32
 typedef float ctrl_real;
 #define CTRL_T sfjm_controller_f32
 #define CTRL_INIT sfjm_controller_init_f32
 #define CTRL_STEP sfjm_controller_step_f32
+#define CTRL_OUTPUT sfjm_controller_output_f32
+#define CTRL_UPDATE sfjm_controller_update_f32
 #else
 typedef double ctrl_real;
 #define CTRL_T sfjm_controller
 #define CTRL_INIT sfjm_controller_init
 #define CTRL_STEP sfjm_controller_step
+#define CTRL_OUTPUT sfjm_controller_output
+#define CTRL_UPDATE sfjm_controller_update
 #endif
 
 #define SIL_DELAY_SLOTS (SFJM_SIL_DELAY_SAMPLES > 0 ? SFJM_SIL_DELAY_SAMPLES : 1)
@@ -95,8 +109,47 @@ static int parse_value(const char *s, double *v) {
 }
 
 static int usage(void) {
-  fprintf(stderr, "usage: sfjm_sil [OUT.csv|-] [T_END] [--noise NOISE.csv] [--bad-sample T VALUE]\n");
+  fprintf(stderr, "usage: sfjm_sil [OUT.csv|-] [T_END] [--noise NOISE.csv] [--bad-sample T VALUE] [--cost COST.csv]\n");
   return 2;
+}
+
+/* the controller's sample: _step, or _output + _update (SFJM_SIL_SPLIT); on the target with a cost file, the
+ * SysTick ticks of _step and of _output, _update on a copy of the state (row: k, step, output, update) */
+static int control(CTRL_T *c, ctrl_real t, const ctrl_real y[SFJM_NY], const ctrl_real r[SFJM_NR], ctrl_real *u,
+                   FILE *cost, long k) {
+  int status;
+#ifdef SFJM_PIL
+  if (cost) {
+    CTRL_T twin = *c;
+    ctrl_real u_split;
+    uint32_t c0, c1, c2, c3;
+    int status_split;
+    c0 = pil_now();
+    status = CTRL_STEP(c, t, y, r, u);
+    c1 = pil_now();
+    status_split = CTRL_OUTPUT(&twin, t, y, r, &u_split);
+    c2 = pil_now();
+    (void)CTRL_UPDATE(&twin, t, y, r);
+    c3 = pil_now();
+    if (status_split != status || memcmp(&u_split, u, sizeof u_split) != 0 || memcmp(twin.z, c->z, sizeof c->z) != 0) {
+      fprintf(stderr, "sfjm_sil: output + update differ from step at sample %ld\n", k);
+      exit(3);
+    }
+    fprintf(cost, "%ld,%lu,%lu,%lu\n", k, (unsigned long)pil_ticks(c0, c1), (unsigned long)pil_ticks(c1, c2),
+            (unsigned long)pil_ticks(c2, c3));
+    return status;
+  }
+#else
+  (void)cost;
+  (void)k;
+#endif
+#ifdef SFJM_SIL_SPLIT
+  status = CTRL_OUTPUT(c, t, y, r, u); /* u goes to the actuator here */
+  (void)CTRL_UPDATE(c, t, y, r);
+#else
+  status = CTRL_STEP(c, t, y, r, u);
+#endif
+  return status;
 }
 
 int main(int argc, char **argv) {
@@ -109,7 +162,7 @@ int main(int argc, char **argv) {
   double bad_t = 0.0, bad_value = 0.0, u;
   ctrl_real yc[SFJM_NY], rc[SFJM_NR], uc;
   double zk[SFJM_NZ];
-  FILE *out = stdout, *noise_file = 0;
+  FILE *out = stdout, *noise_file = 0, *cost = 0;
   const char *out_name = 0;
   long k, n, k_bad = -1;
   int i, j, head = 0, npos = 0, status;
@@ -126,6 +179,14 @@ int main(int argc, char **argv) {
       if (parse_value(argv[j + 2], &bad_value) != 0) return usage();
       k_bad = (long)floor(bad_t / SFJM_TS + 0.5);
       j += 2;
+#ifdef SFJM_PIL
+    } else if (strcmp(argv[j], "--cost") == 0) {
+      if (++j >= argc) return usage();
+      cost = fopen(argv[j], "w");
+      if (!cost) { fprintf(stderr, "sfjm_sil: cannot write %s\n", argv[j]); return 1; }
+      fprintf(cost, "k,step,output,update\n");
+      pil_timer_start();
+#endif
     } else if (npos == 0) {
       out_name = argv[j];
       ++npos;
@@ -175,7 +236,7 @@ int main(int argc, char **argv) {
     fprintf(out, "%.17g", t);
     for (i = 0; i < SFJM_NX; ++i) fprintf(out, ",%.17g", x[i]);
     for (i = 0; i < SFJM_NZ; ++i) zk[i] = (double)ctrl.z[i];
-    status = CTRL_STEP(&ctrl, (ctrl_real)t, yc, rc, &uc); /* z advances to z_{k+1} (kept if rejected) */
+    status = control(&ctrl, (ctrl_real)t, yc, rc, &uc, cost, k); /* z advances to z_{k+1} (kept if rejected) */
     u = fmin(SFJM_U_MAX, fmax(-SFJM_U_MAX, (double)uc)); /* the driver; the controller already clips */
     fprintf(out, ",%.17g", u);
     plant(t, x, u, w0, wh, w1, x_next, y);
@@ -185,6 +246,7 @@ int main(int argc, char **argv) {
     for (i = 0; i < SFJM_NX; ++i) x[i] = x_next[i];
   }
   if (noise_file) fclose(noise_file);
+  if (cost) fclose(cost);
   if (out != stdout) fclose(out);
   return 0;
 }

@@ -76,10 +76,12 @@
 #define SFJM_R_SPEED_MAX 1000.0  /* [rad/s] */
 #define SFJM_R_ACCEL_MAX 100000.0  /* [rad/s2] */
 #define SFJM_R_LIMITS {SFJM_R_ANGLE_MAX, SFJM_R_ANGLE_MAX, SFJM_R_SPEED_MAX, SFJM_R_SPEED_MAX, SFJM_R_SPEED_MAX, SFJM_R_SPEED_MAX, SFJM_R_ACCEL_MAX, SFJM_R_ACCEL_MAX}  /* per entry, r order */
-/* status bits returned by sfjm_controller_step[_f32]: y[i] rejected, r[j] rejected */
+/* status bits returned by sfjm_controller_step[_f32] / _output[_f32]: y[i] rejected, r[j] rejected;
+ * SFJM_STATUS_SKIPPED: sfjm_controller_update[_f32] had no accepted output to complete */
 #define SFJM_STATUS_OK 0
 #define SFJM_BAD_Y(i) (1 << (i))
 #define SFJM_BAD_R(j) (1 << (SFJM_NY + (j)))
+#define SFJM_STATUS_SKIPPED (1 << (SFJM_NY + SFJM_NR))
 
 /* software-in-the-loop scenario (main_sil.c): the sensor chain noise -> quantization -> velocities is
  * sfjm_sil_measure (noise samples read from a file: --noise), then a delay of SFJM_SIL_DELAY_SAMPLES */

@@ -11,11 +11,13 @@ extern "C" {
 
 /* The controller's whole state: caller-owned (static, stack or a struct member), no globals.
  * z: controller state (SFJM_Z_* indices); z_next: scratch of the step (kept here, off the stack).
- * u_last: the last good command, output when the input guard rejects a sample (0 after init). */
+ * u_last: the last good command, output when the input guard rejects a sample (0 after init).
+ * pending: 1 between an accepted sfjm_controller_output and its sfjm_controller_update, else 0. */
 typedef struct sfjm_controller {
   double z[SFJM_NZ];
   double z_next[SFJM_NZ];
   double u_last;
+  int pending;
 } sfjm_controller;
 
 /* z := sfjm_ctrl_init(y0, r0): y0 the first measured output, r0 the reference sample at the
@@ -28,9 +30,23 @@ int sfjm_controller_init(sfjm_controller *c, const double y0[SFJM_NY], const dou
  * y: measured output, r: reference sample [x_r; dx_r/dt] (SFJM_R_* indices).
  * Returns SFJM_STATUS_OK (0), or the input guard's bits SFJM_BAD_Y(i) | SFJM_BAD_R(j) of every entry
  * that is not finite or outside |v| <= SFJM_Y_LIMITS / SFJM_R_LIMITS: then z is kept and
- * u := u_last, the last good command. */
+ * u := u_last, the last good command.
+ * Equal, bit for bit, to sfjm_controller_output followed by sfjm_controller_update with the
+ * same arguments (one evaluation of u and the state increment instead of two). */
 int sfjm_controller_step(sfjm_controller *c, double t, const double y[SFJM_NY], const double r[SFJM_NR],
                         double *u);
+
+/* The step split for an interrupt: first the command (the input guard and u only, the least work between
+ * the sample and the actuator), then the state update (e.g. after writing u to the actuator, or from a
+ * lower-priority context before the next sample).
+ * output: returns and sets u as sfjm_controller_step; z is not touched. */
+int sfjm_controller_output(sfjm_controller *c, double t, const double y[SFJM_NY], const double r[SFJM_NR],
+                        double *u);
+
+/* update: z := z_next of the sample given to the preceding sfjm_controller_output (pass the same t, y, r).
+ * Returns SFJM_STATUS_OK; SFJM_STATUS_SKIPPED (z kept) when there is no accepted output to complete
+ * (the output rejected its sample, or it was already updated). */
+int sfjm_controller_update(sfjm_controller *c, double t, const double y[SFJM_NY], const double r[SFJM_NR]);
 
 #ifdef __cplusplus
 } /* extern "C" */

@@ -12,12 +12,14 @@ extern "C" {
 /* The controller's whole state: caller-owned (static, stack or a struct member), no globals.
  * z: controller state (SFJM_Z_* indices); dz: increment of the step; comp: running compensation of the
  * Kahan summation z += dz (keeps the rounding of z from accumulating; build without -ffast-math).
- * u_last: the last good command, output when the input guard rejects a sample (0 after init). */
+ * u_last: the last good command, output when the input guard rejects a sample (0 after init).
+ * pending: 1 between an accepted sfjm_controller_output_f32 and its sfjm_controller_update_f32, else 0. */
 typedef struct sfjm_controller_f32 {
   float z[SFJM_NZ];
   float dz[SFJM_NZ];
   float comp[SFJM_NZ];
   float u_last;
+  int pending;
 } sfjm_controller_f32;
 
 /* z := sfjm_ctrl_init_f32(y0, r0): y0 the first measured output, r0 the reference sample at the
@@ -30,9 +32,23 @@ int sfjm_controller_init_f32(sfjm_controller_f32 *c, const float y0[SFJM_NY], co
  * y: measured output, r: reference sample [x_r; dx_r/dt] (SFJM_R_* indices).
  * Returns SFJM_STATUS_OK (0), or the input guard's bits SFJM_BAD_Y(i) | SFJM_BAD_R(j) of every entry
  * that is not finite or outside |v| <= SFJM_Y_LIMITS / SFJM_R_LIMITS: then z is kept and
- * u := u_last, the last good command. */
+ * u := u_last, the last good command.
+ * Equal, bit for bit, to sfjm_controller_output_f32 followed by sfjm_controller_update_f32 with the
+ * same arguments (one evaluation of u and the state increment instead of two). */
 int sfjm_controller_step_f32(sfjm_controller_f32 *c, float t, const float y[SFJM_NY], const float r[SFJM_NR],
                         float *u);
+
+/* The step split for an interrupt: first the command (the input guard and u only, the least work between
+ * the sample and the actuator), then the state update (e.g. after writing u to the actuator, or from a
+ * lower-priority context before the next sample).
+ * output: returns and sets u as sfjm_controller_step_f32; z is not touched. */
+int sfjm_controller_output_f32(sfjm_controller_f32 *c, float t, const float y[SFJM_NY], const float r[SFJM_NR],
+                        float *u);
+
+/* update: z := z_next of the sample given to the preceding sfjm_controller_output_f32 (pass the same t, y, r).
+ * Returns SFJM_STATUS_OK; SFJM_STATUS_SKIPPED (z kept) when there is no accepted output to complete
+ * (the output rejected its sample, or it was already updated). */
+int sfjm_controller_update_f32(sfjm_controller_f32 *c, float t, const float y[SFJM_NY], const float r[SFJM_NR]);
 
 #ifdef __cplusplus
 } /* extern "C" */
