@@ -58,10 +58,12 @@ def plot_case(trajs: Sequence[Trajectory], out: Path, case: int, prefix: str = "
     written: list[Path] = []
 
     def save(fig: Any, ax: Any, title: str, name: str) -> None:
-        """Common finish of every figure: title, legend, grid, PNG at 110 dpi."""
+        """Common finish of every figure: title with scenario and preset, legend outside the axes (it covers
+        no curve), grid, PNG at 110 dpi."""
         ax.set_xlabel("t [s]")
-        ax.set_title(title, fontsize=9)
-        ax.legend(fontsize=7, loc="best")
+        where = f"{main.scenario} ({main.params})"
+        ax.set_title(title if where in title else f"{title}: {where}", fontsize=9)
+        ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
         ax.grid(alpha=0.3)
         fig.tight_layout()
         fig.savefig(out / name, dpi=110)
@@ -70,7 +72,7 @@ def plot_case(trajs: Sequence[Trajectory], out: Path, case: int, prefix: str = "
 
     first = 2 if case == 1 else 6
     for k, n in enumerate(X.names):
-        fig, ax = plt.subplots(figsize=(7, 3.2))
+        fig, ax = plt.subplots(figsize=(8.6, 3.2))
         ax.plot(main.t, main.data[n + "_ref"], "k--", lw=1.2, label=f"reference {symbol(n + '_ref')}")
         for tr in trajs:
             ax.plot(tr.t, tr.data[n], lw=1.0, label=tr.scheme)
@@ -80,7 +82,7 @@ def plot_case(trajs: Sequence[Trajectory], out: Path, case: int, prefix: str = "
         save(fig, ax, f"Fig. {first + k}: {main.scenario} ({main.params})", f"{prefix}fig{first + k:02d}_{n}.png")
     if case == 2:
         for j, (true, est, title) in enumerate(_EST_FIGS):
-            fig, ax = plt.subplots(figsize=(7, 3.2))
+            fig, ax = plt.subplots(figsize=(8.6, 3.2))
             ax.plot(main.t, main.data[true], "k", lw=1.2, label=symbol(true))
             if est != true:
                 ax.plot(main.t, main.data[est], "k--", lw=0.8, label=f"{est} (identifiable)")
@@ -88,13 +90,13 @@ def plot_case(trajs: Sequence[Trajectory], out: Path, case: int, prefix: str = "
                 ax.plot(main.t, main.data[est + "_hat"], lw=1.0, label=f"{symbol(est + '_hat')} ({main.scheme})")
             ax.set_ylabel(label(true))
             save(fig, ax, title, f"{prefix}fig{10 + j:02d}_{true}.png")
-        fig, ax = plt.subplots(figsize=(7, 3.2))
+        fig, ax = plt.subplots(figsize=(8.6, 3.2))
         ax.plot(main.t, main.data["v"], "k", label="v = d_m + b u_f")
         if "v_hat" in main.data:
             ax.plot(main.t, main.data["v_hat"], label=f"{symbol('v_hat')} ({main.scheme})")
         ax.set_ylabel(label("v_hat"))
         save(fig, ax, "virtual fault v and its estimate (E6)", f"{prefix}fig_v.png")
-    fig, ax = plt.subplots(figsize=(7, 3.2))
+    fig, ax = plt.subplots(figsize=(8.6, 3.2))
     for tr in trajs:
         ax.plot(tr.t, tr.data["u"], lw=0.8, label=tr.scheme)
     ax.set_ylabel(label(U.names[0]))
