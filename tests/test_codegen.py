@@ -106,6 +106,69 @@ def test_config_header_macros():
 # ---------------------------------------------------------------------------------------------
 
 
+#: the configuration macro that compiles CasADi's query functions into the controller files (casadi.external)
+EXTERNAL = ("-DSFJM_CASADI_EXTERNAL",)
+#: the documented API of the controller objects: all they export (nm)
+API = {f"sfjm_controller_{op}{suf}" for op in ("init", "step", "output", "update") for suf in ("", "_f32")} | {
+    "sfjm_ctrl_step",
+    "sfjm_ctrl_init",
+    "sfjm_ctrl_delta_f32",
+    "sfjm_ctrl_init_f32",
+}
+#: extra warnings the controller files must pass (own prototypes seen, no implicit float/int/bool conversions)
+CONTROLLER_WARNINGS = ("-Wmissing-prototypes", "-Wconversion")
+CONTROLLER_FILES = (
+    "sfjm_ctrl_step.c",
+    "sfjm_ctrl_init.c",
+    "sfjm_ctrl.c",
+    "sfjm_ctrl_delta_f32.c",
+    "sfjm_ctrl_init_f32.c",
+    "sfjm_ctrl_f32.c",
+)
+
+
+@pytest.mark.parametrize("cc", ["gcc", "clang"])
+def test_controller_files_pass_missing_prototypes_and_conversion(cc, tmp_path):
+    cc = require(cc)
+    for name in CONTROLLER_FILES:
+        src = GEN / name
+        for ext in ((), EXTERNAL):
+            run([cc, *_flags_for(src), *CONTROLLER_WARNINGS, *ext, "-O2", "-c", str(src), "-o", str(tmp_path / "x.o")])
+
+
+def test_controller_objects_export_only_the_api(tmp_path):
+    """ld -r of the six controller objects: only the documented API is global (was 74 symbols for 4 API
+    functions: CasADi's metadata and _fabs helpers); CasADi's query functions only with SFJM_CASADI_EXTERNAL."""
+    nm, ld = require("nm"), require("ld")
+    objs = []
+    for name in CONTROLLER_FILES:
+        o = tmp_path / name.replace(".c", ".o")
+        run([require("gcc"), *_flags_for(GEN / name), "-O2", "-c", str(GEN / name), "-o", str(o)])
+        objs.append(str(o))
+    run([ld, "-r", "-o", str(tmp_path / "ctrl.o"), *objs])
+    out = run([nm, "-g", "--defined-only", "-P", str(tmp_path / "ctrl.o")]).stdout.split("\n")
+    exported = {line.split()[0] for line in out if line.strip()}
+    print(f"\ncontroller objects export {len(exported)} symbols")
+    assert exported == API, exported ^ API
+
+
+def test_casadi_int_is_refused_at_compile_time(tmp_path):
+    r = subprocess.run(
+        [
+            require("gcc"),
+            *STRICT_FLAGS,
+            "-Dcasadi_int=int",
+            "-c",
+            str(GEN / "sfjm_ctrl_f32.c"),
+            "-o",
+            str(tmp_path / "x.o"),
+        ],
+        capture_output=True,
+        text=True,
+    )
+    assert r.returncode != 0 and "#error" in r.stderr and "casadi_int is not a configuration macro" in r.stderr
+
+
 def _c_files():
     """Every host C file (pil_sys.c is bare-metal Cortex-M code: built with the same flags by ``make pil``)."""
     return sorted(p for p in GEN.glob("*.c") if not p.name.startswith("pil_"))
@@ -210,7 +273,7 @@ def _shared(src: Path, build: Path, flags: list[str]) -> Path:
 @pytest.mark.parametrize("name", CONTROLLER_FUNCTIONS + SIL_FUNCTIONS)
 def test_external_matches_symbolic(name, tmp_path):
     f = embedded_set().functions[name]
-    ext = cs.external(name, str(_shared(GEN / f"{name}.c", tmp_path, [*STRICT_FLAGS, *FORCED_FLAGS])))
+    ext = cs.external(name, str(_shared(GEN / f"{name}.c", tmp_path, [*STRICT_FLAGS, *FORCED_FLAGS, *EXTERNAL])))
     rng = np.random.default_rng(20240605)
     for _ in range(25):
         args = _random_inputs(f, rng)
@@ -394,7 +457,7 @@ def test_codegen_for_another_plant_and_tuning(tmp_path):
     )
     f = controller_step_function(scheme)
     ext = cs.external(
-        "sfjm_ctrl_step", str(_shared(out / "sfjm_ctrl_step.c", tmp_path, [*STRICT_FLAGS, *FORCED_FLAGS]))
+        "sfjm_ctrl_step", str(_shared(out / "sfjm_ctrl_step.c", tmp_path, [*STRICT_FLAGS, *FORCED_FLAGS, *EXTERNAL]))
     )
     rng = np.random.default_rng(7)
     for _ in range(10):

@@ -47,6 +47,7 @@ __all__ = [
     "manifest",
     "plan",
     "render_support",
+    "tidy_casadi",
     "to_single_precision",
 ]
 
@@ -252,6 +253,124 @@ def _header_from_casadi(h: str, ctype: str, itype: str, guard: str, banner: str)
     return f"{banner}#ifndef {guard}\n#define {guard}\n\n{h}\n#endif /* {guard} */\n"
 
 
+#: CasADi's query functions of a generated Function (casadi.external / dlopen): compiled only with
+#: -DSFJM_CASADI_EXTERNAL in the controller files (see :func:`tidy_casadi`)
+_CASADI_META = (
+    "casadi_version|casadi_int_size|casadi_real_size|checkout|release|incref|decref|default_in|n_in|n_out|"
+    "name_in|name_out|sparsity_in|sparsity_out|work|work_bytes"
+)
+_VAR = r"(a\d+)"
+_CASADI_HELPERS = {
+    "casadi_fmax": "static {T} casadi_fmax({T} x, {T} y) {{\n  return fmax{f}(x, y);\n}}\n",
+    "casadi_fmin": "static {T} casadi_fmin({T} x, {T} y) {{\n  return fmin{f}(x, y);\n}}\n",
+    "casadi_fabs": "static {T} casadi_fabs({T} x) {{\n  return fabs{f}(x);\n}}\n",
+    "casadi_sign": "static {T} casadi_sign({T} x) {{\n"
+    "  return (x < {zero}) ? -{one} : ((x > {zero}) ? {one} : x);\n}}\n",
+}
+
+
+def _tidy_line(line: str, zero: str, one: str) -> str:
+    """One statement of CasADi's straight-line body in the embedded form (explicit NULL and Boolean tests,
+    comparisons as ``? 1 : 0``, braces); the arithmetic is not touched."""
+    s = line.strip()
+    m = re.fullmatch(rf"{_VAR}=arg\[(\d+)\]\? arg\[\2\]\[(\d+)\] : 0;", s)
+    if m:
+        return f"{m[1]} = (arg[{m[2]}] != NULL) ? arg[{m[2]}][{m[3]}] : {zero};"
+    m = re.fullmatch(rf"if \(res\[(\d+)\]!=0\) res\[\1\]\[(\d+)\]={_VAR};", s)
+    if m:
+        return f"if (res[{m[1]}] != NULL) {{\n    res[{m[1]}][{m[2]}] = {m[3]};\n  }}"
+    m = re.fullmatch(rf"{_VAR}=\({_VAR}\?{_VAR}:0\);", s)
+    if m:
+        return f"{m[1]} = ({m[2]} != {zero}) ? {m[3]} : {zero};"
+    m = re.fullmatch(rf"{_VAR}=\(!{_VAR}\);", s)
+    if m:
+        return f"{m[1]} = ({m[2]} == {zero}) ? {one} : {zero};"
+    m = re.fullmatch(rf"{_VAR}=\({_VAR}(&&|\|\|){_VAR}\);", s)
+    if m:
+        return f"{m[1]} = (({m[2]} != {zero}) {m[3]} ({m[4]} != {zero})) ? {one} : {zero};"
+    m = re.fullmatch(rf"{_VAR}=\({_VAR}(<=|<|==|!=){_VAR}\);", s)
+    if m:
+        return f"{m[1]} = ({m[2]} {m[3]} {m[4]}) ? {one} : {zero};"
+    m = re.fullmatch(rf"{_VAR}=(.*);", s)
+    if m and "?" not in s and "&&" not in s and "||" not in s and "!" not in s.replace("!=", ""):
+        return f"{m[1]} = {m[2]};"
+    raise CodegenError(f"tidy_casadi: unexpected statement in CasADi's output: {s!r}")
+
+
+def tidy_casadi(c: str, h: str, name: str, ctype: str, itype: str) -> tuple[str, str]:
+    """CasADi's ``.c`` / ``.h`` of a controller Function in the embedded form (MISRA C:2012, symbol hygiene).
+
+    The evaluation function ``name`` keeps its name, signature and arithmetic (the same statements in the
+    same order, so the results are bit for bit CasADi's); the file includes its own header; CasADi's helpers
+    are ``static``; Boolean temporaries are explicit (``(a < b) ? 1 : 0``, ``x != 0``), pointer tests use
+    ``NULL``; one declaration per line; no prefix macros.  CasADi's query (metadata) functions and sparsity
+    arrays are kept verbatim but compiled only with ``-DSFJM_CASADI_EXTERNAL`` (for ``casadi.external`` on a
+    host); in the embedded build only ``name`` is exported.
+    """
+    zero, one = ("0.0f", "1.0f") if ctype == "float" else ("0.0", "1.0")
+
+    def sub(t: str) -> str:
+        return re.sub(r"\bcasadi_int\b", itype, re.sub(r"\bcasadi_real\b", ctype, t))
+
+    notice = c[: c.index("*/") + 3]
+    m = re.search(r"static int casadi_f0\(.*?\) \{\n(.*?)\n  return 0;\n\}\n", c, re.S)
+    if m is None:
+        raise CodegenError(f"tidy_casadi: no casadi_f0 body in {name}.c")
+    decls: list[str] = []
+    body: list[str] = []
+    for line in m.group(1).splitlines():
+        d = re.fullmatch(r"\s*casadi_real (.*);", line)
+        if d:
+            decls += [v.strip() for v in d.group(1).split(",")]
+        elif line.strip():
+            body.append(_tidy_line(line, zero, one))
+    text = "\n".join(body)
+    helpers = [
+        tpl.format(T=ctype, f="f" if ctype == "float" else "", zero=zero, one=one)
+        for fn, tpl in _CASADI_HELPERS.items()
+        if re.search(rf"\b{fn}\(", text)
+    ]
+    if re.search(r"\bcasadi_(?!fmax|fmin|fabs|sign)\w+\(", text):
+        raise CodegenError(f"tidy_casadi: {name} calls a CasADi helper the embedded form does not provide")
+    meta_start = c.index(f"CASADI_SYMBOL_EXPORT int {name}_checkout(void)")
+    meta_end = c.rindex("#ifdef __cplusplus")
+    head_start = c.index(f"CASADI_SYMBOL_EXPORT void {name}_casadi_version(")  # version, sizes, sparsity
+    head_end = c.index("static int casadi_f0(")
+    meta = sub((c[head_start:head_end] + c[meta_start:meta_end]).replace("CASADI_SYMBOL_EXPORT ", ""))
+    out = [
+        notice,
+        "/* Embedded form (sfjm_codegen.c_emit.tidy_casadi): CasADi's statements, explicit types and tests. */\n",
+        f'#include <math.h>\n#include <stddef.h>\n#include "{name}.h"\n\n',
+        *(hp + "\n" for hp in helpers),
+        f"int {name}(const {ctype}** arg, {ctype}** res, {itype}* iw, {ctype}* w, int mem) {{\n",
+        *(f"  {ctype} {d};\n" for d in decls),
+        "  (void)iw;\n  (void)w;\n  (void)mem;\n",
+        *(f"  {st}\n" for st in body),
+        "  return 0;\n}\n\n",
+        "#ifdef SFJM_CASADI_EXTERNAL\n",
+        "/* CasADi's query functions, for casadi.external on a host (not in the embedded build) */\n",
+        meta,
+        "#endif /* SFJM_CASADI_EXTERNAL */\n",
+    ]
+    meta_proto = re.compile(rf"^.*\b{name}_({_CASADI_META})\(.*\);\n", re.M)
+    protos = "".join(mm.group(0) for mm in meta_proto.finditer(h))
+    h = meta_proto.sub("", h)
+    h = h.replace(
+        '#ifdef __cplusplus\nextern "C" {\n#endif\n',
+        '#ifdef casadi_int\n#error "casadi_int is not a configuration macro of the generated C: '
+        f'the index type is fixed at generation ({itype}; CodegenOptions.casadi_int)"\n#endif\n\n'
+        '#ifdef __cplusplus\nextern "C" {\n#endif\n',
+        1,
+    )
+    h = h.replace(
+        '#ifdef __cplusplus\n} /* extern "C" */',
+        f"#ifdef SFJM_CASADI_EXTERNAL\n{protos}#endif /* SFJM_CASADI_EXTERNAL */\n"
+        '#ifdef __cplusplus\n} /* extern "C" */',
+        1,
+    )
+    return "".join(out), h
+
+
 def emit_function(p: Plan, name: str, variant: str = "double") -> dict[str, str]:
     """``{file name: text}`` of one Function (``<name>[_f32].c`` and ``.h``)."""
     f = emitted_function(p, name, variant)
@@ -273,14 +392,13 @@ def emit_function(p: Plan, name: str, variant: str = "double") -> dict[str, str]
         h = (Path(tmp) / f"{f.name()}.h").read_text()
     if variant == "float":
         c = to_single_precision(c)
+    h_out = _header_from_casadi(h, ctype, p.opts.casadi_int, f"{f.name().upper()}_H", p.banner())
+    if name in CONTROLLER_FUNCTIONS + LOW_PRECISION_CONTROLLER_FUNCTIONS:
+        c, h_out = tidy_casadi(c, h_out, f.name(), ctype, p.opts.casadi_int)
     sizes = dict(re.findall(rf"#define {f.name()}_SZ_(IW|W) (\d+)", h))
     if sizes != {"IW": "0", "W": "0"}:
         raise CodegenError(f"{f.name()} needs work arrays {sizes}; the wrappers assume none")
-    guard = f"{f.name().upper()}_H"
-    return {
-        f"{f.name()}.c": p.banner() + c,
-        f"{f.name()}.h": _header_from_casadi(h, ctype, p.opts.casadi_int, guard, p.banner()),
-    }
+    return {f"{f.name()}.c": p.banner() + c, f"{f.name()}.h": h_out}
 
 
 def _comment(text: str) -> str:

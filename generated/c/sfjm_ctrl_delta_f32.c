@@ -7,597 +7,641 @@
  *   3) user code: owned by the user
  *
  */
-#ifdef __cplusplus
-extern "C" {
-#endif
-
-/* How to prefix internal symbols */
-#ifdef CASADI_CODEGEN_PREFIX
-  #define CASADI_NAMESPACE_CONCAT(NS, ID) _CASADI_NAMESPACE_CONCAT(NS, ID)
-  #define _CASADI_NAMESPACE_CONCAT(NS, ID) NS ## ID
-  #define CASADI_PREFIX(ID) CASADI_NAMESPACE_CONCAT(CODEGEN_PREFIX, ID)
-#else
-  #define CASADI_PREFIX(ID) sfjm_ctrl_delta_f32_ ## ID
-#endif
-
+/* Embedded form (sfjm_codegen.c_emit.tidy_casadi): CasADi's statements, explicit types and tests. */
 #include <math.h>
+#include <stddef.h>
+#include "sfjm_ctrl_delta_f32.h"
 
-#ifndef casadi_real
-#define casadi_real float
-#endif
-
-#ifndef casadi_int
-#define casadi_int long long int
-#endif
-
-/* Add prefix to internal symbols */
-#define casadi_f0 CASADI_PREFIX(f0)
-#define casadi_fabs CASADI_PREFIX(fabs)
-#define casadi_fmax CASADI_PREFIX(fmax)
-#define casadi_fmin CASADI_PREFIX(fmin)
-#define casadi_s0 CASADI_PREFIX(s0)
-#define casadi_s1 CASADI_PREFIX(s1)
-#define casadi_s2 CASADI_PREFIX(s2)
-#define casadi_s3 CASADI_PREFIX(s3)
-#define casadi_sign CASADI_PREFIX(sign)
-
-/* Symbol visibility in DLLs */
-#ifndef CASADI_SYMBOL_EXPORT
-  #if defined(_WIN32) || defined(__WIN32__) || defined(__CYGWIN__)
-    #if defined(STATIC_LINKED)
-      #define CASADI_SYMBOL_EXPORT
-    #else
-      #define CASADI_SYMBOL_EXPORT __declspec(dllexport)
-    #endif
-  #elif defined(__GNUC__) && defined(GCC_HASCLASSVISIBILITY)
-    #define CASADI_SYMBOL_EXPORT __attribute__ ((visibility ("default")))
-  #else
-    #define CASADI_SYMBOL_EXPORT
-  #endif
-#endif
-
-casadi_real casadi_fmax(casadi_real x, casadi_real y) {
-/* Pre-c99 compatibility */
-#if __STDC_VERSION__ < 199901L
-  return x>y ? x : y;
-#else
+static float casadi_fmax(float x, float y) {
   return fmaxf(x, y);
-#endif
 }
 
-casadi_real casadi_fmin(casadi_real x, casadi_real y) {
-/* Pre-c99 compatibility */
-#if __STDC_VERSION__ < 199901L
-  return x<y ? x : y;
-#else
+static float casadi_fmin(float x, float y) {
   return fminf(x, y);
-#endif
 }
 
-casadi_real casadi_sign(casadi_real x) { return x<0 ? -1 : x>0 ? 1 : x;}
-
-casadi_real casadi_fabs(casadi_real x) {
-/* Pre-c99 compatibility */
-#if __STDC_VERSION__ < 199901L
-  return x>0 ? x : -x;
-#else
+static float casadi_fabs(float x) {
   return fabsf(x);
-#endif
 }
 
-/* Configuration this file was compiled with */
-CASADI_SYMBOL_EXPORT void sfjm_ctrl_delta_f32_casadi_version(int* major, int* minor, int* patch) {
+static float casadi_sign(float x) {
+  return (x < 0.0f) ? -1.0f : ((x > 0.0f) ? 1.0f : x);
+}
+
+int sfjm_ctrl_delta_f32(const float** arg, float** res, long long int* iw, float* w, int mem) {
+  float a00;
+  float a01;
+  float a02;
+  float a03;
+  float a04;
+  float a05;
+  float a06;
+  float a07;
+  float a08;
+  float a09;
+  float a10;
+  float a11;
+  float a12;
+  float a13;
+  float a14;
+  float a15;
+  float a16;
+  float a17;
+  float a18;
+  float a19;
+  float a20;
+  float a21;
+  float a22;
+  float a23;
+  float a24;
+  float a25;
+  float a26;
+  float a27;
+  float a28;
+  float a29;
+  float a30;
+  float a31;
+  float a32;
+  float a33;
+  float a34;
+  float a35;
+  float a36;
+  float a37;
+  float a38;
+  float a39;
+  float a40;
+  float a41;
+  float a42;
+  float a43;
+  float a44;
+  float a45;
+  float a46;
+  float a47;
+  float a48;
+  float a49;
+  float a50;
+  float a51;
+  float a52;
+  float a53;
+  float a54;
+  float a55;
+  float a56;
+  float a57;
+  float a58;
+  float a59;
+  float a60;
+  float a61;
+  float a62;
+  float a63;
+  float a64;
+  float a65;
+  float a66;
+  float a67;
+  float a68;
+  float a69;
+  float a70;
+  float a71;
+  float a72;
+  float a73;
+  float a74;
+  float a75;
+  float a76;
+  float a77;
+  float a78;
+  float a79;
+  float a80;
+  float a81;
+  (void)iw;
+  (void)w;
+  (void)mem;
+  a00 = 12.f;
+  a01 = -12.f;
+  a02 = (arg[1] != NULL) ? arg[1][9] : 0.0f;
+  a03 = 5.0000000000000000e-01f;
+  a04 = 5.2200000000000003e+01f;
+  a05 = (arg[1] != NULL) ? arg[1][0] : 0.0f;
+  a06 = (arg[3] != NULL) ? arg[3][0] : 0.0f;
+  a07 = (a05-a06);
+  a07 = (a04*a07);
+  a08 = 3.7799999999999997e+01f;
+  a09 = (arg[1] != NULL) ? arg[1][1] : 0.0f;
+  a10 = (arg[3] != NULL) ? arg[3][1] : 0.0f;
+  a11 = (a09-a10);
+  a11 = (a08*a11);
+  a07 = (a07+a11);
+  a11 = (arg[1] != NULL) ? arg[1][2] : 0.0f;
+  a12 = (arg[3] != NULL) ? arg[3][2] : 0.0f;
+  a13 = (a11-a12);
+  a07 = (a07+a13);
+  a13 = 1.7615384615384617e+01f;
+  a14 = (arg[1] != NULL) ? arg[1][3] : 0.0f;
+  a15 = (arg[3] != NULL) ? arg[3][3] : 0.0f;
+  a16 = (a14-a15);
+  a16 = (a13*a16);
+  a07 = (a07+a16);
+  a16 = (arg[1] != NULL) ? arg[1][11] : 0.0f;
+  a07 = (a07-a16);
+  a17 = (a03*a07);
+  a18 = (a02-a17);
+  a19 = (arg[1] != NULL) ? arg[1][8] : 0.0f;
+  a20 = (a03*a19);
+  a18 = (a18-a20);
+  a21 = 4.5000000000000001e-01f;
+  a22 = (arg[3] != NULL) ? arg[3][4] : 0.0f;
+  a23 = (a11-a22);
+  a24 = (a04*a23);
+  a25 = (arg[3] != NULL) ? arg[3][5] : 0.0f;
+  a26 = (a14-a25);
+  a27 = (a08*a26);
+  a24 = (a24+a27);
+  a27 = 4.8600000000000001e+01f;
+  a28 = (a09-a05);
+  a29 = (a27*a28);
+  a30 = 1.2500000000000000e+00f;
+  a31 = (a30*a11);
+  a29 = (a29-a31);
+  a31 = (arg[1] != NULL) ? arg[1][4] : 0.0f;
+  a32 = (a29+a31);
+  a33 = (arg[3] != NULL) ? arg[3][6] : 0.0f;
+  a34 = (a32-a33);
+  a24 = (a24+a34);
+  a35 = (arg[1] != NULL) ? arg[1][5] : 0.0f;
+  a36 = 1.9500000000000000e+01f;
+  a28 = (a36*a28);
+  a37 = 3.3300000000000001e+00f;
+  a38 = sinf(a09);
+  a38 = (a37*a38);
+  a28 = (a28+a38);
+  a28 = (a35-a28);
+  a38 = (arg[3] != NULL) ? arg[3][7] : 0.0f;
+  a39 = (a28-a38);
+  a40 = (a13*a39);
+  a24 = (a24+a40);
+  a40 = 6.f;
+  a41 = (a40*a16);
+  a24 = (a24+a41);
+  a24 = (a21*a24);
+  a18 = (a18-a24);
+  a24 = 2.1600000000000001e+01f;
+  a42 = (a29+a24);
+  a42 = (a42+a31);
+  a42 = (a42-a32);
+  a32 = (a21*a42);
+  a18 = (a18/a32);
+  a43 = casadi_fmax(a01,a18);
+  a43 = casadi_fmin(a00,a43);
+  if (res[0] != NULL) {
+    res[0][0] = a43;
+  }
+  a44 = 1.0000000000000000e-03f;
+  a45 = 5.0000000000000001e-04f;
+  a46 = (a24*a43);
+  a29 = (a29+a46);
+  a29 = (a29+a31);
+  a47 = -6.5962661821465052e-01f;
+  a48 = (arg[2] != NULL) ? arg[2][0] : 0.0f;
+  a49 = (arg[1] != NULL) ? arg[1][6] : 0.0f;
+  a50 = (a05+a49);
+  a50 = (a48-a50);
+  a51 = (a47*a50);
+  a52 = 5.2036356763719365e+00f;
+  a53 = (arg[2] != NULL) ? arg[2][1] : 0.0f;
+  a54 = -2.f;
+  a55 = (a54*a49);
+  a55 = (a09+a55);
+  a55 = (a53-a55);
+  a56 = (a52*a55);
+  a51 = (a51+a56);
+  a56 = 2.2706081775951155e+01f;
+  a57 = (arg[2] != NULL) ? arg[2][2] : 0.0f;
+  a58 = (a03*a49);
+  a58 = (a11+a58);
+  a58 = (a57-a58);
+  a59 = (a56*a58);
+  a51 = (a51+a59);
+  a59 = 1.7415183177049831e-01f;
+  a60 = (arg[2] != NULL) ? arg[2][3] : 0.0f;
+  a61 = (arg[1] != NULL) ? arg[1][7] : 0.0f;
+  a62 = (a14+a61);
+  a62 = (a60-a62);
+  a63 = (a59*a62);
+  a51 = (a51+a63);
+  a29 = (a29+a51);
+  a29 = (a45*a29);
+  a29 = (a11+a29);
+  a63 = 2.0368268912748406e+00f;
+  a64 = (a63*a50);
+  a65 = 1.3212526098821507e+00f;
+  a66 = (a65*a55);
+  a64 = (a64+a66);
+  a66 = 1.1942064114036430e+00f;
+  a67 = (a66*a58);
+  a64 = (a64+a67);
+  a67 = 1.4871040807245839e-01f;
+  a68 = (a67*a62);
+  a64 = (a64+a68);
+  a11 = (a11+a64);
+  a11 = (a45*a11);
+  a05 = (a05+a11);
+  a11 = 9.2910442811610324e+01f;
+  a68 = (a11*a50);
+  a69 = -1.8650193866558868e+02f;
+  a70 = (a69*a55);
+  a68 = (a68+a70);
+  a70 = 4.4601388376186911e+01f;
+  a71 = (a70*a58);
+  a68 = (a68+a71);
+  a71 = -2.6489552059736171e-01f;
+  a72 = (a71*a62);
+  a68 = (a68+a72);
+  a68 = (a45*a68);
+  a49 = (a49+a68);
+  a68 = (a05+a49);
+  a48 = (a48-a68);
+  a63 = (a63*a48);
+  a68 = 6.4019956751413176e-01f;
+  a72 = (a68*a50);
+  a73 = 6.0376753357240953e-01f;
+  a74 = (a73*a55);
+  a72 = (a72+a74);
+  a74 = 1.1554430959513595e+00f;
+  a75 = (a74*a58);
+  a72 = (a72+a75);
+  a75 = -5.7557166474689936e-01f;
+  a76 = (a75*a62);
+  a72 = (a72+a76);
+  a76 = (a14+a72);
+  a76 = (a45*a76);
+  a09 = (a09+a76);
+  a54 = (a54*a49);
+  a54 = (a09+a54);
+  a53 = (a53-a54);
+  a65 = (a65*a53);
+  a63 = (a63+a65);
+  a49 = (a03*a49);
+  a49 = (a29+a49);
+  a57 = (a57-a49);
+  a66 = (a66*a57);
+  a63 = (a63+a66);
+  a66 = 3.8934816253447284e+00f;
+  a49 = (a66*a50);
+  a65 = 4.2383125991057309e+00f;
+  a54 = (a65*a55);
+  a49 = (a49+a54);
+  a54 = 9.0362480816316246e+00f;
+  a76 = (a54*a58);
+  a49 = (a49+a76);
+  a76 = 6.9901179491008025e-01f;
+  a77 = (a76*a62);
+  a49 = (a49+a77);
+  a28 = (a28+a49);
+  a28 = (a45*a28);
+  a14 = (a14+a28);
+  a28 = -4.0096667378696376e+00f;
+  a77 = (a28*a50);
+  a78 = -4.2840932226578978e+00f;
+  a79 = (a78*a55);
+  a77 = (a77+a79);
+  a79 = -8.9945440101597995e+00f;
+  a80 = (a79*a58);
+  a77 = (a77+a80);
+  a80 = 9.4763669870503250e+01f;
+  a81 = (a80*a62);
+  a77 = (a77+a81);
+  a77 = (a45*a77);
+  a61 = (a61+a77);
+  a61 = (a14+a61);
+  a60 = (a60-a61);
+  a67 = (a67*a60);
+  a63 = (a63+a67);
+  a67 = (a29+a63);
+  a67 = (a44*a67);
+  if (res[1] != NULL) {
+    res[1][0] = a67;
+  }
+  a68 = (a68*a48);
+  a73 = (a73*a53);
+  a68 = (a68+a73);
+  a74 = (a74*a57);
+  a68 = (a68+a74);
+  a75 = (a75*a60);
+  a68 = (a68+a75);
+  a75 = (a14+a68);
+  a75 = (a44*a75);
+  if (res[1] != NULL) {
+    res[1][1] = a75;
+  }
+  a75 = (a09-a05);
+  a27 = (a27*a75);
+  a30 = (a30*a29);
+  a27 = (a27-a30);
+  a46 = (a27+a46);
+  a30 = 5.6186891821400330e+01f;
+  a74 = (a30*a50);
+  a73 = 9.7834835116987122e+01f;
+  a67 = (a73*a55);
+  a74 = (a74+a67);
+  a67 = 2.9113625999748410e+02f;
+  a61 = (a67*a58);
+  a74 = (a74+a61);
+  a61 = 3.3939756379202336e+01f;
+  a77 = (a61*a62);
+  a74 = (a74+a77);
+  a74 = (a45*a74);
+  a31 = (a31+a74);
+  a46 = (a46+a31);
+  a47 = (a47*a48);
+  a52 = (a52*a53);
+  a47 = (a47+a52);
+  a56 = (a56*a57);
+  a47 = (a47+a56);
+  a59 = (a59*a60);
+  a47 = (a47+a59);
+  a46 = (a46+a47);
+  a59 = (a44*a46);
+  if (res[1] != NULL) {
+    res[1][2] = a59;
+  }
+  a59 = -3.9132046346009140e+01f;
+  a50 = (a59*a50);
+  a56 = -1.8316359319758416e+01f;
+  a55 = (a56*a55);
+  a50 = (a50+a55);
+  a55 = 5.2862194973480543e+00f;
+  a58 = (a55*a58);
+  a50 = (a50+a58);
+  a58 = -1.9206247114959660e+00f;
+  a62 = (a58*a62);
+  a50 = (a50+a62);
+  a50 = (a45*a50);
+  a35 = (a35+a50);
+  a36 = (a36*a75);
+  a75 = sinf(a09);
+  a37 = (a37*a75);
+  a36 = (a36+a37);
+  a35 = (a35-a36);
+  a66 = (a66*a48);
+  a65 = (a65*a53);
+  a66 = (a66+a65);
+  a54 = (a54*a57);
+  a66 = (a66+a54);
+  a76 = (a76*a60);
+  a66 = (a66+a76);
+  a76 = (a35+a66);
+  a76 = (a44*a76);
+  if (res[1] != NULL) {
+    res[1][3] = a76;
+  }
+  a30 = (a30*a48);
+  a73 = (a73*a53);
+  a30 = (a30+a73);
+  a67 = (a67*a57);
+  a30 = (a30+a67);
+  a61 = (a61*a60);
+  a30 = (a30+a61);
+  a30 = (a44*a30);
+  if (res[1] != NULL) {
+    res[1][4] = a30;
+  }
+  a59 = (a59*a48);
+  a56 = (a56*a53);
+  a59 = (a59+a56);
+  a55 = (a55*a57);
+  a59 = (a59+a55);
+  a58 = (a58*a60);
+  a59 = (a59+a58);
+  a59 = (a44*a59);
+  if (res[1] != NULL) {
+    res[1][5] = a59;
+  }
+  a11 = (a11*a48);
+  a69 = (a69*a53);
+  a11 = (a11+a69);
+  a70 = (a70*a57);
+  a11 = (a11+a70);
+  a71 = (a71*a60);
+  a11 = (a11+a71);
+  a11 = (a44*a11);
+  if (res[1] != NULL) {
+    res[1][6] = a11;
+  }
+  a28 = (a28*a48);
+  a78 = (a78*a53);
+  a28 = (a28+a78);
+  a79 = (a79*a57);
+  a28 = (a28+a79);
+  a80 = (a80*a60);
+  a28 = (a28+a80);
+  a28 = (a44*a28);
+  if (res[1] != NULL) {
+    res[1][7] = a28;
+  }
+  a28 = 0.f;
+  a18 = (a18-a43);
+  a18 = casadi_sign(a18);
+  a80 = (arg[1] != NULL) ? arg[1][10] : 0.0f;
+  a60 = 1.8000000000000000e+00f;
+  a79 = (a80+a60);
+  a23 = (a23+a64);
+  a23 = (a04*a23);
+  a26 = (a26+a72);
+  a26 = (a08*a26);
+  a23 = (a23+a26);
+  a42 = (a42*a43);
+  a34 = (a34+a42);
+  a34 = (a34+a51);
+  a23 = (a23+a34);
+  a39 = (a39+a49);
+  a39 = (a13*a39);
+  a23 = (a23+a39);
+  a23 = (a23+a41);
+  a23 = (a21*a23);
+  a17 = (a17+a23);
+  a17 = (a17+a20);
+  a20 = 1.0000000000000001e-01f;
+  a23 = (a17/a20);
+  a23 = tanhf(a23);
+  a79 = (a79*a23);
+  a23 = 8.f;
+  a41 = (a23*a17);
+  a79 = (a79+a41);
+  a41 = (a18*a79);
+  a41 = (a41/a32);
+  a41 = (-a41);
+  a41 = (a28 < a41) ? 1.0f : 0.0f;
+  a41 = (a41 == 0.0f) ? 1.0f : 0.0f;
+  a79 = (a45*a79);
+  a79 = (-a79);
+  a41 = (a41 != 0.0f) ? a79 : 0.0f;
+  a02 = (a02+a41);
+  a05 = (a05-a06);
+  a05 = (a04*a05);
+  a09 = (a09-a10);
+  a09 = (a08*a09);
+  a05 = (a05+a09);
+  a12 = (a29-a12);
+  a05 = (a05+a12);
+  a15 = (a14-a15);
+  a15 = (a13*a15);
+  a05 = (a05+a15);
+  a15 = -3.0000000000000001e-03f;
+  a15 = (a15*a16);
+  a16 = (a16+a15);
+  a05 = (a05-a16);
+  a15 = (a03*a05);
+  a02 = (a02-a15);
+  a12 = -5.0000000000000000e-01f;
+  a32 = (a12/a32);
+  a32 = (a18*a32);
+  a32 = (a32*a07);
+  a32 = (a28 < a32) ? 1.0f : 0.0f;
+  a32 = (a32 == 0.0f) ? 1.0f : 0.0f;
+  a07 = (a45*a07);
+  a32 = (a32 != 0.0f) ? a07 : 0.0f;
+  a19 = (a19+a32);
+  a03 = (a03*a19);
+  a02 = (a02-a03);
+  a29 = (a29-a22);
+  a22 = (a04*a29);
+  a14 = (a14-a25);
+  a25 = (a08*a14);
+  a22 = (a22+a25);
+  a25 = (a27+a31);
+  a33 = (a25-a33);
+  a22 = (a22+a33);
+  a35 = (a35-a38);
+  a38 = (a13*a35);
+  a22 = (a22+a38);
+  a40 = (a40*a16);
+  a22 = (a22+a40);
+  a22 = (a21*a22);
+  a02 = (a02-a22);
+  a22 = (a27+a24);
+  a22 = (a22+a31);
+  a22 = (a22-a25);
+  a25 = (a21*a22);
+  a02 = (a02/a25);
+  a01 = casadi_fmax(a01,a02);
+  a00 = casadi_fmin(a00,a01);
+  a02 = (a02-a00);
+  a02 = casadi_sign(a02);
+  a12 = (a12/a25);
+  a12 = (a02*a12);
+  a12 = (a12*a05);
+  a12 = (a28 < a12) ? 1.0f : 0.0f;
+  a12 = (a12 == 0.0f) ? 1.0f : 0.0f;
+  a05 = (a44*a05);
+  a12 = (a12 != 0.0f) ? a05 : 0.0f;
+  if (res[1] != NULL) {
+    res[1][8] = a12;
+  }
+  a18 = (a18 != a28) ? 1.0f : 0.0f;
+  a18 = (a18 == 0.0f) ? 1.0f : 0.0f;
+  a12 = 5.0000000000000003e-02f;
+  a17 = casadi_fabs(a17);
+  a05 = (a12 < a17) ? 1.0f : 0.0f;
+  a45 = (a45*a17);
+  a05 = (a05 != 0.0f) ? a45 : 0.0f;
+  a18 = (a18 != 0.0f) ? a05 : 0.0f;
+  a80 = (a80+a18);
+  a80 = (a80+a60);
+  a29 = (a29+a63);
+  a04 = (a04*a29);
+  a14 = (a14+a68);
+  a08 = (a08*a14);
+  a04 = (a04+a08);
+  a22 = (a22*a00);
+  a33 = (a33+a22);
+  a33 = (a33+a47);
+  a04 = (a04+a33);
+  a35 = (a35+a66);
+  a13 = (a13*a35);
+  a04 = (a04+a13);
+  a04 = (a04+a40);
+  a04 = (a21*a04);
+  a15 = (a15+a04);
+  a15 = (a15+a03);
+  a24 = (a24*a00);
+  a27 = (a27+a24);
+  a27 = (a27+a31);
+  a27 = (a27+a47);
+  a46 = (a46-a27);
+  a21 = (a21*a46);
+  a15 = (a15+a21);
+  a20 = (a15/a20);
+  a20 = tanhf(a20);
+  a80 = (a80*a20);
+  a23 = (a23*a15);
+  a80 = (a80+a23);
+  a23 = (a02*a80);
+  a23 = (a23/a25);
+  a23 = (-a23);
+  a23 = (a28 < a23) ? 1.0f : 0.0f;
+  a23 = (a23 == 0.0f) ? 1.0f : 0.0f;
+  a80 = (a44*a80);
+  a80 = (-a80);
+  a23 = (a23 != 0.0f) ? a80 : 0.0f;
+  if (res[1] != NULL) {
+    res[1][9] = a23;
+  }
+  a02 = (a02 != a28) ? 1.0f : 0.0f;
+  a02 = (a02 == 0.0f) ? 1.0f : 0.0f;
+  a15 = casadi_fabs(a15);
+  a12 = (a12 < a15) ? 1.0f : 0.0f;
+  a44 = (a44*a15);
+  a12 = (a12 != 0.0f) ? a44 : 0.0f;
+  a02 = (a02 != 0.0f) ? a12 : 0.0f;
+  if (res[1] != NULL) {
+    res[1][10] = a02;
+  }
+  a02 = -6.0000000000000001e-03f;
+  a02 = (a02*a16);
+  if (res[1] != NULL) {
+    res[1][11] = a02;
+  }
+  return 0;
+}
+
+#ifdef SFJM_CASADI_EXTERNAL
+/* CasADi's query functions, for casadi.external on a host (not in the embedded build) */
+void sfjm_ctrl_delta_f32_casadi_version(int* major, int* minor, int* patch) {
   *major = 3;
   *minor = 8;
   *patch = 2;
 }
-CASADI_SYMBOL_EXPORT int sfjm_ctrl_delta_f32_casadi_int_size(void) { return (int) sizeof(casadi_int); }
-CASADI_SYMBOL_EXPORT int sfjm_ctrl_delta_f32_casadi_real_size(void) { return (int) sizeof(casadi_real); }
+int sfjm_ctrl_delta_f32_casadi_int_size(void) { return (int) sizeof(long long int); }
+int sfjm_ctrl_delta_f32_casadi_real_size(void) { return (int) sizeof(float); }
 
-static const casadi_int casadi_s0[3] = {1, 1, 1};
-static const casadi_int casadi_s1[3] = {12, 1, 1};
-static const casadi_int casadi_s2[3] = {4, 1, 1};
-static const casadi_int casadi_s3[3] = {8, 1, 1};
+static const long long int casadi_s0[3] = {1, 1, 1};
+static const long long int casadi_s1[3] = {12, 1, 1};
+static const long long int casadi_s2[3] = {4, 1, 1};
+static const long long int casadi_s3[3] = {8, 1, 1};
 
 /* sfjm_ctrl_delta_f32:(t,z[12],y[4],r[8])->(u,dz[12]) */
-static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
-  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
-  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
-  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
-  casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
-  casadi_real a60, a61, a62, a63, a64, a65, a66, a67, a68, a69, a70, a71;
-  casadi_real a72, a73, a74, a75, a76, a77, a78, a79, a80, a81;
-  a00=12.f;
-  a01=-12.f;
-  a02=arg[1]? arg[1][9] : 0;
-  a03=5.0000000000000000e-01f;
-  a04=5.2200000000000003e+01f;
-  a05=arg[1]? arg[1][0] : 0;
-  a06=arg[3]? arg[3][0] : 0;
-  a07=(a05-a06);
-  a07=(a04*a07);
-  a08=3.7799999999999997e+01f;
-  a09=arg[1]? arg[1][1] : 0;
-  a10=arg[3]? arg[3][1] : 0;
-  a11=(a09-a10);
-  a11=(a08*a11);
-  a07=(a07+a11);
-  a11=arg[1]? arg[1][2] : 0;
-  a12=arg[3]? arg[3][2] : 0;
-  a13=(a11-a12);
-  a07=(a07+a13);
-  a13=1.7615384615384617e+01f;
-  a14=arg[1]? arg[1][3] : 0;
-  a15=arg[3]? arg[3][3] : 0;
-  a16=(a14-a15);
-  a16=(a13*a16);
-  a07=(a07+a16);
-  a16=arg[1]? arg[1][11] : 0;
-  a07=(a07-a16);
-  a17=(a03*a07);
-  a18=(a02-a17);
-  a19=arg[1]? arg[1][8] : 0;
-  a20=(a03*a19);
-  a18=(a18-a20);
-  a21=4.5000000000000001e-01f;
-  a22=arg[3]? arg[3][4] : 0;
-  a23=(a11-a22);
-  a24=(a04*a23);
-  a25=arg[3]? arg[3][5] : 0;
-  a26=(a14-a25);
-  a27=(a08*a26);
-  a24=(a24+a27);
-  a27=4.8600000000000001e+01f;
-  a28=(a09-a05);
-  a29=(a27*a28);
-  a30=1.2500000000000000e+00f;
-  a31=(a30*a11);
-  a29=(a29-a31);
-  a31=arg[1]? arg[1][4] : 0;
-  a32=(a29+a31);
-  a33=arg[3]? arg[3][6] : 0;
-  a34=(a32-a33);
-  a24=(a24+a34);
-  a35=arg[1]? arg[1][5] : 0;
-  a36=1.9500000000000000e+01f;
-  a28=(a36*a28);
-  a37=3.3300000000000001e+00f;
-  a38=sinf(a09);
-  a38=(a37*a38);
-  a28=(a28+a38);
-  a28=(a35-a28);
-  a38=arg[3]? arg[3][7] : 0;
-  a39=(a28-a38);
-  a40=(a13*a39);
-  a24=(a24+a40);
-  a40=6.f;
-  a41=(a40*a16);
-  a24=(a24+a41);
-  a24=(a21*a24);
-  a18=(a18-a24);
-  a24=2.1600000000000001e+01f;
-  a42=(a29+a24);
-  a42=(a42+a31);
-  a42=(a42-a32);
-  a32=(a21*a42);
-  a18=(a18/a32);
-  a43=casadi_fmax(a01,a18);
-  a43=casadi_fmin(a00,a43);
-  if (res[0]!=0) res[0][0]=a43;
-  a44=1.0000000000000000e-03f;
-  a45=5.0000000000000001e-04f;
-  a46=(a24*a43);
-  a29=(a29+a46);
-  a29=(a29+a31);
-  a47=-6.5962661821465052e-01f;
-  a48=arg[2]? arg[2][0] : 0;
-  a49=arg[1]? arg[1][6] : 0;
-  a50=(a05+a49);
-  a50=(a48-a50);
-  a51=(a47*a50);
-  a52=5.2036356763719365e+00f;
-  a53=arg[2]? arg[2][1] : 0;
-  a54=-2.f;
-  a55=(a54*a49);
-  a55=(a09+a55);
-  a55=(a53-a55);
-  a56=(a52*a55);
-  a51=(a51+a56);
-  a56=2.2706081775951155e+01f;
-  a57=arg[2]? arg[2][2] : 0;
-  a58=(a03*a49);
-  a58=(a11+a58);
-  a58=(a57-a58);
-  a59=(a56*a58);
-  a51=(a51+a59);
-  a59=1.7415183177049831e-01f;
-  a60=arg[2]? arg[2][3] : 0;
-  a61=arg[1]? arg[1][7] : 0;
-  a62=(a14+a61);
-  a62=(a60-a62);
-  a63=(a59*a62);
-  a51=(a51+a63);
-  a29=(a29+a51);
-  a29=(a45*a29);
-  a29=(a11+a29);
-  a63=2.0368268912748406e+00f;
-  a64=(a63*a50);
-  a65=1.3212526098821507e+00f;
-  a66=(a65*a55);
-  a64=(a64+a66);
-  a66=1.1942064114036430e+00f;
-  a67=(a66*a58);
-  a64=(a64+a67);
-  a67=1.4871040807245839e-01f;
-  a68=(a67*a62);
-  a64=(a64+a68);
-  a11=(a11+a64);
-  a11=(a45*a11);
-  a05=(a05+a11);
-  a11=9.2910442811610324e+01f;
-  a68=(a11*a50);
-  a69=-1.8650193866558868e+02f;
-  a70=(a69*a55);
-  a68=(a68+a70);
-  a70=4.4601388376186911e+01f;
-  a71=(a70*a58);
-  a68=(a68+a71);
-  a71=-2.6489552059736171e-01f;
-  a72=(a71*a62);
-  a68=(a68+a72);
-  a68=(a45*a68);
-  a49=(a49+a68);
-  a68=(a05+a49);
-  a48=(a48-a68);
-  a63=(a63*a48);
-  a68=6.4019956751413176e-01f;
-  a72=(a68*a50);
-  a73=6.0376753357240953e-01f;
-  a74=(a73*a55);
-  a72=(a72+a74);
-  a74=1.1554430959513595e+00f;
-  a75=(a74*a58);
-  a72=(a72+a75);
-  a75=-5.7557166474689936e-01f;
-  a76=(a75*a62);
-  a72=(a72+a76);
-  a76=(a14+a72);
-  a76=(a45*a76);
-  a09=(a09+a76);
-  a54=(a54*a49);
-  a54=(a09+a54);
-  a53=(a53-a54);
-  a65=(a65*a53);
-  a63=(a63+a65);
-  a49=(a03*a49);
-  a49=(a29+a49);
-  a57=(a57-a49);
-  a66=(a66*a57);
-  a63=(a63+a66);
-  a66=3.8934816253447284e+00f;
-  a49=(a66*a50);
-  a65=4.2383125991057309e+00f;
-  a54=(a65*a55);
-  a49=(a49+a54);
-  a54=9.0362480816316246e+00f;
-  a76=(a54*a58);
-  a49=(a49+a76);
-  a76=6.9901179491008025e-01f;
-  a77=(a76*a62);
-  a49=(a49+a77);
-  a28=(a28+a49);
-  a28=(a45*a28);
-  a14=(a14+a28);
-  a28=-4.0096667378696376e+00f;
-  a77=(a28*a50);
-  a78=-4.2840932226578978e+00f;
-  a79=(a78*a55);
-  a77=(a77+a79);
-  a79=-8.9945440101597995e+00f;
-  a80=(a79*a58);
-  a77=(a77+a80);
-  a80=9.4763669870503250e+01f;
-  a81=(a80*a62);
-  a77=(a77+a81);
-  a77=(a45*a77);
-  a61=(a61+a77);
-  a61=(a14+a61);
-  a60=(a60-a61);
-  a67=(a67*a60);
-  a63=(a63+a67);
-  a67=(a29+a63);
-  a67=(a44*a67);
-  if (res[1]!=0) res[1][0]=a67;
-  a68=(a68*a48);
-  a73=(a73*a53);
-  a68=(a68+a73);
-  a74=(a74*a57);
-  a68=(a68+a74);
-  a75=(a75*a60);
-  a68=(a68+a75);
-  a75=(a14+a68);
-  a75=(a44*a75);
-  if (res[1]!=0) res[1][1]=a75;
-  a75=(a09-a05);
-  a27=(a27*a75);
-  a30=(a30*a29);
-  a27=(a27-a30);
-  a46=(a27+a46);
-  a30=5.6186891821400330e+01f;
-  a74=(a30*a50);
-  a73=9.7834835116987122e+01f;
-  a67=(a73*a55);
-  a74=(a74+a67);
-  a67=2.9113625999748410e+02f;
-  a61=(a67*a58);
-  a74=(a74+a61);
-  a61=3.3939756379202336e+01f;
-  a77=(a61*a62);
-  a74=(a74+a77);
-  a74=(a45*a74);
-  a31=(a31+a74);
-  a46=(a46+a31);
-  a47=(a47*a48);
-  a52=(a52*a53);
-  a47=(a47+a52);
-  a56=(a56*a57);
-  a47=(a47+a56);
-  a59=(a59*a60);
-  a47=(a47+a59);
-  a46=(a46+a47);
-  a59=(a44*a46);
-  if (res[1]!=0) res[1][2]=a59;
-  a59=-3.9132046346009140e+01f;
-  a50=(a59*a50);
-  a56=-1.8316359319758416e+01f;
-  a55=(a56*a55);
-  a50=(a50+a55);
-  a55=5.2862194973480543e+00f;
-  a58=(a55*a58);
-  a50=(a50+a58);
-  a58=-1.9206247114959660e+00f;
-  a62=(a58*a62);
-  a50=(a50+a62);
-  a50=(a45*a50);
-  a35=(a35+a50);
-  a36=(a36*a75);
-  a75=sinf(a09);
-  a37=(a37*a75);
-  a36=(a36+a37);
-  a35=(a35-a36);
-  a66=(a66*a48);
-  a65=(a65*a53);
-  a66=(a66+a65);
-  a54=(a54*a57);
-  a66=(a66+a54);
-  a76=(a76*a60);
-  a66=(a66+a76);
-  a76=(a35+a66);
-  a76=(a44*a76);
-  if (res[1]!=0) res[1][3]=a76;
-  a30=(a30*a48);
-  a73=(a73*a53);
-  a30=(a30+a73);
-  a67=(a67*a57);
-  a30=(a30+a67);
-  a61=(a61*a60);
-  a30=(a30+a61);
-  a30=(a44*a30);
-  if (res[1]!=0) res[1][4]=a30;
-  a59=(a59*a48);
-  a56=(a56*a53);
-  a59=(a59+a56);
-  a55=(a55*a57);
-  a59=(a59+a55);
-  a58=(a58*a60);
-  a59=(a59+a58);
-  a59=(a44*a59);
-  if (res[1]!=0) res[1][5]=a59;
-  a11=(a11*a48);
-  a69=(a69*a53);
-  a11=(a11+a69);
-  a70=(a70*a57);
-  a11=(a11+a70);
-  a71=(a71*a60);
-  a11=(a11+a71);
-  a11=(a44*a11);
-  if (res[1]!=0) res[1][6]=a11;
-  a28=(a28*a48);
-  a78=(a78*a53);
-  a28=(a28+a78);
-  a79=(a79*a57);
-  a28=(a28+a79);
-  a80=(a80*a60);
-  a28=(a28+a80);
-  a28=(a44*a28);
-  if (res[1]!=0) res[1][7]=a28;
-  a28=0.f;
-  a18=(a18-a43);
-  a18=casadi_sign(a18);
-  a80=arg[1]? arg[1][10] : 0;
-  a60=1.8000000000000000e+00f;
-  a79=(a80+a60);
-  a23=(a23+a64);
-  a23=(a04*a23);
-  a26=(a26+a72);
-  a26=(a08*a26);
-  a23=(a23+a26);
-  a42=(a42*a43);
-  a34=(a34+a42);
-  a34=(a34+a51);
-  a23=(a23+a34);
-  a39=(a39+a49);
-  a39=(a13*a39);
-  a23=(a23+a39);
-  a23=(a23+a41);
-  a23=(a21*a23);
-  a17=(a17+a23);
-  a17=(a17+a20);
-  a20=1.0000000000000001e-01f;
-  a23=(a17/a20);
-  a23=tanhf(a23);
-  a79=(a79*a23);
-  a23=8.f;
-  a41=(a23*a17);
-  a79=(a79+a41);
-  a41=(a18*a79);
-  a41=(a41/a32);
-  a41=(-a41);
-  a41=(a28<a41);
-  a41=(!a41);
-  a79=(a45*a79);
-  a79=(-a79);
-  a41=(a41?a79:0);
-  a02=(a02+a41);
-  a05=(a05-a06);
-  a05=(a04*a05);
-  a09=(a09-a10);
-  a09=(a08*a09);
-  a05=(a05+a09);
-  a12=(a29-a12);
-  a05=(a05+a12);
-  a15=(a14-a15);
-  a15=(a13*a15);
-  a05=(a05+a15);
-  a15=-3.0000000000000001e-03f;
-  a15=(a15*a16);
-  a16=(a16+a15);
-  a05=(a05-a16);
-  a15=(a03*a05);
-  a02=(a02-a15);
-  a12=-5.0000000000000000e-01f;
-  a32=(a12/a32);
-  a32=(a18*a32);
-  a32=(a32*a07);
-  a32=(a28<a32);
-  a32=(!a32);
-  a07=(a45*a07);
-  a32=(a32?a07:0);
-  a19=(a19+a32);
-  a03=(a03*a19);
-  a02=(a02-a03);
-  a29=(a29-a22);
-  a22=(a04*a29);
-  a14=(a14-a25);
-  a25=(a08*a14);
-  a22=(a22+a25);
-  a25=(a27+a31);
-  a33=(a25-a33);
-  a22=(a22+a33);
-  a35=(a35-a38);
-  a38=(a13*a35);
-  a22=(a22+a38);
-  a40=(a40*a16);
-  a22=(a22+a40);
-  a22=(a21*a22);
-  a02=(a02-a22);
-  a22=(a27+a24);
-  a22=(a22+a31);
-  a22=(a22-a25);
-  a25=(a21*a22);
-  a02=(a02/a25);
-  a01=casadi_fmax(a01,a02);
-  a00=casadi_fmin(a00,a01);
-  a02=(a02-a00);
-  a02=casadi_sign(a02);
-  a12=(a12/a25);
-  a12=(a02*a12);
-  a12=(a12*a05);
-  a12=(a28<a12);
-  a12=(!a12);
-  a05=(a44*a05);
-  a12=(a12?a05:0);
-  if (res[1]!=0) res[1][8]=a12;
-  a18=(a18!=a28);
-  a18=(!a18);
-  a12=5.0000000000000003e-02f;
-  a17=casadi_fabs(a17);
-  a05=(a12<a17);
-  a45=(a45*a17);
-  a05=(a05?a45:0);
-  a18=(a18?a05:0);
-  a80=(a80+a18);
-  a80=(a80+a60);
-  a29=(a29+a63);
-  a04=(a04*a29);
-  a14=(a14+a68);
-  a08=(a08*a14);
-  a04=(a04+a08);
-  a22=(a22*a00);
-  a33=(a33+a22);
-  a33=(a33+a47);
-  a04=(a04+a33);
-  a35=(a35+a66);
-  a13=(a13*a35);
-  a04=(a04+a13);
-  a04=(a04+a40);
-  a04=(a21*a04);
-  a15=(a15+a04);
-  a15=(a15+a03);
-  a24=(a24*a00);
-  a27=(a27+a24);
-  a27=(a27+a31);
-  a27=(a27+a47);
-  a46=(a46-a27);
-  a21=(a21*a46);
-  a15=(a15+a21);
-  a20=(a15/a20);
-  a20=tanhf(a20);
-  a80=(a80*a20);
-  a23=(a23*a15);
-  a80=(a80+a23);
-  a23=(a02*a80);
-  a23=(a23/a25);
-  a23=(-a23);
-  a23=(a28<a23);
-  a23=(!a23);
-  a80=(a44*a80);
-  a80=(-a80);
-  a23=(a23?a80:0);
-  if (res[1]!=0) res[1][9]=a23;
-  a02=(a02!=a28);
-  a02=(!a02);
-  a15=casadi_fabs(a15);
-  a12=(a12<a15);
-  a44=(a44*a15);
-  a12=(a12?a44:0);
-  a02=(a02?a12:0);
-  if (res[1]!=0) res[1][10]=a02;
-  a02=-6.0000000000000001e-03f;
-  a02=(a02*a16);
-  if (res[1]!=0) res[1][11]=a02;
+int sfjm_ctrl_delta_f32_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int sfjm_ctrl_delta_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f0(arg, res, iw, w, mem);
+void sfjm_ctrl_delta_f32_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT int sfjm_ctrl_delta_f32_checkout(void) {
-  return 0;
+void sfjm_ctrl_delta_f32_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void sfjm_ctrl_delta_f32_release(int mem) {
+void sfjm_ctrl_delta_f32_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void sfjm_ctrl_delta_f32_incref(void) {
-}
+long long int sfjm_ctrl_delta_f32_n_in(void) { return 4;}
 
-CASADI_SYMBOL_EXPORT void sfjm_ctrl_delta_f32_decref(void) {
-}
+long long int sfjm_ctrl_delta_f32_n_out(void) { return 2;}
 
-CASADI_SYMBOL_EXPORT casadi_int sfjm_ctrl_delta_f32_n_in(void) { return 4;}
-
-CASADI_SYMBOL_EXPORT casadi_int sfjm_ctrl_delta_f32_n_out(void) { return 2;}
-
-CASADI_SYMBOL_EXPORT casadi_real sfjm_ctrl_delta_f32_default_in(casadi_int i) {
+float sfjm_ctrl_delta_f32_default_in(long long int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* sfjm_ctrl_delta_f32_name_in(casadi_int i) {
+const char* sfjm_ctrl_delta_f32_name_in(long long int i) {
   switch (i) {
     case 0: return "t";
     case 1: return "z";
@@ -607,7 +651,7 @@ CASADI_SYMBOL_EXPORT const char* sfjm_ctrl_delta_f32_name_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* sfjm_ctrl_delta_f32_name_out(casadi_int i) {
+const char* sfjm_ctrl_delta_f32_name_out(long long int i) {
   switch (i) {
     case 0: return "u";
     case 1: return "dz";
@@ -615,7 +659,7 @@ CASADI_SYMBOL_EXPORT const char* sfjm_ctrl_delta_f32_name_out(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* sfjm_ctrl_delta_f32_sparsity_in(casadi_int i) {
+const long long int* sfjm_ctrl_delta_f32_sparsity_in(long long int i) {
   switch (i) {
     case 0: return casadi_s0;
     case 1: return casadi_s1;
@@ -625,7 +669,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* sfjm_ctrl_delta_f32_sparsity_in(casadi_in
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* sfjm_ctrl_delta_f32_sparsity_out(casadi_int i) {
+const long long int* sfjm_ctrl_delta_f32_sparsity_out(long long int i) {
   switch (i) {
     case 0: return casadi_s0;
     case 1: return casadi_s1;
@@ -633,7 +677,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* sfjm_ctrl_delta_f32_sparsity_out(casadi_i
   }
 }
 
-CASADI_SYMBOL_EXPORT int sfjm_ctrl_delta_f32_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int sfjm_ctrl_delta_f32_work(long long int *sz_arg, long long int* sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 4;
   if (sz_res) *sz_res = 2;
   if (sz_iw) *sz_iw = 0;
@@ -641,15 +685,13 @@ CASADI_SYMBOL_EXPORT int sfjm_ctrl_delta_f32_work(casadi_int *sz_arg, casadi_int
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int sfjm_ctrl_delta_f32_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 4*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
-  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+int sfjm_ctrl_delta_f32_work_bytes(long long int *sz_arg, long long int* sz_res, long long int *sz_iw, long long int *sz_w) {
+  if (sz_arg) *sz_arg = 4*sizeof(const float*);
+  if (sz_res) *sz_res = 2*sizeof(float*);
+  if (sz_iw) *sz_iw = 0*sizeof(long long int);
+  if (sz_w) *sz_w = 0*sizeof(float);
   return 0;
 }
 
 
-#ifdef __cplusplus
-} /* extern "C" */
-#endif
+#endif /* SFJM_CASADI_EXTERNAL */

@@ -10,11 +10,20 @@
  *   3) user code: owned by the user
  *
  */
+#ifdef casadi_int
+#error "casadi_int is not a configuration macro of the generated C: the index type is fixed at generation (long long int; CodegenOptions.casadi_int)"
+#endif
+
 #ifdef __cplusplus
 extern "C" {
 #endif
 
 int sfjm_ctrl_delta_f32(const float** arg, float** res, long long int* iw, float* w, int mem);
+#define sfjm_ctrl_delta_f32_SZ_ARG 4
+#define sfjm_ctrl_delta_f32_SZ_RES 2
+#define sfjm_ctrl_delta_f32_SZ_IW 0
+#define sfjm_ctrl_delta_f32_SZ_W 0
+#ifdef SFJM_CASADI_EXTERNAL
 int sfjm_ctrl_delta_f32_checkout(void);
 void sfjm_ctrl_delta_f32_release(int mem);
 void sfjm_ctrl_delta_f32_incref(void);
@@ -28,13 +37,10 @@ const long long int* sfjm_ctrl_delta_f32_sparsity_in(long long int i);
 const long long int* sfjm_ctrl_delta_f32_sparsity_out(long long int i);
 int sfjm_ctrl_delta_f32_work(long long int *sz_arg, long long int* sz_res, long long int *sz_iw, long long int *sz_w);
 int sfjm_ctrl_delta_f32_work_bytes(long long int *sz_arg, long long int* sz_res, long long int *sz_iw, long long int *sz_w);
-#define sfjm_ctrl_delta_f32_SZ_ARG 4
-#define sfjm_ctrl_delta_f32_SZ_RES 2
-#define sfjm_ctrl_delta_f32_SZ_IW 0
-#define sfjm_ctrl_delta_f32_SZ_W 0
 void sfjm_ctrl_delta_f32_casadi_version(int* major, int* minor, int* patch);
 int sfjm_ctrl_delta_f32_casadi_int_size(void);
 int sfjm_ctrl_delta_f32_casadi_real_size(void);
+#endif /* SFJM_CASADI_EXTERNAL */
 #ifdef __cplusplus
 } /* extern "C" */
 #endif

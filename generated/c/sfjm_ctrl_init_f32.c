@@ -7,131 +7,121 @@
  *   3) user code: owned by the user
  *
  */
-#ifdef __cplusplus
-extern "C" {
-#endif
-
-/* How to prefix internal symbols */
-#ifdef CASADI_CODEGEN_PREFIX
-  #define CASADI_NAMESPACE_CONCAT(NS, ID) _CASADI_NAMESPACE_CONCAT(NS, ID)
-  #define _CASADI_NAMESPACE_CONCAT(NS, ID) NS ## ID
-  #define CASADI_PREFIX(ID) CASADI_NAMESPACE_CONCAT(CODEGEN_PREFIX, ID)
-#else
-  #define CASADI_PREFIX(ID) sfjm_ctrl_init_f32_ ## ID
-#endif
-
+/* Embedded form (sfjm_codegen.c_emit.tidy_casadi): CasADi's statements, explicit types and tests. */
 #include <math.h>
+#include <stddef.h>
+#include "sfjm_ctrl_init_f32.h"
 
-#ifndef casadi_real
-#define casadi_real float
-#endif
+int sfjm_ctrl_init_f32(const float** arg, float** res, long long int* iw, float* w, int mem) {
+  float a0;
+  float a1;
+  float a2;
+  float a3;
+  float a4;
+  float a5;
+  (void)iw;
+  (void)w;
+  (void)mem;
+  a0 = (arg[0] != NULL) ? arg[0][0] : 0.0f;
+  if (res[0] != NULL) {
+    res[0][0] = a0;
+  }
+  a1 = (arg[0] != NULL) ? arg[0][1] : 0.0f;
+  if (res[0] != NULL) {
+    res[0][1] = a1;
+  }
+  a2 = (arg[0] != NULL) ? arg[0][2] : 0.0f;
+  if (res[0] != NULL) {
+    res[0][2] = a2;
+  }
+  a3 = (arg[0] != NULL) ? arg[0][3] : 0.0f;
+  if (res[0] != NULL) {
+    res[0][3] = a3;
+  }
+  a4 = 0.f;
+  if (res[0] != NULL) {
+    res[0][4] = a4;
+  }
+  if (res[0] != NULL) {
+    res[0][5] = a4;
+  }
+  if (res[0] != NULL) {
+    res[0][6] = a4;
+  }
+  if (res[0] != NULL) {
+    res[0][7] = a4;
+  }
+  if (res[0] != NULL) {
+    res[0][8] = a4;
+  }
+  if (res[0] != NULL) {
+    res[0][9] = a4;
+  }
+  if (res[0] != NULL) {
+    res[0][10] = a4;
+  }
+  a4 = 5.2200000000000003e+01f;
+  a5 = (arg[1] != NULL) ? arg[1][0] : 0.0f;
+  a0 = (a0-a5);
+  a4 = (a4*a0);
+  a0 = 3.7799999999999997e+01f;
+  a5 = (arg[1] != NULL) ? arg[1][1] : 0.0f;
+  a1 = (a1-a5);
+  a0 = (a0*a1);
+  a4 = (a4+a0);
+  a0 = (arg[1] != NULL) ? arg[1][2] : 0.0f;
+  a2 = (a2-a0);
+  a4 = (a4+a2);
+  a2 = 1.7615384615384617e+01f;
+  a0 = (arg[1] != NULL) ? arg[1][3] : 0.0f;
+  a3 = (a3-a0);
+  a2 = (a2*a3);
+  a4 = (a4+a2);
+  if (res[0] != NULL) {
+    res[0][11] = a4;
+  }
+  return 0;
+}
 
-#ifndef casadi_int
-#define casadi_int long long int
-#endif
-
-/* Add prefix to internal symbols */
-#define casadi_f0 CASADI_PREFIX(f0)
-#define casadi_s0 CASADI_PREFIX(s0)
-#define casadi_s1 CASADI_PREFIX(s1)
-#define casadi_s2 CASADI_PREFIX(s2)
-
-/* Symbol visibility in DLLs */
-#ifndef CASADI_SYMBOL_EXPORT
-  #if defined(_WIN32) || defined(__WIN32__) || defined(__CYGWIN__)
-    #if defined(STATIC_LINKED)
-      #define CASADI_SYMBOL_EXPORT
-    #else
-      #define CASADI_SYMBOL_EXPORT __declspec(dllexport)
-    #endif
-  #elif defined(__GNUC__) && defined(GCC_HASCLASSVISIBILITY)
-    #define CASADI_SYMBOL_EXPORT __attribute__ ((visibility ("default")))
-  #else
-    #define CASADI_SYMBOL_EXPORT
-  #endif
-#endif
-
-/* Configuration this file was compiled with */
-CASADI_SYMBOL_EXPORT void sfjm_ctrl_init_f32_casadi_version(int* major, int* minor, int* patch) {
+#ifdef SFJM_CASADI_EXTERNAL
+/* CasADi's query functions, for casadi.external on a host (not in the embedded build) */
+void sfjm_ctrl_init_f32_casadi_version(int* major, int* minor, int* patch) {
   *major = 3;
   *minor = 8;
   *patch = 2;
 }
-CASADI_SYMBOL_EXPORT int sfjm_ctrl_init_f32_casadi_int_size(void) { return (int) sizeof(casadi_int); }
-CASADI_SYMBOL_EXPORT int sfjm_ctrl_init_f32_casadi_real_size(void) { return (int) sizeof(casadi_real); }
+int sfjm_ctrl_init_f32_casadi_int_size(void) { return (int) sizeof(long long int); }
+int sfjm_ctrl_init_f32_casadi_real_size(void) { return (int) sizeof(float); }
 
-static const casadi_int casadi_s0[3] = {4, 1, 1};
-static const casadi_int casadi_s1[3] = {8, 1, 1};
-static const casadi_int casadi_s2[3] = {12, 1, 1};
+static const long long int casadi_s0[3] = {4, 1, 1};
+static const long long int casadi_s1[3] = {8, 1, 1};
+static const long long int casadi_s2[3] = {12, 1, 1};
 
 /* sfjm_ctrl_init_f32:(y0[4],r0[8])->(z0[12]) */
-static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real a0, a1, a2, a3, a4, a5;
-  a0=arg[0]? arg[0][0] : 0;
-  if (res[0]!=0) res[0][0]=a0;
-  a1=arg[0]? arg[0][1] : 0;
-  if (res[0]!=0) res[0][1]=a1;
-  a2=arg[0]? arg[0][2] : 0;
-  if (res[0]!=0) res[0][2]=a2;
-  a3=arg[0]? arg[0][3] : 0;
-  if (res[0]!=0) res[0][3]=a3;
-  a4=0.f;
-  if (res[0]!=0) res[0][4]=a4;
-  if (res[0]!=0) res[0][5]=a4;
-  if (res[0]!=0) res[0][6]=a4;
-  if (res[0]!=0) res[0][7]=a4;
-  if (res[0]!=0) res[0][8]=a4;
-  if (res[0]!=0) res[0][9]=a4;
-  if (res[0]!=0) res[0][10]=a4;
-  a4=5.2200000000000003e+01f;
-  a5=arg[1]? arg[1][0] : 0;
-  a0=(a0-a5);
-  a4=(a4*a0);
-  a0=3.7799999999999997e+01f;
-  a5=arg[1]? arg[1][1] : 0;
-  a1=(a1-a5);
-  a0=(a0*a1);
-  a4=(a4+a0);
-  a0=arg[1]? arg[1][2] : 0;
-  a2=(a2-a0);
-  a4=(a4+a2);
-  a2=1.7615384615384617e+01f;
-  a0=arg[1]? arg[1][3] : 0;
-  a3=(a3-a0);
-  a2=(a2*a3);
-  a4=(a4+a2);
-  if (res[0]!=0) res[0][11]=a4;
+int sfjm_ctrl_init_f32_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int sfjm_ctrl_init_f32(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f0(arg, res, iw, w, mem);
+void sfjm_ctrl_init_f32_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT int sfjm_ctrl_init_f32_checkout(void) {
-  return 0;
+void sfjm_ctrl_init_f32_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void sfjm_ctrl_init_f32_release(int mem) {
+void sfjm_ctrl_init_f32_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void sfjm_ctrl_init_f32_incref(void) {
-}
+long long int sfjm_ctrl_init_f32_n_in(void) { return 2;}
 
-CASADI_SYMBOL_EXPORT void sfjm_ctrl_init_f32_decref(void) {
-}
+long long int sfjm_ctrl_init_f32_n_out(void) { return 1;}
 
-CASADI_SYMBOL_EXPORT casadi_int sfjm_ctrl_init_f32_n_in(void) { return 2;}
-
-CASADI_SYMBOL_EXPORT casadi_int sfjm_ctrl_init_f32_n_out(void) { return 1;}
-
-CASADI_SYMBOL_EXPORT casadi_real sfjm_ctrl_init_f32_default_in(casadi_int i) {
+float sfjm_ctrl_init_f32_default_in(long long int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* sfjm_ctrl_init_f32_name_in(casadi_int i) {
+const char* sfjm_ctrl_init_f32_name_in(long long int i) {
   switch (i) {
     case 0: return "y0";
     case 1: return "r0";
@@ -139,14 +129,14 @@ CASADI_SYMBOL_EXPORT const char* sfjm_ctrl_init_f32_name_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* sfjm_ctrl_init_f32_name_out(casadi_int i) {
+const char* sfjm_ctrl_init_f32_name_out(long long int i) {
   switch (i) {
     case 0: return "z0";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* sfjm_ctrl_init_f32_sparsity_in(casadi_int i) {
+const long long int* sfjm_ctrl_init_f32_sparsity_in(long long int i) {
   switch (i) {
     case 0: return casadi_s0;
     case 1: return casadi_s1;
@@ -154,14 +144,14 @@ CASADI_SYMBOL_EXPORT const casadi_int* sfjm_ctrl_init_f32_sparsity_in(casadi_int
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* sfjm_ctrl_init_f32_sparsity_out(casadi_int i) {
+const long long int* sfjm_ctrl_init_f32_sparsity_out(long long int i) {
   switch (i) {
     case 0: return casadi_s2;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int sfjm_ctrl_init_f32_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int sfjm_ctrl_init_f32_work(long long int *sz_arg, long long int* sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 2;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -169,15 +159,13 @@ CASADI_SYMBOL_EXPORT int sfjm_ctrl_init_f32_work(casadi_int *sz_arg, casadi_int*
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int sfjm_ctrl_init_f32_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
-  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+int sfjm_ctrl_init_f32_work_bytes(long long int *sz_arg, long long int* sz_res, long long int *sz_iw, long long int *sz_w) {
+  if (sz_arg) *sz_arg = 2*sizeof(const float*);
+  if (sz_res) *sz_res = 1*sizeof(float*);
+  if (sz_iw) *sz_iw = 0*sizeof(long long int);
+  if (sz_w) *sz_w = 0*sizeof(float);
   return 0;
 }
 
 
-#ifdef __cplusplus
-} /* extern "C" */
-#endif
+#endif /* SFJM_CASADI_EXTERNAL */

@@ -7,610 +7,658 @@
  *   3) user code: owned by the user
  *
  */
-#ifdef __cplusplus
-extern "C" {
-#endif
-
-/* How to prefix internal symbols */
-#ifdef CASADI_CODEGEN_PREFIX
-  #define CASADI_NAMESPACE_CONCAT(NS, ID) _CASADI_NAMESPACE_CONCAT(NS, ID)
-  #define _CASADI_NAMESPACE_CONCAT(NS, ID) NS ## ID
-  #define CASADI_PREFIX(ID) CASADI_NAMESPACE_CONCAT(CODEGEN_PREFIX, ID)
-#else
-  #define CASADI_PREFIX(ID) sfjm_ctrl_step_ ## ID
-#endif
-
+/* Embedded form (sfjm_codegen.c_emit.tidy_casadi): CasADi's statements, explicit types and tests. */
 #include <math.h>
+#include <stddef.h>
+#include "sfjm_ctrl_step.h"
 
-#ifndef casadi_real
-#define casadi_real double
-#endif
-
-#ifndef casadi_int
-#define casadi_int long long int
-#endif
-
-/* Add prefix to internal symbols */
-#define casadi_f0 CASADI_PREFIX(f0)
-#define casadi_fabs CASADI_PREFIX(fabs)
-#define casadi_fmax CASADI_PREFIX(fmax)
-#define casadi_fmin CASADI_PREFIX(fmin)
-#define casadi_s0 CASADI_PREFIX(s0)
-#define casadi_s1 CASADI_PREFIX(s1)
-#define casadi_s2 CASADI_PREFIX(s2)
-#define casadi_s3 CASADI_PREFIX(s3)
-#define casadi_sign CASADI_PREFIX(sign)
-
-/* Symbol visibility in DLLs */
-#ifndef CASADI_SYMBOL_EXPORT
-  #if defined(_WIN32) || defined(__WIN32__) || defined(__CYGWIN__)
-    #if defined(STATIC_LINKED)
-      #define CASADI_SYMBOL_EXPORT
-    #else
-      #define CASADI_SYMBOL_EXPORT __declspec(dllexport)
-    #endif
-  #elif defined(__GNUC__) && defined(GCC_HASCLASSVISIBILITY)
-    #define CASADI_SYMBOL_EXPORT __attribute__ ((visibility ("default")))
-  #else
-    #define CASADI_SYMBOL_EXPORT
-  #endif
-#endif
-
-casadi_real casadi_fmax(casadi_real x, casadi_real y) {
-/* Pre-c99 compatibility */
-#if __STDC_VERSION__ < 199901L
-  return x>y ? x : y;
-#else
+static double casadi_fmax(double x, double y) {
   return fmax(x, y);
-#endif
 }
 
-casadi_real casadi_fmin(casadi_real x, casadi_real y) {
-/* Pre-c99 compatibility */
-#if __STDC_VERSION__ < 199901L
-  return x<y ? x : y;
-#else
+static double casadi_fmin(double x, double y) {
   return fmin(x, y);
-#endif
 }
 
-casadi_real casadi_sign(casadi_real x) { return x<0 ? -1 : x>0 ? 1 : x;}
-
-casadi_real casadi_fabs(casadi_real x) {
-/* Pre-c99 compatibility */
-#if __STDC_VERSION__ < 199901L
-  return x>0 ? x : -x;
-#else
+static double casadi_fabs(double x) {
   return fabs(x);
-#endif
 }
 
-/* Configuration this file was compiled with */
-CASADI_SYMBOL_EXPORT void sfjm_ctrl_step_casadi_version(int* major, int* minor, int* patch) {
+static double casadi_sign(double x) {
+  return (x < 0.0) ? -1.0 : ((x > 0.0) ? 1.0 : x);
+}
+
+int sfjm_ctrl_step(const double** arg, double** res, long long int* iw, double* w, int mem) {
+  double a00;
+  double a01;
+  double a02;
+  double a03;
+  double a04;
+  double a05;
+  double a06;
+  double a07;
+  double a08;
+  double a09;
+  double a10;
+  double a11;
+  double a12;
+  double a13;
+  double a14;
+  double a15;
+  double a16;
+  double a17;
+  double a18;
+  double a19;
+  double a20;
+  double a21;
+  double a22;
+  double a23;
+  double a24;
+  double a25;
+  double a26;
+  double a27;
+  double a28;
+  double a29;
+  double a30;
+  double a31;
+  double a32;
+  double a33;
+  double a34;
+  double a35;
+  double a36;
+  double a37;
+  double a38;
+  double a39;
+  double a40;
+  double a41;
+  double a42;
+  double a43;
+  double a44;
+  double a45;
+  double a46;
+  double a47;
+  double a48;
+  double a49;
+  double a50;
+  double a51;
+  double a52;
+  double a53;
+  double a54;
+  double a55;
+  double a56;
+  double a57;
+  double a58;
+  double a59;
+  double a60;
+  double a61;
+  double a62;
+  double a63;
+  double a64;
+  double a65;
+  double a66;
+  double a67;
+  double a68;
+  double a69;
+  double a70;
+  double a71;
+  double a72;
+  double a73;
+  double a74;
+  double a75;
+  double a76;
+  double a77;
+  double a78;
+  double a79;
+  double a80;
+  double a81;
+  double a82;
+  double a83;
+  double a84;
+  double a85;
+  double a86;
+  (void)iw;
+  (void)w;
+  (void)mem;
+  a00 = 12.;
+  a01 = -12.;
+  a02 = (arg[1] != NULL) ? arg[1][9] : 0.0;
+  a03 = 5.0000000000000000e-01;
+  a04 = 5.2200000000000003e+01;
+  a05 = (arg[1] != NULL) ? arg[1][0] : 0.0;
+  a06 = (arg[3] != NULL) ? arg[3][0] : 0.0;
+  a07 = (a05-a06);
+  a07 = (a04*a07);
+  a08 = 3.7799999999999997e+01;
+  a09 = (arg[1] != NULL) ? arg[1][1] : 0.0;
+  a10 = (arg[3] != NULL) ? arg[3][1] : 0.0;
+  a11 = (a09-a10);
+  a11 = (a08*a11);
+  a07 = (a07+a11);
+  a11 = (arg[1] != NULL) ? arg[1][2] : 0.0;
+  a12 = (arg[3] != NULL) ? arg[3][2] : 0.0;
+  a13 = (a11-a12);
+  a07 = (a07+a13);
+  a13 = 1.7615384615384617e+01;
+  a14 = (arg[1] != NULL) ? arg[1][3] : 0.0;
+  a15 = (arg[3] != NULL) ? arg[3][3] : 0.0;
+  a16 = (a14-a15);
+  a16 = (a13*a16);
+  a07 = (a07+a16);
+  a16 = (arg[1] != NULL) ? arg[1][11] : 0.0;
+  a07 = (a07-a16);
+  a17 = (a03*a07);
+  a18 = (a02-a17);
+  a19 = (arg[1] != NULL) ? arg[1][8] : 0.0;
+  a20 = (a03*a19);
+  a18 = (a18-a20);
+  a21 = 4.5000000000000001e-01;
+  a22 = (arg[3] != NULL) ? arg[3][4] : 0.0;
+  a23 = (a11-a22);
+  a24 = (a04*a23);
+  a25 = (arg[3] != NULL) ? arg[3][5] : 0.0;
+  a26 = (a14-a25);
+  a27 = (a08*a26);
+  a24 = (a24+a27);
+  a27 = 4.8600000000000001e+01;
+  a28 = (a09-a05);
+  a29 = (a27*a28);
+  a30 = 1.2500000000000000e+00;
+  a31 = (a30*a11);
+  a29 = (a29-a31);
+  a31 = (arg[1] != NULL) ? arg[1][4] : 0.0;
+  a32 = (a29+a31);
+  a33 = (arg[3] != NULL) ? arg[3][6] : 0.0;
+  a34 = (a32-a33);
+  a24 = (a24+a34);
+  a35 = (arg[1] != NULL) ? arg[1][5] : 0.0;
+  a36 = 1.9500000000000000e+01;
+  a28 = (a36*a28);
+  a37 = 3.3300000000000001e+00;
+  a38 = sin(a09);
+  a38 = (a37*a38);
+  a28 = (a28+a38);
+  a28 = (a35-a28);
+  a38 = (arg[3] != NULL) ? arg[3][7] : 0.0;
+  a39 = (a28-a38);
+  a40 = (a13*a39);
+  a24 = (a24+a40);
+  a40 = 6.;
+  a41 = (a40*a16);
+  a24 = (a24+a41);
+  a24 = (a21*a24);
+  a18 = (a18-a24);
+  a24 = 2.1600000000000001e+01;
+  a42 = (a29+a24);
+  a42 = (a42+a31);
+  a42 = (a42-a32);
+  a32 = (a21*a42);
+  a18 = (a18/a32);
+  a43 = casadi_fmax(a01,a18);
+  a43 = casadi_fmin(a00,a43);
+  if (res[0] != NULL) {
+    res[0][0] = a43;
+  }
+  a44 = 1.0000000000000000e-03;
+  a45 = 5.0000000000000001e-04;
+  a46 = (a24*a43);
+  a29 = (a29+a46);
+  a29 = (a29+a31);
+  a47 = -6.5962661821465052e-01;
+  a48 = (arg[2] != NULL) ? arg[2][0] : 0.0;
+  a49 = (arg[1] != NULL) ? arg[1][6] : 0.0;
+  a50 = (a05+a49);
+  a50 = (a48-a50);
+  a51 = (a47*a50);
+  a52 = 5.2036356763719365e+00;
+  a53 = (arg[2] != NULL) ? arg[2][1] : 0.0;
+  a54 = -2.;
+  a55 = (a54*a49);
+  a55 = (a09+a55);
+  a55 = (a53-a55);
+  a56 = (a52*a55);
+  a51 = (a51+a56);
+  a56 = 2.2706081775951155e+01;
+  a57 = (arg[2] != NULL) ? arg[2][2] : 0.0;
+  a58 = (a03*a49);
+  a58 = (a11+a58);
+  a58 = (a57-a58);
+  a59 = (a56*a58);
+  a51 = (a51+a59);
+  a59 = 1.7415183177049831e-01;
+  a60 = (arg[2] != NULL) ? arg[2][3] : 0.0;
+  a61 = (arg[1] != NULL) ? arg[1][7] : 0.0;
+  a62 = (a14+a61);
+  a62 = (a60-a62);
+  a63 = (a59*a62);
+  a51 = (a51+a63);
+  a29 = (a29+a51);
+  a29 = (a45*a29);
+  a29 = (a11+a29);
+  a63 = 2.0368268912748406e+00;
+  a64 = (a63*a50);
+  a65 = 1.3212526098821507e+00;
+  a66 = (a65*a55);
+  a64 = (a64+a66);
+  a66 = 1.1942064114036430e+00;
+  a67 = (a66*a58);
+  a64 = (a64+a67);
+  a67 = 1.4871040807245839e-01;
+  a68 = (a67*a62);
+  a64 = (a64+a68);
+  a68 = (a11+a64);
+  a68 = (a45*a68);
+  a68 = (a05+a68);
+  a69 = 9.2910442811610324e+01;
+  a70 = (a69*a50);
+  a71 = -1.8650193866558868e+02;
+  a72 = (a71*a55);
+  a70 = (a70+a72);
+  a72 = 4.4601388376186911e+01;
+  a73 = (a72*a58);
+  a70 = (a70+a73);
+  a73 = -2.6489552059736171e-01;
+  a74 = (a73*a62);
+  a70 = (a70+a74);
+  a70 = (a45*a70);
+  a70 = (a49+a70);
+  a74 = (a68+a70);
+  a48 = (a48-a74);
+  a63 = (a63*a48);
+  a74 = 6.4019956751413176e-01;
+  a75 = (a74*a50);
+  a76 = 6.0376753357240953e-01;
+  a77 = (a76*a55);
+  a75 = (a75+a77);
+  a77 = 1.1554430959513595e+00;
+  a78 = (a77*a58);
+  a75 = (a75+a78);
+  a78 = -5.7557166474689936e-01;
+  a79 = (a78*a62);
+  a75 = (a75+a79);
+  a79 = (a14+a75);
+  a79 = (a45*a79);
+  a79 = (a09+a79);
+  a54 = (a54*a70);
+  a54 = (a79+a54);
+  a53 = (a53-a54);
+  a65 = (a65*a53);
+  a63 = (a63+a65);
+  a70 = (a03*a70);
+  a70 = (a29+a70);
+  a57 = (a57-a70);
+  a66 = (a66*a57);
+  a63 = (a63+a66);
+  a66 = 3.8934816253447284e+00;
+  a70 = (a66*a50);
+  a65 = 4.2383125991057309e+00;
+  a54 = (a65*a55);
+  a70 = (a70+a54);
+  a54 = 9.0362480816316246e+00;
+  a80 = (a54*a58);
+  a70 = (a70+a80);
+  a80 = 6.9901179491008025e-01;
+  a81 = (a80*a62);
+  a70 = (a70+a81);
+  a28 = (a28+a70);
+  a28 = (a45*a28);
+  a28 = (a14+a28);
+  a81 = -4.0096667378696376e+00;
+  a82 = (a81*a50);
+  a83 = -4.2840932226578978e+00;
+  a84 = (a83*a55);
+  a82 = (a82+a84);
+  a84 = -8.9945440101597995e+00;
+  a85 = (a84*a58);
+  a82 = (a82+a85);
+  a85 = 9.4763669870503250e+01;
+  a86 = (a85*a62);
+  a82 = (a82+a86);
+  a82 = (a45*a82);
+  a82 = (a61+a82);
+  a82 = (a28+a82);
+  a60 = (a60-a82);
+  a67 = (a67*a60);
+  a63 = (a63+a67);
+  a67 = (a29+a63);
+  a67 = (a44*a67);
+  a05 = (a05+a67);
+  if (res[1] != NULL) {
+    res[1][0] = a05;
+  }
+  a74 = (a74*a48);
+  a76 = (a76*a53);
+  a74 = (a74+a76);
+  a77 = (a77*a57);
+  a74 = (a74+a77);
+  a78 = (a78*a60);
+  a74 = (a74+a78);
+  a78 = (a28+a74);
+  a78 = (a44*a78);
+  a09 = (a09+a78);
+  if (res[1] != NULL) {
+    res[1][1] = a09;
+  }
+  a09 = (a79-a68);
+  a27 = (a27*a09);
+  a30 = (a30*a29);
+  a27 = (a27-a30);
+  a46 = (a27+a46);
+  a30 = 5.6186891821400330e+01;
+  a78 = (a30*a50);
+  a77 = 9.7834835116987122e+01;
+  a76 = (a77*a55);
+  a78 = (a78+a76);
+  a76 = 2.9113625999748410e+02;
+  a05 = (a76*a58);
+  a78 = (a78+a05);
+  a05 = 3.3939756379202336e+01;
+  a67 = (a05*a62);
+  a78 = (a78+a67);
+  a78 = (a45*a78);
+  a78 = (a31+a78);
+  a46 = (a46+a78);
+  a47 = (a47*a48);
+  a52 = (a52*a53);
+  a47 = (a47+a52);
+  a56 = (a56*a57);
+  a47 = (a47+a56);
+  a59 = (a59*a60);
+  a47 = (a47+a59);
+  a46 = (a46+a47);
+  a59 = (a44*a46);
+  a11 = (a11+a59);
+  if (res[1] != NULL) {
+    res[1][2] = a11;
+  }
+  a11 = -3.9132046346009140e+01;
+  a50 = (a11*a50);
+  a59 = -1.8316359319758416e+01;
+  a55 = (a59*a55);
+  a50 = (a50+a55);
+  a55 = 5.2862194973480543e+00;
+  a58 = (a55*a58);
+  a50 = (a50+a58);
+  a58 = -1.9206247114959660e+00;
+  a62 = (a58*a62);
+  a50 = (a50+a62);
+  a50 = (a45*a50);
+  a50 = (a35+a50);
+  a36 = (a36*a09);
+  a09 = sin(a79);
+  a37 = (a37*a09);
+  a36 = (a36+a37);
+  a50 = (a50-a36);
+  a66 = (a66*a48);
+  a65 = (a65*a53);
+  a66 = (a66+a65);
+  a54 = (a54*a57);
+  a66 = (a66+a54);
+  a80 = (a80*a60);
+  a66 = (a66+a80);
+  a80 = (a50+a66);
+  a80 = (a44*a80);
+  a14 = (a14+a80);
+  if (res[1] != NULL) {
+    res[1][3] = a14;
+  }
+  a30 = (a30*a48);
+  a77 = (a77*a53);
+  a30 = (a30+a77);
+  a76 = (a76*a57);
+  a30 = (a30+a76);
+  a05 = (a05*a60);
+  a30 = (a30+a05);
+  a30 = (a44*a30);
+  a31 = (a31+a30);
+  if (res[1] != NULL) {
+    res[1][4] = a31;
+  }
+  a11 = (a11*a48);
+  a59 = (a59*a53);
+  a11 = (a11+a59);
+  a55 = (a55*a57);
+  a11 = (a11+a55);
+  a58 = (a58*a60);
+  a11 = (a11+a58);
+  a11 = (a44*a11);
+  a35 = (a35+a11);
+  if (res[1] != NULL) {
+    res[1][5] = a35;
+  }
+  a69 = (a69*a48);
+  a71 = (a71*a53);
+  a69 = (a69+a71);
+  a72 = (a72*a57);
+  a69 = (a69+a72);
+  a73 = (a73*a60);
+  a69 = (a69+a73);
+  a69 = (a44*a69);
+  a49 = (a49+a69);
+  if (res[1] != NULL) {
+    res[1][6] = a49;
+  }
+  a81 = (a81*a48);
+  a83 = (a83*a53);
+  a81 = (a81+a83);
+  a84 = (a84*a57);
+  a81 = (a81+a84);
+  a85 = (a85*a60);
+  a81 = (a81+a85);
+  a81 = (a44*a81);
+  a61 = (a61+a81);
+  if (res[1] != NULL) {
+    res[1][7] = a61;
+  }
+  a61 = 0.;
+  a18 = (a18-a43);
+  a18 = casadi_sign(a18);
+  a81 = (arg[1] != NULL) ? arg[1][10] : 0.0;
+  a85 = 1.8000000000000000e+00;
+  a60 = (a81+a85);
+  a23 = (a23+a64);
+  a23 = (a04*a23);
+  a26 = (a26+a75);
+  a26 = (a08*a26);
+  a23 = (a23+a26);
+  a42 = (a42*a43);
+  a34 = (a34+a42);
+  a34 = (a34+a51);
+  a23 = (a23+a34);
+  a39 = (a39+a70);
+  a39 = (a13*a39);
+  a23 = (a23+a39);
+  a23 = (a23+a41);
+  a23 = (a21*a23);
+  a17 = (a17+a23);
+  a17 = (a17+a20);
+  a20 = 1.0000000000000001e-01;
+  a23 = (a17/a20);
+  a23 = tanh(a23);
+  a60 = (a60*a23);
+  a23 = 8.;
+  a41 = (a23*a17);
+  a60 = (a60+a41);
+  a41 = (a18*a60);
+  a41 = (a41/a32);
+  a41 = (-a41);
+  a41 = (a61 < a41) ? 1.0 : 0.0;
+  a41 = (a41 == 0.0) ? 1.0 : 0.0;
+  a60 = (a45*a60);
+  a60 = (-a60);
+  a41 = (a41 != 0.0) ? a60 : 0.0;
+  a41 = (a02+a41);
+  a68 = (a68-a06);
+  a68 = (a04*a68);
+  a79 = (a79-a10);
+  a79 = (a08*a79);
+  a68 = (a68+a79);
+  a12 = (a29-a12);
+  a68 = (a68+a12);
+  a15 = (a28-a15);
+  a15 = (a13*a15);
+  a68 = (a68+a15);
+  a15 = -3.0000000000000001e-03;
+  a15 = (a15*a16);
+  a15 = (a16+a15);
+  a68 = (a68-a15);
+  a12 = (a03*a68);
+  a41 = (a41-a12);
+  a79 = -5.0000000000000000e-01;
+  a32 = (a79/a32);
+  a32 = (a18*a32);
+  a32 = (a32*a07);
+  a32 = (a61 < a32) ? 1.0 : 0.0;
+  a32 = (a32 == 0.0) ? 1.0 : 0.0;
+  a07 = (a45*a07);
+  a32 = (a32 != 0.0) ? a07 : 0.0;
+  a32 = (a19+a32);
+  a03 = (a03*a32);
+  a41 = (a41-a03);
+  a29 = (a29-a22);
+  a22 = (a04*a29);
+  a28 = (a28-a25);
+  a25 = (a08*a28);
+  a22 = (a22+a25);
+  a25 = (a27+a78);
+  a33 = (a25-a33);
+  a22 = (a22+a33);
+  a50 = (a50-a38);
+  a38 = (a13*a50);
+  a22 = (a22+a38);
+  a40 = (a40*a15);
+  a22 = (a22+a40);
+  a22 = (a21*a22);
+  a41 = (a41-a22);
+  a22 = (a27+a24);
+  a22 = (a22+a78);
+  a22 = (a22-a25);
+  a25 = (a21*a22);
+  a41 = (a41/a25);
+  a01 = casadi_fmax(a01,a41);
+  a00 = casadi_fmin(a00,a01);
+  a41 = (a41-a00);
+  a41 = casadi_sign(a41);
+  a79 = (a79/a25);
+  a79 = (a41*a79);
+  a79 = (a79*a68);
+  a79 = (a61 < a79) ? 1.0 : 0.0;
+  a79 = (a79 == 0.0) ? 1.0 : 0.0;
+  a68 = (a44*a68);
+  a79 = (a79 != 0.0) ? a68 : 0.0;
+  a19 = (a19+a79);
+  if (res[1] != NULL) {
+    res[1][8] = a19;
+  }
+  a18 = (a18 != a61) ? 1.0 : 0.0;
+  a18 = (a18 == 0.0) ? 1.0 : 0.0;
+  a19 = 5.0000000000000003e-02;
+  a17 = casadi_fabs(a17);
+  a79 = (a19 < a17) ? 1.0 : 0.0;
+  a45 = (a45*a17);
+  a79 = (a79 != 0.0) ? a45 : 0.0;
+  a18 = (a18 != 0.0) ? a79 : 0.0;
+  a18 = (a81+a18);
+  a18 = (a18+a85);
+  a29 = (a29+a63);
+  a04 = (a04*a29);
+  a28 = (a28+a74);
+  a08 = (a08*a28);
+  a04 = (a04+a08);
+  a22 = (a22*a00);
+  a33 = (a33+a22);
+  a33 = (a33+a47);
+  a04 = (a04+a33);
+  a50 = (a50+a66);
+  a13 = (a13*a50);
+  a04 = (a04+a13);
+  a04 = (a04+a40);
+  a04 = (a21*a04);
+  a12 = (a12+a04);
+  a12 = (a12+a03);
+  a24 = (a24*a00);
+  a27 = (a27+a24);
+  a27 = (a27+a78);
+  a27 = (a27+a47);
+  a46 = (a46-a27);
+  a21 = (a21*a46);
+  a12 = (a12+a21);
+  a20 = (a12/a20);
+  a20 = tanh(a20);
+  a18 = (a18*a20);
+  a23 = (a23*a12);
+  a18 = (a18+a23);
+  a23 = (a41*a18);
+  a23 = (a23/a25);
+  a23 = (-a23);
+  a23 = (a61 < a23) ? 1.0 : 0.0;
+  a23 = (a23 == 0.0) ? 1.0 : 0.0;
+  a18 = (a44*a18);
+  a18 = (-a18);
+  a23 = (a23 != 0.0) ? a18 : 0.0;
+  a02 = (a02+a23);
+  if (res[1] != NULL) {
+    res[1][9] = a02;
+  }
+  a41 = (a41 != a61) ? 1.0 : 0.0;
+  a41 = (a41 == 0.0) ? 1.0 : 0.0;
+  a12 = casadi_fabs(a12);
+  a19 = (a19 < a12) ? 1.0 : 0.0;
+  a44 = (a44*a12);
+  a19 = (a19 != 0.0) ? a44 : 0.0;
+  a41 = (a41 != 0.0) ? a19 : 0.0;
+  a81 = (a81+a41);
+  if (res[1] != NULL) {
+    res[1][10] = a81;
+  }
+  a81 = -6.0000000000000001e-03;
+  a81 = (a81*a15);
+  a16 = (a16+a81);
+  if (res[1] != NULL) {
+    res[1][11] = a16;
+  }
+  return 0;
+}
+
+#ifdef SFJM_CASADI_EXTERNAL
+/* CasADi's query functions, for casadi.external on a host (not in the embedded build) */
+void sfjm_ctrl_step_casadi_version(int* major, int* minor, int* patch) {
   *major = 3;
   *minor = 8;
   *patch = 2;
 }
-CASADI_SYMBOL_EXPORT int sfjm_ctrl_step_casadi_int_size(void) { return (int) sizeof(casadi_int); }
-CASADI_SYMBOL_EXPORT int sfjm_ctrl_step_casadi_real_size(void) { return (int) sizeof(casadi_real); }
+int sfjm_ctrl_step_casadi_int_size(void) { return (int) sizeof(long long int); }
+int sfjm_ctrl_step_casadi_real_size(void) { return (int) sizeof(double); }
 
-static const casadi_int casadi_s0[3] = {1, 1, 1};
-static const casadi_int casadi_s1[3] = {12, 1, 1};
-static const casadi_int casadi_s2[3] = {4, 1, 1};
-static const casadi_int casadi_s3[3] = {8, 1, 1};
+static const long long int casadi_s0[3] = {1, 1, 1};
+static const long long int casadi_s1[3] = {12, 1, 1};
+static const long long int casadi_s2[3] = {4, 1, 1};
+static const long long int casadi_s3[3] = {8, 1, 1};
 
 /* sfjm_ctrl_step:(t,z[12],y[4],r[8])->(u,z_next[12]) */
-static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
-  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
-  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
-  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
-  casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
-  casadi_real a60, a61, a62, a63, a64, a65, a66, a67, a68, a69, a70, a71;
-  casadi_real a72, a73, a74, a75, a76, a77, a78, a79, a80, a81, a82, a83;
-  casadi_real a84, a85, a86;
-  a00=12.;
-  a01=-12.;
-  a02=arg[1]? arg[1][9] : 0;
-  a03=5.0000000000000000e-01;
-  a04=5.2200000000000003e+01;
-  a05=arg[1]? arg[1][0] : 0;
-  a06=arg[3]? arg[3][0] : 0;
-  a07=(a05-a06);
-  a07=(a04*a07);
-  a08=3.7799999999999997e+01;
-  a09=arg[1]? arg[1][1] : 0;
-  a10=arg[3]? arg[3][1] : 0;
-  a11=(a09-a10);
-  a11=(a08*a11);
-  a07=(a07+a11);
-  a11=arg[1]? arg[1][2] : 0;
-  a12=arg[3]? arg[3][2] : 0;
-  a13=(a11-a12);
-  a07=(a07+a13);
-  a13=1.7615384615384617e+01;
-  a14=arg[1]? arg[1][3] : 0;
-  a15=arg[3]? arg[3][3] : 0;
-  a16=(a14-a15);
-  a16=(a13*a16);
-  a07=(a07+a16);
-  a16=arg[1]? arg[1][11] : 0;
-  a07=(a07-a16);
-  a17=(a03*a07);
-  a18=(a02-a17);
-  a19=arg[1]? arg[1][8] : 0;
-  a20=(a03*a19);
-  a18=(a18-a20);
-  a21=4.5000000000000001e-01;
-  a22=arg[3]? arg[3][4] : 0;
-  a23=(a11-a22);
-  a24=(a04*a23);
-  a25=arg[3]? arg[3][5] : 0;
-  a26=(a14-a25);
-  a27=(a08*a26);
-  a24=(a24+a27);
-  a27=4.8600000000000001e+01;
-  a28=(a09-a05);
-  a29=(a27*a28);
-  a30=1.2500000000000000e+00;
-  a31=(a30*a11);
-  a29=(a29-a31);
-  a31=arg[1]? arg[1][4] : 0;
-  a32=(a29+a31);
-  a33=arg[3]? arg[3][6] : 0;
-  a34=(a32-a33);
-  a24=(a24+a34);
-  a35=arg[1]? arg[1][5] : 0;
-  a36=1.9500000000000000e+01;
-  a28=(a36*a28);
-  a37=3.3300000000000001e+00;
-  a38=sin(a09);
-  a38=(a37*a38);
-  a28=(a28+a38);
-  a28=(a35-a28);
-  a38=arg[3]? arg[3][7] : 0;
-  a39=(a28-a38);
-  a40=(a13*a39);
-  a24=(a24+a40);
-  a40=6.;
-  a41=(a40*a16);
-  a24=(a24+a41);
-  a24=(a21*a24);
-  a18=(a18-a24);
-  a24=2.1600000000000001e+01;
-  a42=(a29+a24);
-  a42=(a42+a31);
-  a42=(a42-a32);
-  a32=(a21*a42);
-  a18=(a18/a32);
-  a43=casadi_fmax(a01,a18);
-  a43=casadi_fmin(a00,a43);
-  if (res[0]!=0) res[0][0]=a43;
-  a44=1.0000000000000000e-03;
-  a45=5.0000000000000001e-04;
-  a46=(a24*a43);
-  a29=(a29+a46);
-  a29=(a29+a31);
-  a47=-6.5962661821465052e-01;
-  a48=arg[2]? arg[2][0] : 0;
-  a49=arg[1]? arg[1][6] : 0;
-  a50=(a05+a49);
-  a50=(a48-a50);
-  a51=(a47*a50);
-  a52=5.2036356763719365e+00;
-  a53=arg[2]? arg[2][1] : 0;
-  a54=-2.;
-  a55=(a54*a49);
-  a55=(a09+a55);
-  a55=(a53-a55);
-  a56=(a52*a55);
-  a51=(a51+a56);
-  a56=2.2706081775951155e+01;
-  a57=arg[2]? arg[2][2] : 0;
-  a58=(a03*a49);
-  a58=(a11+a58);
-  a58=(a57-a58);
-  a59=(a56*a58);
-  a51=(a51+a59);
-  a59=1.7415183177049831e-01;
-  a60=arg[2]? arg[2][3] : 0;
-  a61=arg[1]? arg[1][7] : 0;
-  a62=(a14+a61);
-  a62=(a60-a62);
-  a63=(a59*a62);
-  a51=(a51+a63);
-  a29=(a29+a51);
-  a29=(a45*a29);
-  a29=(a11+a29);
-  a63=2.0368268912748406e+00;
-  a64=(a63*a50);
-  a65=1.3212526098821507e+00;
-  a66=(a65*a55);
-  a64=(a64+a66);
-  a66=1.1942064114036430e+00;
-  a67=(a66*a58);
-  a64=(a64+a67);
-  a67=1.4871040807245839e-01;
-  a68=(a67*a62);
-  a64=(a64+a68);
-  a68=(a11+a64);
-  a68=(a45*a68);
-  a68=(a05+a68);
-  a69=9.2910442811610324e+01;
-  a70=(a69*a50);
-  a71=-1.8650193866558868e+02;
-  a72=(a71*a55);
-  a70=(a70+a72);
-  a72=4.4601388376186911e+01;
-  a73=(a72*a58);
-  a70=(a70+a73);
-  a73=-2.6489552059736171e-01;
-  a74=(a73*a62);
-  a70=(a70+a74);
-  a70=(a45*a70);
-  a70=(a49+a70);
-  a74=(a68+a70);
-  a48=(a48-a74);
-  a63=(a63*a48);
-  a74=6.4019956751413176e-01;
-  a75=(a74*a50);
-  a76=6.0376753357240953e-01;
-  a77=(a76*a55);
-  a75=(a75+a77);
-  a77=1.1554430959513595e+00;
-  a78=(a77*a58);
-  a75=(a75+a78);
-  a78=-5.7557166474689936e-01;
-  a79=(a78*a62);
-  a75=(a75+a79);
-  a79=(a14+a75);
-  a79=(a45*a79);
-  a79=(a09+a79);
-  a54=(a54*a70);
-  a54=(a79+a54);
-  a53=(a53-a54);
-  a65=(a65*a53);
-  a63=(a63+a65);
-  a70=(a03*a70);
-  a70=(a29+a70);
-  a57=(a57-a70);
-  a66=(a66*a57);
-  a63=(a63+a66);
-  a66=3.8934816253447284e+00;
-  a70=(a66*a50);
-  a65=4.2383125991057309e+00;
-  a54=(a65*a55);
-  a70=(a70+a54);
-  a54=9.0362480816316246e+00;
-  a80=(a54*a58);
-  a70=(a70+a80);
-  a80=6.9901179491008025e-01;
-  a81=(a80*a62);
-  a70=(a70+a81);
-  a28=(a28+a70);
-  a28=(a45*a28);
-  a28=(a14+a28);
-  a81=-4.0096667378696376e+00;
-  a82=(a81*a50);
-  a83=-4.2840932226578978e+00;
-  a84=(a83*a55);
-  a82=(a82+a84);
-  a84=-8.9945440101597995e+00;
-  a85=(a84*a58);
-  a82=(a82+a85);
-  a85=9.4763669870503250e+01;
-  a86=(a85*a62);
-  a82=(a82+a86);
-  a82=(a45*a82);
-  a82=(a61+a82);
-  a82=(a28+a82);
-  a60=(a60-a82);
-  a67=(a67*a60);
-  a63=(a63+a67);
-  a67=(a29+a63);
-  a67=(a44*a67);
-  a05=(a05+a67);
-  if (res[1]!=0) res[1][0]=a05;
-  a74=(a74*a48);
-  a76=(a76*a53);
-  a74=(a74+a76);
-  a77=(a77*a57);
-  a74=(a74+a77);
-  a78=(a78*a60);
-  a74=(a74+a78);
-  a78=(a28+a74);
-  a78=(a44*a78);
-  a09=(a09+a78);
-  if (res[1]!=0) res[1][1]=a09;
-  a09=(a79-a68);
-  a27=(a27*a09);
-  a30=(a30*a29);
-  a27=(a27-a30);
-  a46=(a27+a46);
-  a30=5.6186891821400330e+01;
-  a78=(a30*a50);
-  a77=9.7834835116987122e+01;
-  a76=(a77*a55);
-  a78=(a78+a76);
-  a76=2.9113625999748410e+02;
-  a05=(a76*a58);
-  a78=(a78+a05);
-  a05=3.3939756379202336e+01;
-  a67=(a05*a62);
-  a78=(a78+a67);
-  a78=(a45*a78);
-  a78=(a31+a78);
-  a46=(a46+a78);
-  a47=(a47*a48);
-  a52=(a52*a53);
-  a47=(a47+a52);
-  a56=(a56*a57);
-  a47=(a47+a56);
-  a59=(a59*a60);
-  a47=(a47+a59);
-  a46=(a46+a47);
-  a59=(a44*a46);
-  a11=(a11+a59);
-  if (res[1]!=0) res[1][2]=a11;
-  a11=-3.9132046346009140e+01;
-  a50=(a11*a50);
-  a59=-1.8316359319758416e+01;
-  a55=(a59*a55);
-  a50=(a50+a55);
-  a55=5.2862194973480543e+00;
-  a58=(a55*a58);
-  a50=(a50+a58);
-  a58=-1.9206247114959660e+00;
-  a62=(a58*a62);
-  a50=(a50+a62);
-  a50=(a45*a50);
-  a50=(a35+a50);
-  a36=(a36*a09);
-  a09=sin(a79);
-  a37=(a37*a09);
-  a36=(a36+a37);
-  a50=(a50-a36);
-  a66=(a66*a48);
-  a65=(a65*a53);
-  a66=(a66+a65);
-  a54=(a54*a57);
-  a66=(a66+a54);
-  a80=(a80*a60);
-  a66=(a66+a80);
-  a80=(a50+a66);
-  a80=(a44*a80);
-  a14=(a14+a80);
-  if (res[1]!=0) res[1][3]=a14;
-  a30=(a30*a48);
-  a77=(a77*a53);
-  a30=(a30+a77);
-  a76=(a76*a57);
-  a30=(a30+a76);
-  a05=(a05*a60);
-  a30=(a30+a05);
-  a30=(a44*a30);
-  a31=(a31+a30);
-  if (res[1]!=0) res[1][4]=a31;
-  a11=(a11*a48);
-  a59=(a59*a53);
-  a11=(a11+a59);
-  a55=(a55*a57);
-  a11=(a11+a55);
-  a58=(a58*a60);
-  a11=(a11+a58);
-  a11=(a44*a11);
-  a35=(a35+a11);
-  if (res[1]!=0) res[1][5]=a35;
-  a69=(a69*a48);
-  a71=(a71*a53);
-  a69=(a69+a71);
-  a72=(a72*a57);
-  a69=(a69+a72);
-  a73=(a73*a60);
-  a69=(a69+a73);
-  a69=(a44*a69);
-  a49=(a49+a69);
-  if (res[1]!=0) res[1][6]=a49;
-  a81=(a81*a48);
-  a83=(a83*a53);
-  a81=(a81+a83);
-  a84=(a84*a57);
-  a81=(a81+a84);
-  a85=(a85*a60);
-  a81=(a81+a85);
-  a81=(a44*a81);
-  a61=(a61+a81);
-  if (res[1]!=0) res[1][7]=a61;
-  a61=0.;
-  a18=(a18-a43);
-  a18=casadi_sign(a18);
-  a81=arg[1]? arg[1][10] : 0;
-  a85=1.8000000000000000e+00;
-  a60=(a81+a85);
-  a23=(a23+a64);
-  a23=(a04*a23);
-  a26=(a26+a75);
-  a26=(a08*a26);
-  a23=(a23+a26);
-  a42=(a42*a43);
-  a34=(a34+a42);
-  a34=(a34+a51);
-  a23=(a23+a34);
-  a39=(a39+a70);
-  a39=(a13*a39);
-  a23=(a23+a39);
-  a23=(a23+a41);
-  a23=(a21*a23);
-  a17=(a17+a23);
-  a17=(a17+a20);
-  a20=1.0000000000000001e-01;
-  a23=(a17/a20);
-  a23=tanh(a23);
-  a60=(a60*a23);
-  a23=8.;
-  a41=(a23*a17);
-  a60=(a60+a41);
-  a41=(a18*a60);
-  a41=(a41/a32);
-  a41=(-a41);
-  a41=(a61<a41);
-  a41=(!a41);
-  a60=(a45*a60);
-  a60=(-a60);
-  a41=(a41?a60:0);
-  a41=(a02+a41);
-  a68=(a68-a06);
-  a68=(a04*a68);
-  a79=(a79-a10);
-  a79=(a08*a79);
-  a68=(a68+a79);
-  a12=(a29-a12);
-  a68=(a68+a12);
-  a15=(a28-a15);
-  a15=(a13*a15);
-  a68=(a68+a15);
-  a15=-3.0000000000000001e-03;
-  a15=(a15*a16);
-  a15=(a16+a15);
-  a68=(a68-a15);
-  a12=(a03*a68);
-  a41=(a41-a12);
-  a79=-5.0000000000000000e-01;
-  a32=(a79/a32);
-  a32=(a18*a32);
-  a32=(a32*a07);
-  a32=(a61<a32);
-  a32=(!a32);
-  a07=(a45*a07);
-  a32=(a32?a07:0);
-  a32=(a19+a32);
-  a03=(a03*a32);
-  a41=(a41-a03);
-  a29=(a29-a22);
-  a22=(a04*a29);
-  a28=(a28-a25);
-  a25=(a08*a28);
-  a22=(a22+a25);
-  a25=(a27+a78);
-  a33=(a25-a33);
-  a22=(a22+a33);
-  a50=(a50-a38);
-  a38=(a13*a50);
-  a22=(a22+a38);
-  a40=(a40*a15);
-  a22=(a22+a40);
-  a22=(a21*a22);
-  a41=(a41-a22);
-  a22=(a27+a24);
-  a22=(a22+a78);
-  a22=(a22-a25);
-  a25=(a21*a22);
-  a41=(a41/a25);
-  a01=casadi_fmax(a01,a41);
-  a00=casadi_fmin(a00,a01);
-  a41=(a41-a00);
-  a41=casadi_sign(a41);
-  a79=(a79/a25);
-  a79=(a41*a79);
-  a79=(a79*a68);
-  a79=(a61<a79);
-  a79=(!a79);
-  a68=(a44*a68);
-  a79=(a79?a68:0);
-  a19=(a19+a79);
-  if (res[1]!=0) res[1][8]=a19;
-  a18=(a18!=a61);
-  a18=(!a18);
-  a19=5.0000000000000003e-02;
-  a17=casadi_fabs(a17);
-  a79=(a19<a17);
-  a45=(a45*a17);
-  a79=(a79?a45:0);
-  a18=(a18?a79:0);
-  a18=(a81+a18);
-  a18=(a18+a85);
-  a29=(a29+a63);
-  a04=(a04*a29);
-  a28=(a28+a74);
-  a08=(a08*a28);
-  a04=(a04+a08);
-  a22=(a22*a00);
-  a33=(a33+a22);
-  a33=(a33+a47);
-  a04=(a04+a33);
-  a50=(a50+a66);
-  a13=(a13*a50);
-  a04=(a04+a13);
-  a04=(a04+a40);
-  a04=(a21*a04);
-  a12=(a12+a04);
-  a12=(a12+a03);
-  a24=(a24*a00);
-  a27=(a27+a24);
-  a27=(a27+a78);
-  a27=(a27+a47);
-  a46=(a46-a27);
-  a21=(a21*a46);
-  a12=(a12+a21);
-  a20=(a12/a20);
-  a20=tanh(a20);
-  a18=(a18*a20);
-  a23=(a23*a12);
-  a18=(a18+a23);
-  a23=(a41*a18);
-  a23=(a23/a25);
-  a23=(-a23);
-  a23=(a61<a23);
-  a23=(!a23);
-  a18=(a44*a18);
-  a18=(-a18);
-  a23=(a23?a18:0);
-  a02=(a02+a23);
-  if (res[1]!=0) res[1][9]=a02;
-  a41=(a41!=a61);
-  a41=(!a41);
-  a12=casadi_fabs(a12);
-  a19=(a19<a12);
-  a44=(a44*a12);
-  a19=(a19?a44:0);
-  a41=(a41?a19:0);
-  a81=(a81+a41);
-  if (res[1]!=0) res[1][10]=a81;
-  a81=-6.0000000000000001e-03;
-  a81=(a81*a15);
-  a16=(a16+a81);
-  if (res[1]!=0) res[1][11]=a16;
+int sfjm_ctrl_step_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int sfjm_ctrl_step(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f0(arg, res, iw, w, mem);
+void sfjm_ctrl_step_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT int sfjm_ctrl_step_checkout(void) {
-  return 0;
+void sfjm_ctrl_step_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void sfjm_ctrl_step_release(int mem) {
+void sfjm_ctrl_step_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void sfjm_ctrl_step_incref(void) {
-}
+long long int sfjm_ctrl_step_n_in(void) { return 4;}
 
-CASADI_SYMBOL_EXPORT void sfjm_ctrl_step_decref(void) {
-}
+long long int sfjm_ctrl_step_n_out(void) { return 2;}
 
-CASADI_SYMBOL_EXPORT casadi_int sfjm_ctrl_step_n_in(void) { return 4;}
-
-CASADI_SYMBOL_EXPORT casadi_int sfjm_ctrl_step_n_out(void) { return 2;}
-
-CASADI_SYMBOL_EXPORT casadi_real sfjm_ctrl_step_default_in(casadi_int i) {
+double sfjm_ctrl_step_default_in(long long int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* sfjm_ctrl_step_name_in(casadi_int i) {
+const char* sfjm_ctrl_step_name_in(long long int i) {
   switch (i) {
     case 0: return "t";
     case 1: return "z";
@@ -620,7 +668,7 @@ CASADI_SYMBOL_EXPORT const char* sfjm_ctrl_step_name_in(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* sfjm_ctrl_step_name_out(casadi_int i) {
+const char* sfjm_ctrl_step_name_out(long long int i) {
   switch (i) {
     case 0: return "u";
     case 1: return "z_next";
@@ -628,7 +676,7 @@ CASADI_SYMBOL_EXPORT const char* sfjm_ctrl_step_name_out(casadi_int i) {
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* sfjm_ctrl_step_sparsity_in(casadi_int i) {
+const long long int* sfjm_ctrl_step_sparsity_in(long long int i) {
   switch (i) {
     case 0: return casadi_s0;
     case 1: return casadi_s1;
@@ -638,7 +686,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* sfjm_ctrl_step_sparsity_in(casadi_int i) 
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* sfjm_ctrl_step_sparsity_out(casadi_int i) {
+const long long int* sfjm_ctrl_step_sparsity_out(long long int i) {
   switch (i) {
     case 0: return casadi_s0;
     case 1: return casadi_s1;
@@ -646,7 +694,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* sfjm_ctrl_step_sparsity_out(casadi_int i)
   }
 }
 
-CASADI_SYMBOL_EXPORT int sfjm_ctrl_step_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int sfjm_ctrl_step_work(long long int *sz_arg, long long int* sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 4;
   if (sz_res) *sz_res = 2;
   if (sz_iw) *sz_iw = 0;
@@ -654,15 +702,13 @@ CASADI_SYMBOL_EXPORT int sfjm_ctrl_step_work(casadi_int *sz_arg, casadi_int* sz_
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int sfjm_ctrl_step_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 4*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
-  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+int sfjm_ctrl_step_work_bytes(long long int *sz_arg, long long int* sz_res, long long int *sz_iw, long long int *sz_w) {
+  if (sz_arg) *sz_arg = 4*sizeof(const double*);
+  if (sz_res) *sz_res = 2*sizeof(double*);
+  if (sz_iw) *sz_iw = 0*sizeof(long long int);
+  if (sz_w) *sz_w = 0*sizeof(double);
   return 0;
 }
 
 
-#ifdef __cplusplus
-} /* extern "C" */
-#endif
+#endif /* SFJM_CASADI_EXTERNAL */
