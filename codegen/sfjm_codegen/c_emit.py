@@ -261,10 +261,10 @@ _CASADI_META = (
 )
 _VAR = r"(a\d+)"
 _CASADI_HELPERS = {
-    "casadi_fmax": "static {T} casadi_fmax({T} x, {T} y) {{\n  return fmax{f}(x, y);\n}}\n",
-    "casadi_fmin": "static {T} casadi_fmin({T} x, {T} y) {{\n  return fmin{f}(x, y);\n}}\n",
-    "casadi_fabs": "static {T} casadi_fabs({T} x) {{\n  return fabs{f}(x);\n}}\n",
-    "casadi_sign": "static {T} casadi_sign({T} x) {{\n"
+    "casadi_fmax": "static {T} {name}_fmax({T} x, {T} y) {{\n  return fmax{f}(x, y);\n}}\n",
+    "casadi_fmin": "static {T} {name}_fmin({T} x, {T} y) {{\n  return fmin{f}(x, y);\n}}\n",
+    "casadi_fabs": "static {T} {name}_fabs({T} x) {{\n  return fabs{f}(x);\n}}\n",
+    "casadi_sign": "static {T} {name}_sign({T} x) {{\n"
     "  return (x < {zero}) ? -{one} : ((x > {zero}) ? {one} : x);\n}}\n",
 }
 
@@ -323,14 +323,14 @@ def tidy_casadi(c: str, h: str, name: str, ctype: str, itype: str) -> tuple[str,
         if d:
             decls += [v.strip() for v in d.group(1).split(",")]
         elif line.strip():
-            body.append(_tidy_line(line, zero, one))
+            body.append(re.sub(r"\bcasadi_(fmax|fmin|fabs|sign)\(", rf"{name}_\1(", _tidy_line(line, zero, one)))
     text = "\n".join(body)
     helpers = [
-        tpl.format(T=ctype, f="f" if ctype == "float" else "", zero=zero, one=one)
+        tpl.format(T=ctype, f="f" if ctype == "float" else "", zero=zero, one=one, name=name)
         for fn, tpl in _CASADI_HELPERS.items()
-        if re.search(rf"\b{fn}\(", text)
+        if re.search(rf"\b{name}_{fn[len('casadi_') :]}\(", text)
     ]
-    if re.search(r"\bcasadi_(?!fmax|fmin|fabs|sign)\w+\(", text):
+    if re.search(r"\bcasadi_\w+\(", text):
         raise CodegenError(f"tidy_casadi: {name} calls a CasADi helper the embedded form does not provide")
     meta_start = c.index(f"CASADI_SYMBOL_EXPORT int {name}_checkout(void)")
     meta_end = c.rindex("#ifdef __cplusplus")
@@ -568,7 +568,7 @@ _WRAPPER_C = """{banner}#include <stddef.h>
 #include "sfjm_ctrl_init{suf}.h"
 
 /* the input guard: the status bits of the rejected entries; !(|v| <= lim) is also true for NaN and +-inf */
-static int input_guard(const {T} y[SFJM_NY], const {T} r[SFJM_NR]) {{
+static int sfjm_input_guard{suf}(const {T} y[SFJM_NY], const {T} r[SFJM_NR]) {{
   static const {T} y_lim[SFJM_NY] = SFJM_Y_LIMITS;
   static const {T} r_lim[SFJM_NR] = SFJM_R_LIMITS;
   int i;
@@ -587,8 +587,8 @@ static int input_guard(const {T} y[SFJM_NY], const {T} r[SFJM_NR]) {{
 }}
 
 /* the CasADi step with the sample (t, y, r): u into res_u, the state output into res_z (either may be NULL) */
-static int evaluate(sfjm_controller{suf} *c, {T} t, const {T} y[SFJM_NY], const {T} r[SFJM_NR], {T} *res_u,
-                    {T} *res_z) {{
+static int sfjm_evaluate{suf}(sfjm_controller{suf} *c, {T} t, const {T} y[SFJM_NY], const {T} r[SFJM_NR],
+                          {T} *res_u, {T} *res_z) {{
   const {T} *arg[sfjm_ctrl_{core}{suf}_SZ_ARG];
   {T} *res[sfjm_ctrl_{core}{suf}_SZ_RES];
   arg[0] = &t;
@@ -601,19 +601,19 @@ static int evaluate(sfjm_controller{suf} *c, {T} t, const {T} y[SFJM_NY], const 
 }}
 
 /* {update_doc} */
-static void advance(sfjm_controller{suf} *c) {{
+static void sfjm_advance{suf}(sfjm_controller{suf} *c) {{
 {update}}}
 
 {init}
 int sfjm_controller_step{suf}(sfjm_controller{suf} *c, {T} t, const {T} y[SFJM_NY], const {T} r[SFJM_NR],
                         {T} *u) {{
-  int rc = input_guard(y, r);
+  int rc = sfjm_input_guard{suf}(y, r);
   c->pending = 0;
   if (rc != SFJM_STATUS_OK) {{
     *u = c->u_last; /* hold the last good command, keep z */
   }} else {{
-    rc = evaluate(c, t, y, r, u, c->{scratch});
-    advance(c);
+    rc = sfjm_evaluate{suf}(c, t, y, r, u, c->{scratch});
+    sfjm_advance{suf}(c);
     c->u_last = *u;
   }}
   return rc;
@@ -621,12 +621,12 @@ int sfjm_controller_step{suf}(sfjm_controller{suf} *c, {T} t, const {T} y[SFJM_N
 
 int sfjm_controller_output{suf}(sfjm_controller{suf} *c, {T} t, const {T} y[SFJM_NY], const {T} r[SFJM_NR],
                         {T} *u) {{
-  int rc = input_guard(y, r);
+  int rc = sfjm_input_guard{suf}(y, r);
   c->pending = 0;
   if (rc != SFJM_STATUS_OK) {{
     *u = c->u_last; /* hold the last good command, keep z */
   }} else {{
-    rc = evaluate(c, t, y, r, u, NULL); /* u only: the compiler drops what only the state needs */
+    rc = sfjm_evaluate{suf}(c, t, y, r, u, NULL); /* u only: the compiler drops what only the state needs */
     c->u_last = *u;
     c->pending = 1;
   }}
@@ -637,8 +637,8 @@ int sfjm_controller_update{suf}(sfjm_controller{suf} *c, {T} t, const {T} y[SFJM
   int rc = SFJM_STATUS_SKIPPED;
   if (c->pending != 0) {{
     c->pending = 0;
-    rc = evaluate(c, t, y, r, NULL, c->{scratch});
-    advance(c);
+    rc = sfjm_evaluate{suf}(c, t, y, r, NULL, c->{scratch});
+    sfjm_advance{suf}(c);
   }}
   return rc;
 }}
@@ -1069,6 +1069,37 @@ def render_umbrella(p: Plan, function_headers: list[str]) -> str:
     )
 
 
+#: the deviation record of the MISRA C:2012 check of the controller files (tests/test_misra.py: cppcheck's
+#: misra addon; every finding must be of a rule and file listed here); rule numbers only, one row per rule
+_MISRA_ROWS = (
+    (
+        "2.5",
+        "sfjm_config.h sfjm_ctrl_step.h sfjm_ctrl_init.h sfjm_ctrl_delta_f32.h sfjm_ctrl_init_f32.h",
+        "public API macros (dimensions, indices, limits, provenance, work sizes) for the caller; "
+        "unused inside the library by design",
+    ),
+    (
+        "10.1",
+        "sfjm_ctrl.c sfjm_ctrl_f32.c",
+        "SFJM_BAD_Y/SFJM_BAD_R shift the int 1 by at most SFJM_NY + SFJM_NR (12) bits: no overflow, "
+        "no negative operand",
+    ),
+    (
+        "15.6",
+        "sfjm_ctrl_step.c sfjm_ctrl_init.c sfjm_ctrl_delta_f32.c sfjm_ctrl_init_f32.c",
+        "only in CasADi's query functions under `#ifdef SFJM_CASADI_EXTERNAL` (host builds for casadi.external), "
+        "not compiled in the embedded build",
+    ),
+)
+MISRA_DEVIATIONS = (
+    "# MISRA C:2012 deviations of the generated controller C\n\n"
+    "Checked by tests/test_misra.py: cppcheck 2.10 `--addon=misra` (no rule texts) on sfjm_ctrl_step.c,\n"
+    "sfjm_ctrl_init.c, sfjm_ctrl.c, sfjm_ctrl_delta_f32.c, sfjm_ctrl_init_f32.c, sfjm_ctrl_f32.c and the headers\n"
+    "they include. A finding of a rule or file not listed here fails the test.\n\n"
+    "| rule | files | why it is safe |\n|---|---|---|\n" + "".join(f"| {r} | {f} | {w} |\n" for r, f, w in _MISRA_ROWS)
+)
+
+
 def render_support(p: Plan, function_headers: list[str]) -> dict[str, str]:
     """Every non-CasADi file: config, umbrella, wrappers, SIL main, Makefile."""
     files = {
@@ -1076,6 +1107,7 @@ def render_support(p: Plan, function_headers: list[str]) -> dict[str, str]:
         "sfjm.h": render_umbrella(p, function_headers),
         "main_sil.c": render_main_sil(p),
         "Makefile": render_makefile(p),
+        "MISRA_DEVIATIONS.md": MISRA_DEVIATIONS,
     }
     if "float" in p.opts.variants:  # the bare-metal files of `make pil` (sfjm_codegen/pil)
         files.update({name: p.banner() + text for name, text in PIL_FILES.items()})

@@ -6,7 +6,7 @@
 #include "sfjm_ctrl_init.h"
 
 /* the input guard: the status bits of the rejected entries; !(|v| <= lim) is also true for NaN and +-inf */
-static int input_guard(const double y[SFJM_NY], const double r[SFJM_NR]) {
+static int sfjm_input_guard(const double y[SFJM_NY], const double r[SFJM_NR]) {
   static const double y_lim[SFJM_NY] = SFJM_Y_LIMITS;
   static const double r_lim[SFJM_NR] = SFJM_R_LIMITS;
   int i;
@@ -25,8 +25,8 @@ static int input_guard(const double y[SFJM_NY], const double r[SFJM_NR]) {
 }
 
 /* the CasADi step with the sample (t, y, r): u into res_u, the state output into res_z (either may be NULL) */
-static int evaluate(sfjm_controller *c, double t, const double y[SFJM_NY], const double r[SFJM_NR], double *res_u,
-                    double *res_z) {
+static int sfjm_evaluate(sfjm_controller *c, double t, const double y[SFJM_NY], const double r[SFJM_NR],
+                          double *res_u, double *res_z) {
   const double *arg[sfjm_ctrl_step_SZ_ARG];
   double *res[sfjm_ctrl_step_SZ_RES];
   arg[0] = &t;
@@ -39,7 +39,7 @@ static int evaluate(sfjm_controller *c, double t, const double y[SFJM_NY], const
 }
 
 /* z := z_next (CasADi outputs must not alias its inputs) */
-static void advance(sfjm_controller *c) {
+static void sfjm_advance(sfjm_controller *c) {
   int i;
   for (i = 0; i < SFJM_NZ; ++i) {
     c->z[i] = c->z_next[i];
@@ -59,13 +59,13 @@ int sfjm_controller_init(sfjm_controller *c, const double y0[SFJM_NY], const dou
 
 int sfjm_controller_step(sfjm_controller *c, double t, const double y[SFJM_NY], const double r[SFJM_NR],
                         double *u) {
-  int rc = input_guard(y, r);
+  int rc = sfjm_input_guard(y, r);
   c->pending = 0;
   if (rc != SFJM_STATUS_OK) {
     *u = c->u_last; /* hold the last good command, keep z */
   } else {
-    rc = evaluate(c, t, y, r, u, c->z_next);
-    advance(c);
+    rc = sfjm_evaluate(c, t, y, r, u, c->z_next);
+    sfjm_advance(c);
     c->u_last = *u;
   }
   return rc;
@@ -73,12 +73,12 @@ int sfjm_controller_step(sfjm_controller *c, double t, const double y[SFJM_NY], 
 
 int sfjm_controller_output(sfjm_controller *c, double t, const double y[SFJM_NY], const double r[SFJM_NR],
                         double *u) {
-  int rc = input_guard(y, r);
+  int rc = sfjm_input_guard(y, r);
   c->pending = 0;
   if (rc != SFJM_STATUS_OK) {
     *u = c->u_last; /* hold the last good command, keep z */
   } else {
-    rc = evaluate(c, t, y, r, u, NULL); /* u only: the compiler drops what only the state needs */
+    rc = sfjm_evaluate(c, t, y, r, u, NULL); /* u only: the compiler drops what only the state needs */
     c->u_last = *u;
     c->pending = 1;
   }
@@ -89,8 +89,8 @@ int sfjm_controller_update(sfjm_controller *c, double t, const double y[SFJM_NY]
   int rc = SFJM_STATUS_SKIPPED;
   if (c->pending != 0) {
     c->pending = 0;
-    rc = evaluate(c, t, y, r, NULL, c->z_next);
-    advance(c);
+    rc = sfjm_evaluate(c, t, y, r, NULL, c->z_next);
+    sfjm_advance(c);
   }
   return rc;
 }

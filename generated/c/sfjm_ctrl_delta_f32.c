@@ -12,19 +12,19 @@
 #include <stddef.h>
 #include "sfjm_ctrl_delta_f32.h"
 
-static float casadi_fmax(float x, float y) {
+static float sfjm_ctrl_delta_f32_fmax(float x, float y) {
   return fmaxf(x, y);
 }
 
-static float casadi_fmin(float x, float y) {
+static float sfjm_ctrl_delta_f32_fmin(float x, float y) {
   return fminf(x, y);
 }
 
-static float casadi_fabs(float x) {
+static float sfjm_ctrl_delta_f32_fabs(float x) {
   return fabsf(x);
 }
 
-static float casadi_sign(float x) {
+static float sfjm_ctrl_delta_f32_sign(float x) {
   return (x < 0.0f) ? -1.0f : ((x > 0.0f) ? 1.0f : x);
 }
 
@@ -188,8 +188,8 @@ int sfjm_ctrl_delta_f32(const float** arg, float** res, long long int* iw, float
   a42 = (a42-a32);
   a32 = (a21*a42);
   a18 = (a18/a32);
-  a43 = casadi_fmax(a01,a18);
-  a43 = casadi_fmin(a00,a43);
+  a43 = sfjm_ctrl_delta_f32_fmax(a01,a18);
+  a43 = sfjm_ctrl_delta_f32_fmin(a00,a43);
   if (res[0] != NULL) {
     res[0][0] = a43;
   }
@@ -438,7 +438,7 @@ int sfjm_ctrl_delta_f32(const float** arg, float** res, long long int* iw, float
   }
   a28 = 0.f;
   a18 = (a18-a43);
-  a18 = casadi_sign(a18);
+  a18 = sfjm_ctrl_delta_f32_sign(a18);
   a80 = (arg[1] != NULL) ? arg[1][10] : 0.0f;
   a60 = 1.8000000000000000e+00f;
   a79 = (a80+a60);
@@ -521,10 +521,10 @@ int sfjm_ctrl_delta_f32(const float** arg, float** res, long long int* iw, float
   a22 = (a22-a25);
   a25 = (a21*a22);
   a02 = (a02/a25);
-  a01 = casadi_fmax(a01,a02);
-  a00 = casadi_fmin(a00,a01);
+  a01 = sfjm_ctrl_delta_f32_fmax(a01,a02);
+  a00 = sfjm_ctrl_delta_f32_fmin(a00,a01);
   a02 = (a02-a00);
-  a02 = casadi_sign(a02);
+  a02 = sfjm_ctrl_delta_f32_sign(a02);
   a12 = (a12/a25);
   a12 = (a02*a12);
   a12 = (a12*a05);
@@ -538,7 +538,7 @@ int sfjm_ctrl_delta_f32(const float** arg, float** res, long long int* iw, float
   a18 = (a18 != a28) ? 1.0f : 0.0f;
   a18 = (a18 == 0.0f) ? 1.0f : 0.0f;
   a12 = 5.0000000000000003e-02f;
-  a17 = casadi_fabs(a17);
+  a17 = sfjm_ctrl_delta_f32_fabs(a17);
   a05 = (a12 < a17) ? 1.0f : 0.0f;
   a45 = (a45*a17);
   a05 = (a05 != 0.0f) ? a45 : 0.0f;
@@ -586,7 +586,7 @@ int sfjm_ctrl_delta_f32(const float** arg, float** res, long long int* iw, float
   }
   a02 = (a02 != a28) ? 1.0f : 0.0f;
   a02 = (a02 == 0.0f) ? 1.0f : 0.0f;
-  a15 = casadi_fabs(a15);
+  a15 = sfjm_ctrl_delta_f32_fabs(a15);
   a12 = (a12 < a15) ? 1.0f : 0.0f;
   a44 = (a44*a15);
   a12 = (a12 != 0.0f) ? a44 : 0.0f;

@@ -6,7 +6,7 @@
 #include "sfjm_ctrl_init_f32.h"
 
 /* the input guard: the status bits of the rejected entries; !(|v| <= lim) is also true for NaN and +-inf */
-static int input_guard(const float y[SFJM_NY], const float r[SFJM_NR]) {
+static int sfjm_input_guard_f32(const float y[SFJM_NY], const float r[SFJM_NR]) {
   static const float y_lim[SFJM_NY] = SFJM_Y_LIMITS;
   static const float r_lim[SFJM_NR] = SFJM_R_LIMITS;
   int i;
@@ -25,8 +25,8 @@ static int input_guard(const float y[SFJM_NY], const float r[SFJM_NR]) {
 }
 
 /* the CasADi step with the sample (t, y, r): u into res_u, the state output into res_z (either may be NULL) */
-static int evaluate(sfjm_controller_f32 *c, float t, const float y[SFJM_NY], const float r[SFJM_NR], float *res_u,
-                    float *res_z) {
+static int sfjm_evaluate_f32(sfjm_controller_f32 *c, float t, const float y[SFJM_NY], const float r[SFJM_NR],
+                          float *res_u, float *res_z) {
   const float *arg[sfjm_ctrl_delta_f32_SZ_ARG];
   float *res[sfjm_ctrl_delta_f32_SZ_RES];
   arg[0] = &t;
@@ -39,7 +39,7 @@ static int evaluate(sfjm_controller_f32 *c, float t, const float y[SFJM_NY], con
 }
 
 /* z += dz, compensated (Kahan) */
-static void advance(sfjm_controller_f32 *c) {
+static void sfjm_advance_f32(sfjm_controller_f32 *c) {
   int i;
   for (i = 0; i < SFJM_NZ; ++i) {
     float d = c->dz[i] - c->comp[i];
@@ -66,13 +66,13 @@ int sfjm_controller_init_f32(sfjm_controller_f32 *c, const float y0[SFJM_NY], co
 
 int sfjm_controller_step_f32(sfjm_controller_f32 *c, float t, const float y[SFJM_NY], const float r[SFJM_NR],
                         float *u) {
-  int rc = input_guard(y, r);
+  int rc = sfjm_input_guard_f32(y, r);
   c->pending = 0;
   if (rc != SFJM_STATUS_OK) {
     *u = c->u_last; /* hold the last good command, keep z */
   } else {
-    rc = evaluate(c, t, y, r, u, c->dz);
-    advance(c);
+    rc = sfjm_evaluate_f32(c, t, y, r, u, c->dz);
+    sfjm_advance_f32(c);
     c->u_last = *u;
   }
   return rc;
@@ -80,12 +80,12 @@ int sfjm_controller_step_f32(sfjm_controller_f32 *c, float t, const float y[SFJM
 
 int sfjm_controller_output_f32(sfjm_controller_f32 *c, float t, const float y[SFJM_NY], const float r[SFJM_NR],
                         float *u) {
-  int rc = input_guard(y, r);
+  int rc = sfjm_input_guard_f32(y, r);
   c->pending = 0;
   if (rc != SFJM_STATUS_OK) {
     *u = c->u_last; /* hold the last good command, keep z */
   } else {
-    rc = evaluate(c, t, y, r, u, NULL); /* u only: the compiler drops what only the state needs */
+    rc = sfjm_evaluate_f32(c, t, y, r, u, NULL); /* u only: the compiler drops what only the state needs */
     c->u_last = *u;
     c->pending = 1;
   }
@@ -96,8 +96,8 @@ int sfjm_controller_update_f32(sfjm_controller_f32 *c, float t, const float y[SF
   int rc = SFJM_STATUS_SKIPPED;
   if (c->pending != 0) {
     c->pending = 0;
-    rc = evaluate(c, t, y, r, NULL, c->dz);
-    advance(c);
+    rc = sfjm_evaluate_f32(c, t, y, r, NULL, c->dz);
+    sfjm_advance_f32(c);
   }
   return rc;
 }

@@ -12,19 +12,19 @@
 #include <stddef.h>
 #include "sfjm_ctrl_step.h"
 
-static double casadi_fmax(double x, double y) {
+static double sfjm_ctrl_step_fmax(double x, double y) {
   return fmax(x, y);
 }
 
-static double casadi_fmin(double x, double y) {
+static double sfjm_ctrl_step_fmin(double x, double y) {
   return fmin(x, y);
 }
 
-static double casadi_fabs(double x) {
+static double sfjm_ctrl_step_fabs(double x) {
   return fabs(x);
 }
 
-static double casadi_sign(double x) {
+static double sfjm_ctrl_step_sign(double x) {
   return (x < 0.0) ? -1.0 : ((x > 0.0) ? 1.0 : x);
 }
 
@@ -193,8 +193,8 @@ int sfjm_ctrl_step(const double** arg, double** res, long long int* iw, double* 
   a42 = (a42-a32);
   a32 = (a21*a42);
   a18 = (a18/a32);
-  a43 = casadi_fmax(a01,a18);
-  a43 = casadi_fmin(a00,a43);
+  a43 = sfjm_ctrl_step_fmax(a01,a18);
+  a43 = sfjm_ctrl_step_fmin(a00,a43);
   if (res[0] != NULL) {
     res[0][0] = a43;
   }
@@ -451,7 +451,7 @@ int sfjm_ctrl_step(const double** arg, double** res, long long int* iw, double* 
   }
   a61 = 0.;
   a18 = (a18-a43);
-  a18 = casadi_sign(a18);
+  a18 = sfjm_ctrl_step_sign(a18);
   a81 = (arg[1] != NULL) ? arg[1][10] : 0.0;
   a85 = 1.8000000000000000e+00;
   a60 = (a81+a85);
@@ -534,10 +534,10 @@ int sfjm_ctrl_step(const double** arg, double** res, long long int* iw, double* 
   a22 = (a22-a25);
   a25 = (a21*a22);
   a41 = (a41/a25);
-  a01 = casadi_fmax(a01,a41);
-  a00 = casadi_fmin(a00,a01);
+  a01 = sfjm_ctrl_step_fmax(a01,a41);
+  a00 = sfjm_ctrl_step_fmin(a00,a01);
   a41 = (a41-a00);
-  a41 = casadi_sign(a41);
+  a41 = sfjm_ctrl_step_sign(a41);
   a79 = (a79/a25);
   a79 = (a41*a79);
   a79 = (a79*a68);
@@ -552,7 +552,7 @@ int sfjm_ctrl_step(const double** arg, double** res, long long int* iw, double* 
   a18 = (a18 != a61) ? 1.0 : 0.0;
   a18 = (a18 == 0.0) ? 1.0 : 0.0;
   a19 = 5.0000000000000003e-02;
-  a17 = casadi_fabs(a17);
+  a17 = sfjm_ctrl_step_fabs(a17);
   a79 = (a19 < a17) ? 1.0 : 0.0;
   a45 = (a45*a17);
   a79 = (a79 != 0.0) ? a45 : 0.0;
@@ -601,7 +601,7 @@ int sfjm_ctrl_step(const double** arg, double** res, long long int* iw, double* 
   }
   a41 = (a41 != a61) ? 1.0 : 0.0;
   a41 = (a41 == 0.0) ? 1.0 : 0.0;
-  a12 = casadi_fabs(a12);
+  a12 = sfjm_ctrl_step_fabs(a12);
   a19 = (a19 < a12) ? 1.0 : 0.0;
   a44 = (a44*a12);
   a19 = (a19 != 0.0) ? a44 : 0.0;
