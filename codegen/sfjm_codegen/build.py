@@ -15,7 +15,7 @@ from typing import Any
 
 from .options import CodegenError, output_dir
 
-__all__ = ["check_c", "default_out", "registry_for", "source_checkout", "write_c"]
+__all__ = ["check_c", "default_out", "registry_for", "source_checkout", "target_dir", "write_c"]
 
 
 def source_checkout() -> Path | None:
@@ -95,7 +95,30 @@ def registry_for(params: Any = None, tuning: Any = None) -> Any:
     return embedded_set(p, tuning=t)
 
 
-def _target(out: str | Path | None, es: Any, command: str) -> Path:
+def target_dir(out: str | Path | None, es: Any, command: str, kind: str = "c") -> Path:
+    """The output folder of a build: ``out``, or the source checkout's ``generated/<kind>`` for the default build.
+
+    Parameters
+    ----------
+    out : str, Path or None
+        The ``--out`` folder (not created here).
+    es : EmbeddedSet or None
+        None for the default build; a non-default build needs ``out``.
+    command : str
+        Named in the messages.
+    kind : {"c", "fmu"}
+        Which committed folder is the default.
+
+    Returns
+    -------
+    Path
+        The folder to write into.
+
+    Raises
+    ------
+    CodegenError
+        Empty ``out``, a file at ``out``, a non-default build without ``out``, or no ``out`` outside a checkout.
+    """
     if out is not None and not str(out).strip():
         raise CodegenError(f"{command}: --out is empty; give a folder")
     if out is None:
@@ -103,7 +126,7 @@ def _target(out: str | Path | None, es: Any, command: str) -> Path:
             raise CodegenError(
                 f"{command}: --params/--tuning need --out DIR (the committed generated/ sources are the default build)"
             )
-        return default_out("c", command)
+        return default_out(kind, command)
     target = Path(out)
     if target.exists() and not target.is_dir():
         raise CodegenError(f"{command}: --out {str(target)!r} exists and is not a folder")
@@ -134,7 +157,7 @@ def write_c(out: str | Path | None = None, es: Any = None, command: str = "sfjm 
     """
     from .c_emit import generate
 
-    return generate(output_dir(_target(out, es, command), command), es=es)
+    return generate(output_dir(target_dir(out, es, command), command), es=es)
 
 
 def check_c(out: str | Path | None = None, es: Any = None, command: str = "sfjm codegen") -> tuple[Path, list[str]]:
@@ -154,7 +177,7 @@ def check_c(out: str | Path | None = None, es: Any = None, command: str = "sfjm 
     """
     from .c_emit import generate
 
-    target = _target(out, es, command)
+    target = target_dir(out, es, command)
     problems = []
     with tempfile.TemporaryDirectory() as tmp:
         fresh = {p.name: p.read_bytes() for p in generate(tmp, es=es)}

@@ -77,20 +77,14 @@ def build_fmus(out: str | Path | None = None, es: Any = None, command: str = "sf
     """
     from fmpy import read_model_description
 
-    from ..build import default_out
-    from ..options import CodegenError, output_dir
+    from ..build import target_dir
+    from ..options import output_dir
 
-    if out is not None and not str(out).strip():
-        raise CodegenError(f"{command}: --out is empty; give a folder")
+    sources = target_dir(out, es, command, "fmu")
     if out is None:
-        if es is not None:
-            raise CodegenError(
-                f"{command}: --params/--tuning need --out DIR (the committed generated/ sources are the default build)"
-            )
-        sources = default_out("fmu", command)
         archives = sources.parent.parent / "build" / "fmu"
     else:
-        sources = archives = output_dir(out, command)
+        sources = archives = output_dir(sources, command)
     built = []
     for f in build_all(sources, archives, es):
         md = read_model_description(str(f))
