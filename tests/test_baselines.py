@@ -39,11 +39,23 @@ PRESETS = ("classic", "printed")
 # ------------------------------------------------------------------------------------------ design rules
 @pytest.mark.parametrize("pname", PRESETS)
 @pytest.mark.parametrize("omega_o", [5.0, 40.0, 200.0])
-def test_leso_error_poles_are_minus_omega_o(pname, omega_o):
+def test_leso_error_poles_are_the_bandwidth_rule(pname, omega_o):
+    """Eigenvalues of A − L C by numpy: −ω_o (1, 1.2, 1.4, 1.6) for the chain, −ω_o (0.1, 0.12, 0.14) extended."""
     a = ADRC(preset(pname), omega_o=omega_o, omega_c=3.0)
-    M = a.error_matrix()
-    assert np.allclose(np.linalg.eigvals(M), -omega_o, rtol=0, atol=1e-6 * omega_o)
-    assert np.allclose(np.poly(M), np.poly(np.full(5, -omega_o)), rtol=1e-9)  # (s + ω_o)^5
+    ev = np.sort(np.linalg.eigvals(a.error_matrix()).real)
+    want = np.sort(-omega_o * np.array([1.0, 1.2, 1.4, 1.6, 0.1, 0.12, 0.14]))
+    assert np.allclose(ev, want, rtol=1e-6, atol=0)
+    assert np.abs(np.linalg.eigvals(a.error_matrix()).imag).max() < 1e-6 * omega_o
+
+
+@pytest.mark.parametrize("pname", PRESETS)
+def test_leso_bias_map_by_hand(pname):
+    """H = ∂T/∂x(0) [D_s D_N]: u_s shows as (−2, 0, 3 a41 + 2 c_g, a41/2), d_s as (0, 1, 0, −a41 − c_g)."""
+    p = preset(pname)
+    a41, c_g = p.a41, p.c_g
+    H = ADRC(p, omega_o=10.0, omega_c=1.0).chain_bias_map()
+    assert np.allclose(H[:, 0], [-2.0, 0.0, 3 * a41 + 2 * c_g, 0.5 * a41], rtol=1e-12, atol=1e-12)
+    assert np.allclose(H[:, 1], [0.0, 1.0, 0.0, -a41 - c_g], rtol=1e-12, atol=1e-12)
 
 
 @pytest.mark.parametrize("omega_c", [2.0, 10.0, 35.0])
@@ -111,17 +123,19 @@ def test_noise_changes_the_kalman_gain_only():
 
 # --------------------------------------------------------------------------- observers converge (noise free)
 def test_leso_converges_on_the_nominal_chain():
-    """True chain ξ⁽⁴⁾ = b0 u + f with f constant, measured through y = T⁻¹(ξ): the LESO error vanishes."""
+    """True chain ξ⁽⁴⁾ = b0 u + f with f constant, measured through y = T⁻¹(ξ) + D β with constant sensor biases
+    β = (u_s, d_s): the LESO's error (chain, f and β) vanishes."""
     p = preset("classic")
-    a = ADRC(p, omega_o=30.0, omega_c=5.0)
-    f_true = 40.0
-    xs, zs, us = cs.SX.sym("xi", 4), cs.SX.sym("z", 5), cs.SX.sym("u")
+    a = ADRC(p, omega_o=60.0, omega_c=5.0)
+    f_true, beta = 40.0, np.array([0.3, -0.5])
+    D = np.array([[1.0, 0.0], [-2.0, 0.0], [0.5, 0.0], [0.0, 1.0]])  # D_s, D_N of the model
+    xs, zs, us = cs.SX.sym("xi", 4), cs.SX.sym("z", 7), cs.SX.sym("u")
     y = cs.vertcat(
         xs[0] + (xs[2] + p.c_g * cs.sin(xs[0])) / p.a41,
         xs[0],
         xs[1] + (xs[3] + p.c_g * cs.cos(xs[0]) * xs[1]) / p.a41,
         xs[1],
-    )  # the inverse of T on the nominal plant
+    ) + cs.DM(D @ beta)  # the inverse of T on the nominal plant, plus the output biases
     rhs = cs.Function(
         "r", [xs, zs, us], [cs.vertcat(xs[1], xs[2], xs[3], a.b0 * us + f_true, a.observer_rhs(zs, y, us))]
     )
@@ -129,10 +143,10 @@ def test_leso_converges_on_the_nominal_chain():
     def f(t, s):
         return np.array(rhs(s[:4], s[4:], 0.01 * math.sin(t)).full()).ravel()
 
-    s0 = np.concatenate([[0.1, 0.0, 0.5, -1.0], [0.0, 0.3, 0.0, 0.0, 0.0]])
-    sol = solve_ivp(f, (0, 2.0), s0, rtol=1e-10, atol=1e-10)
-    err = sol.y[4:, -1] - np.concatenate([sol.y[:4, -1], [f_true]])
-    err0 = sol.y[4:, 0] - np.concatenate([sol.y[:4, 0], [f_true]])
+    s0 = np.concatenate([[0.1, 0.0, 0.5, -1.0], [0.0, 0.3, 0.0, 0.0, 0.0, 0.0, 0.0]])
+    sol = solve_ivp(f, (0, 4.0), s0, rtol=1e-10, atol=1e-10, method="LSODA")
+    err = sol.y[4:, -1] - np.concatenate([sol.y[:4, -1], [f_true], beta])
+    err0 = sol.y[4:, 0] - np.concatenate([sol.y[:4, 0], [f_true], beta])
     assert np.abs(err).max() < 1e-6 * np.abs(err0).max()
 
 
@@ -186,13 +200,12 @@ def test_observer_lqr_uses_the_implementable_observer():
     assert m["estimation_rms"]["u_s"] < 0.2  # the sensor fault is estimated, as in the implementable scheme
 
 
-#: runs the tuned ADRC loses (docs/baselines.md, "Lost runs"): its LESO has no sensor-fault model, and the
-#: knobs the search found on the in-sample scenarios (no actuator limit) need more than the rig's 12 V on Case 2
+#: runs the tuned ADRC loses (docs/baselines.md, "Lost runs"): on the printed joint (a41 = 1.95) its LESO's
+#: bias states cannot tell u_s, d_s from the link disturbance d_l and the d_s ramp, and θ_m leaves the workspace
 LOST = {
     ("adrc", "printed", "case2-consistent"),
     ("adrc", "printed", "case2-printed"),
     ("adrc", "printed", "case2-realistic"),
-    ("adrc", "classic", "case2-realistic"),
 }
 
 

@@ -1,8 +1,9 @@
 """Tune the observer-based baselines with the surface search's budget and objective (docs/baselines.md).
 
 The implementable scheme's sliding surface was tuned by :func:`sfjm_sym.analysis.surface_search.search_surface`:
-Nelder-Mead in log space, 60 closed-loop evaluations, in-sample scenarios case1-printed and case1-corrected
-compared with the better of LQR-I and SMC per angle, case2-consistent held to absolute caps (docs/tuning.md).
+Nelder-Mead in log space, 120 closed-loop evaluations (the recorded runs of docs/tuning.md), in-sample
+scenarios case1-printed and case1-corrected compared with the better of LQR-I and SMC per angle,
+case2-consistent held to absolute caps (docs/tuning.md).
 :func:`search_baseline` gives ``adrc``, ``lqg`` and ``observer-lqr`` (:mod:`sfjm_sym.simulation.baselines`) the
 same effort over their own knobs (:data:`KNOBS`), minimizing the same worst ratio
 
@@ -14,7 +15,7 @@ diverges scores inf.  Candidates whose estimator is faster than the implementabl
 non-robust surfaces are not in the surface search: the search would otherwise push the LESO bandwidth to the
 limit of 1-kHz RK4 for a gain in the fourth digit.  The result is in-sample, as the surface's is.
 
-Run it as ``python -m sfjm_sym.analysis.baseline_search SCHEME --params classic --evals 60``.
+Run it as ``python -m sfjm_sym.analysis.baseline_search SCHEME --params classic --evals 120``.
 """
 
 from __future__ import annotations
@@ -71,15 +72,15 @@ def estimator_speed(scheme: str, params: Params, knobs: Mapping[str, float]) -> 
     Examples
     --------
     >>> from sfjm_sym.model.params import preset
-    >>> estimator_speed("adrc", preset("classic"), {"omega_o": 80.0, "omega_c": 10.0})
-    80.0
+    >>> estimator_speed("adrc", preset("classic"), {"omega_o": 80.0, "omega_c": 10.0})  # 1.6 ω_o
+    128.0
     """
     from sfjm_sym.observers.implementable import impl_matrices
     from sfjm_sym.simulation.baselines import lqg_model
     from sfjm_sym.simulation.schemes import make_scheme
 
     if scheme == "adrc":
-        return float(knobs["omega_o"])
+        return float(np.abs(make_scheme("adrc", params, knobs=dict(knobs)).design_poles()).max())
     if scheme == "lqg":
         A, C = lqg_model(params)
         M = A - make_scheme("lqg", params, knobs=dict(knobs)).kalman() @ C
@@ -188,7 +189,7 @@ def search_baseline(
     start: Mapping[str, float] | None = None,
     scenarios: Sequence[str] = IN_SAMPLE,
     limits: Mapping[str, tuple[float, float]] | None = None,
-    max_evals: int = 60,
+    max_evals: int = 120,
     progress: Callable[[str], None] | None = None,
 ) -> BaselineSearch:
     """Nelder-Mead over the log of the knobs :data:`KNOBS` of ``scheme`` (see the module docstring).
@@ -299,7 +300,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m sfjm_sym.analysis.baseline_search", description=__doc__)
     ap.add_argument("scheme", choices=list(KNOBS))
     ap.add_argument("--params", default="classic")
-    ap.add_argument("--evals", type=int, default=60)
+    ap.add_argument("--evals", type=int, default=120)
     ap.add_argument("--start", default=None, help="knob=value,... (default: the scheme's defaults)")
     ap.add_argument("--scenario", action="append", default=None, help="compared scenario (repeatable)")
     ap.add_argument("--no-caps", action="store_true", help="no case2-consistent caps")

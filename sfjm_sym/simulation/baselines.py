@@ -51,9 +51,11 @@ __all__ = [
     "conditional_integration",
     "flat_chain",
     "kalman_gain",
+    "leso_bias_design",
     "linearized_plant",
     "lqg_model",
     "lqri_gain",
+    "sensor_directions",
 ]
 
 
@@ -140,19 +142,20 @@ class ConventionalSMC:
 
 # ----------------------------------------------------------------------------- shared pieces of the new baselines
 #: Knobs of the observer-based baselines per ``params.tuning_base`` (classic's for any other plant), as found by
-#: :func:`sfjm_sym.analysis.baseline_search.search_baseline` with the surface search's budget (docs/baselines.md).
+#: :func:`sfjm_sym.analysis.baseline_search.search_baseline` with the surface search's 120-evaluation budget
+#: (docs/baselines.md).
 BASELINE_KNOBS: dict[str, dict[str, dict[str, float]]] = {
     "adrc": {
-        "classic": {"omega_o": 1620.0, "omega_c": 19.35},
-        "printed": {"omega_o": 423.6, "omega_c": 6.897},
+        "classic": {"omega_o": 125.6, "omega_c": 7.671},
+        "printed": {"omega_o": 46.43, "omega_c": 5.027},
     },
     "lqg": {
-        "classic": {"q_theta_m": 11.93, "q_theta_l": 454.2, "q_int": 218.5, "q_x": 0.1362, "q_d": 64.98},
-        "printed": {"q_theta_m": 3.38, "q_theta_l": 60.73, "q_int": 311.8, "q_x": 1.606e-07, "q_d": 15.1},
+        "classic": {"q_theta_m": 0.005679, "q_theta_l": 1.617e04, "q_int": 1.315e06, "q_x": 1.031e-19, "q_d": 0.007773},
+        "printed": {"q_theta_m": 2.647, "q_theta_l": 109.0, "q_int": 62.81, "q_x": 3.621e-08, "q_d": 53.06},
     },
     "observer-lqr": {
-        "classic": {"q_theta_m": 247.5, "q_theta_l": 0.5426, "q_int": 5.136},
-        "printed": {"q_theta_m": 37.23, "q_theta_l": 514.9, "q_int": 0.3842},
+        "classic": {"q_theta_m": 248.5, "q_theta_l": 0.5324, "q_int": 5.109},
+        "printed": {"q_theta_m": 34.74, "q_theta_l": 486.2, "q_int": 0.4772},
     },
 }
 
@@ -367,45 +370,87 @@ def flat_chain(params: Params) -> FlatChain:
     return FlatChain(fn, float(b0))
 
 
-def leso_gain(omega_o: float) -> np.ndarray:
-    """Gain l (5×4) of the LESO of :class:`ADRC` on the measured chain T(y): every error pole at −ω_o.
+def sensor_directions(model: SFJMModel | None = None) -> np.ndarray:
+    """[D_s D_N] (4×2): the output directions of the sensor fault u_s and the output disturbance d_s.
 
-    The first three chain states are corrected by their own measurement (ω_o) with the next one's
-    measurement as its derivative, the last one with the total disturbance by a 2nd-order ESO
-    ((s + ω_o)²: 2ω_o, ω_o²).  With C = [I₄ 0], A_e − l C is block triangular with eigenvalues −ω_o
-    (five times).
+    Parameters
+    ----------
+    model : SFJMModel, optional
+        The plant model (default: :func:`default_model`).
+
+    Returns
+    -------
+    ndarray (4, 2)
+        ∂y/∂(u_s, d_s) of eq (3).
+
+    Examples
+    --------
+    >>> sensor_directions().tolist()
+    [[1.0, 0.0], [-2.0, 0.0], [0.5, 0.0], [0.0, 1.0]]
+    """
+    m = default_model() if model is None else model
+    D = cs.jacobian(m.y, cs.vertcat(m.exo("u_s"), m.exo("d_s")))
+    return np.array(cs.evalf(D).full(), dtype=float)
+
+
+#: the LESO's chain poles and extended-state poles, in units of −ω_o (:func:`leso_bias_design`)
+LESO_CHAIN_POLES: tuple[float, ...] = (1.0, 1.2, 1.4, 1.6)
+LESO_EXTENDED_POLES: tuple[float, ...] = (0.1, 0.12, 0.14)
+
+
+def leso_bias_design(omega_o: float, H: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """(A, C, L, poles) of the bias-extended LESO of :class:`ADRC`: state [ξ (4); f; u_s; d_s].
+
+    A: the chain's integrators ξ̇ = (ξ₂, ξ₃, ξ₄, f) with constant f, u_s, d_s (input b₀ e₄ apart); C = [I₄ 0 H]
+    (H = ∂T/∂x(0) D: the biases seen on the measured chain).  The poles are placed by a fixed rule,
+    −ω_o · (:data:`LESO_CHAIN_POLES`, :data:`LESO_EXTENDED_POLES`): the chain's four at the LESO's bandwidth
+    (spread by 20 % steps: with 4 outputs repeated poles make the placement ill-conditioned), the three
+    extended states (total disturbance, u_s, d_s) a decade slower, so that the step of a sensor fault is
+    not taken into f̂ and the biases are not taken from the chain's fast transients; L by
+    :func:`scipy.signal.place_poles` (KNV0) on the dual.
 
     Parameters
     ----------
     omega_o : float
         Observer bandwidth, rad/s.
+    H : ndarray (4, 2)
+        The biases' directions on the measured chain.
 
     Returns
     -------
-    ndarray (5, 4)
-        l.
+    A : ndarray (7, 7)
+    C : ndarray (4, 7)
+    L : ndarray (7, 4)
+    poles : ndarray (7,)
 
     Examples
     --------
-    >>> leso_gain(10.0)[3:, 3].tolist()
-    [20.0, 100.0]
+    >>> from sfjm_sym.model.params import preset
+    >>> A, C, L, poles = leso_bias_design(10.0, ADRC(preset("classic")).chain_bias_map())
+    >>> np.allclose(np.sort(np.linalg.eigvals(A - L @ C).real), np.sort(poles), atol=1e-4)
+    True
     """
-    L = np.zeros((5, 4))
-    for i in range(3):
-        L[i, i], L[i, i + 1] = omega_o, 1.0
-    L[3, 3], L[4, 3] = binomial_gains(omega_o, 2)
-    return L
+    from scipy.signal import place_poles
+
+    A = np.zeros((7, 7))
+    A[:4, 1:5] = np.eye(4)
+    C = np.hstack([np.eye(4), np.zeros((4, 1)), np.asarray(H, dtype=float)])
+    poles = -omega_o * np.concatenate([LESO_CHAIN_POLES, LESO_EXTENDED_POLES])
+    L = place_poles(A.T, C.T, poles, method="KNV0").gain_matrix.T
+    return A, C, np.asarray(L, dtype=float), poles
 
 
 @dataclass
 class ADRC:
-    """Linear ADRC of the link: a LESO on the link's chain measured through y + a PD-type law on that chain.
+    """Linear ADRC of the link: a LESO on the link's chain with output-bias extended states + a PD-type law.
 
     The nominal chain is ξ⁽⁴⁾ = b₀ u + f (ξ = T(x) of :func:`flat_chain`), f the total disturbance
     (everything but b₀ u: the flexible joint's own dynamics, gravity, faults, disturbances).  Every state
-    is measured, so the chain is measured as ξ_y = T(y), and the LESO (state ẑ = [ξ̂ (4); f̂]) is::
+    is measured, but the sensor fault u_s and the output disturbance d_s enter y = x + D β (β = (u_s, d_s),
+    D = :func:`sensor_directions`), so the LESO's measurement model carries them as extended states
+    (state ẑ = [ξ̂ (4); f̂; β̂ (2)])::
 
-        dẑ/dt = A_e ẑ + B_e b₀ u + l (ξ_y − ẑ[:4]),   l = :func:`leso_gain` (all five poles at −ω_o)
+        dẑ/dt = A ẑ + B b₀ u + L (T(y − D β̂) − ẑ[:4]),   L = :func:`leso_bias_design`
 
     Law (all four poles of the nominal chain at −ω_c), references through the same chain:
     ξ_r = T(x_r), ξ̇_r4 = ∂T₄/∂x(x_r) ẋ_r, ::
@@ -414,35 +459,46 @@ class ADRC:
 
     ``omega_o``, ``omega_c`` (rad/s): None takes :data:`BASELINE_KNOBS`.  With ``u_max`` the command is
     clipped and the LESO gets the applied u (the LESO is the only integrator: no windup).  ``noise`` is
-    accepted and not used (the bandwidth design has no noise model).  ẑ(0) = [T(y(0)); f₀(y(0))].
+    accepted and not used (the bandwidth design has no noise model).  ẑ(0) = [T(y(0)); f₀(y(0)); 0; 0].
     """
 
     params: Params
     omega_o: float | None = None
     omega_c: float | None = None
     name: str = "adrc"
-    nz: int = 5
+    nz: int = 7
     u_max: float | None = None
     noise: tuple[float, ...] | None = None
 
     def __post_init__(self) -> None:
         _fill_knobs(self, "adrc")
         self._chain = flat_chain(self.params)
+        self._D = sensor_directions()
 
     @property
     def b0(self) -> float:
         """The nominal input gain b₀ = a41 b of the link chain."""
         return self._chain.b0
 
+    def chain_bias_map(self) -> np.ndarray:
+        """H = ∂T/∂x(0) D (4×2): how u_s and d_s show on the measured chain T(y) near x = 0."""
+        x = cs.SX.sym("x", 4)
+        J = cs.evalf(cs.substitute(cs.jacobian(self._chain.function(x)[0], x), x, cs.DM.zeros(4)))
+        return np.array(J.full()) @ self._D
+
     def observer_matrices(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """(A_e, B_e, C_e, l) of the LESO: five integrators, input b₀ e₄, measured chain C_e = [I₄ 0], gain l."""
-        A = np.eye(5, k=1)
-        B = np.zeros((5, 1))
+        """(A, B, C, L) of the LESO: chain integrators, input b₀ e₄, C = [I₄ 0 H], gain L."""
+        A, C, L, _ = leso_bias_design(float(cast(float, self.omega_o)), self.chain_bias_map())
+        B = np.zeros((7, 1))
         B[3, 0] = self.b0
-        return A, B, np.eye(4, 5), leso_gain(float(cast(float, self.omega_o)))
+        return A, B, C, L
+
+    def design_poles(self) -> np.ndarray:
+        """The LESO's error poles by the rule of :func:`leso_bias_design`."""
+        return leso_bias_design(float(cast(float, self.omega_o)), self.chain_bias_map())[3]
 
     def error_matrix(self) -> np.ndarray:
-        """A_e − l C_e: the LESO's error dynamics (eigenvalues −ω_o, five times)."""
+        """A − L C: the LESO's error dynamics at x = 0 (eigenvalues :meth:`design_poles`)."""
         A, _, C, l_ = self.observer_matrices()
         return A - l_ @ C
 
@@ -451,14 +507,15 @@ class ADRC:
         return binomial_gains(float(cast(float, self.omega_c)), 4)[::-1]
 
     def observer_rhs(self, z: Any, y: Any, u: Any) -> Any:
-        """dẑ/dt of the LESO at measurement y (through ξ_y = T(y)) and applied input u."""
+        """dẑ/dt of the LESO at measurement y (innovation T(y − D β̂) − ξ̂) and applied input u."""
         A, B, _, l_ = (cs.DM(m) for m in self.observer_matrices())
-        return A @ z + B * u + l_ @ (self._chain.function(y)[0] - z[:4])
+        y_c = y - cs.DM(self._D) @ z[5:7]
+        return A @ z + B * u + l_ @ (self._chain.function(y_c)[0] - z[:4])
 
     def initial_state(self, y0: Any) -> np.ndarray:
-        """ẑ(0) = [T(y0); f₀(y0)] (the chain and its drift at the first measurement, u = 0)."""
+        """ẑ(0) = [T(y0); f₀(y0); 0; 0] (the chain and its drift at the first measurement, no bias)."""
         xi, _, f0 = self._chain.function(np.asarray(y0, dtype=float))
-        return np.concatenate([np.array(xi.full()).ravel(), [float(f0)]])
+        return np.concatenate([np.array(xi.full()).ravel(), [float(f0)], [0.0, 0.0]])
 
     def z0(self, scenario: Scenario, params: Params) -> np.ndarray:
         """:meth:`initial_state` at y(0)."""
@@ -477,7 +534,7 @@ class ADRC:
         return SchemeTerms(
             u=u,
             dz=self.observer_rhs(z, y, u),
-            estimates={"theta_l": z[0], "w_l": z[1]},
+            estimates={"theta_l": z[0], "w_l": z[1], "u_s": z[5], "d_s": z[6]},
             extras={"xi3_hat": z[2], "xi4_hat": z[3], "f_hat": z[4]},
         )
 
