@@ -97,9 +97,26 @@ def test_tables_round_trip():
 
 
 def test_ideal_tables_keep_the_continuous_loop():
-    """The paper's scenarios are untouched: an ideal sensor and no limit run the continuous closed loop."""
-    sc = sj.load_scenario("case2-consistent")
+    """The paper's scenarios are untouched: an ideal sensor and no limit run the continuous closed loop (the
+    API's run equals simulate(closed_loop(...)) bit for bit), and the sampled loop of the same scenario differs."""
+    from sfjm_sym.simulation.sampled_loop import simulate_sampled
+    from sfjm_sym.simulation.schemes import make_scheme
+    from sfjm_sym.simulation.simulate import closed_loop, simulate
+
+    sc, p = sj.load_scenario("case2-consistent"), sj.preset("classic")
     assert sc.measurement.ideal and not sc.actuator.limited
+    api = sj.simulate(sc, p, "lqr", t_end=1.0)
+    cont = simulate(closed_loop(sc, p, make_scheme("lqr", p)), t_end=1.0)
+    np.testing.assert_array_equal(api["u"], cont.data["u"])
+    samp = simulate_sampled(sc, p, make_scheme("lqr", p), t_end=1.0)
+    assert 0 < np.max(np.abs(samp.data["u"] - cont.data["u"])) < 0.5  # a different (ZOH) but close loop
+
+
+@pytest.mark.parametrize("dt", [0.0, -1e-3, float("nan"), True])
+def test_bad_step_is_one_line(dt):
+    with pytest.raises(sj.SfjmError, match="step dt=") as exc:
+        sj.simulate("case2-realistic", "classic", "lqr", dt=dt, t_end=0.1)
+    assert "\n" not in str(exc.value)
 
 
 @pytest.fixture(scope="module")

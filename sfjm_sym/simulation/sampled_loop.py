@@ -19,7 +19,7 @@ integrate their continuous controller over the sample with y_k, u_k held (RK4).
 from __future__ import annotations
 
 import math
-from typing import Any
+from typing import Any, NamedTuple
 
 import casadi as cs
 import numpy as np
@@ -32,7 +32,7 @@ from sfjm_sym.scenarios.scenario import Scenario
 from sfjm_sym.scenarios.sensing import Measurement
 from sfjm_sym.simulation.simulate import Trajectory, check_finite, steps_of, truths
 
-__all__ = ["delay_line", "measured_output", "sampled_controller", "simulate_sampled"]
+__all__ = ["SampledController", "delay_line", "measured_output", "sampled_controller", "simulate_sampled"]
 
 
 def measured_output(meas: Measurement, y_true: Any, noise: Any, prev_angles: Any, dt: float) -> tuple[Any, Any]:
@@ -104,12 +104,19 @@ def delay_line(buffer: Any, y: Any, samples: int) -> tuple[Any, Any]:
     return buffer[:n], cs.vertcat(buffer[n:], y)
 
 
-def sampled_controller(scheme: Any, scenario: Scenario, params: Params, dt: float) -> cs.Function:
+class SampledController(NamedTuple):
+    """One controller sample as a CasADi function and the names of what its ``logged`` output stacks."""
+
+    function: cs.Function  #: ``(t, z, y, x, w) -> (u, z_next, logged)``
+    estimates: list[str]  #: names of the estimates at the head of ``logged`` (logged as ``<name>_hat``)
+    extras: list[str]  #: names of the extra signals after them
+
+
+def sampled_controller(scheme: Any, scenario: Scenario, params: Params, dt: float) -> SampledController:
     """One controller sample of ``scheme``: ``(t, z, y, x, w) -> (u, z_next, logged)``.
 
     ``x`` and ``w`` (the true state and exogenous signals at t_k) reach only the ``paper`` scheme's
-    oracle inputs.  ``logged`` stacks the scheme's estimates and extras at the sample (in the order
-    of :func:`_logged_names`).
+    oracle inputs.  ``logged`` stacks the scheme's estimates and extras at the sample.
 
     Parameters
     ----------
@@ -124,8 +131,8 @@ def sampled_controller(scheme: Any, scenario: Scenario, params: Params, dt: floa
 
     Returns
     -------
-    casadi.Function
-        The sample.
+    SampledController
+        The sample and the names of its logged signals.
     """
     from sfjm_sym.embedded.sampled import controller_step_function
     from sfjm_sym.simulation.observer_schemes import ImplementableScheme
@@ -148,16 +155,10 @@ def sampled_controller(scheme: Any, scenario: Scenario, params: Params, dt: floa
 
         z_next = rk4_step(dz, 0.0, z, dt) if scheme.nz else z
     logged = [terms.estimates[n] for n in terms.estimates] + [terms.extras[n] for n in terms.extras]
-    return cs.Function(
+    fun = cs.Function(
         "sfjm_sampled_controller", [t, z, y, x, w], [u, z_next, cs.vertcat(*logged) if logged else cs.SX(0, 1)]
     )
-
-
-def _logged_names(scheme: Any, scenario: Scenario, params: Params) -> tuple[list[str], list[str]]:
-    t, z, y = cs.SX.sym("t"), cs.SX.sym("z", scheme.nz), cs.SX.sym("y", len(layout.Y))
-    x, w = cs.SX.sym("x", len(layout.X)), cs.SX.sym("w", len(layout.W))
-    terms = scheme.terms(t, z, y, scenario.reference_expr(t, params, order=1), {"x": x, "w": w})
-    return list(terms.estimates), list(terms.extras)
+    return SampledController(fun, list(terms.estimates), list(terms.extras))
 
 
 def simulate_sampled(
@@ -221,7 +222,7 @@ def simulate_sampled(
     model = default_model()
     p = cs.DM(params.vector())
     nx, ny, nz, d = len(layout.X), len(layout.Y), scheme.nz, meas.delay_samples
-    ctrl = sampled_controller(scheme, scenario, params, dt)
+    ctrl, est_names, extra_names = sampled_controller(scheme, scenario, params, dt)
     from sfjm_sym.embedded.sampled import plant_step_function
 
     plant = plant_step_function(params, dt)
@@ -242,7 +243,6 @@ def simulate_sampled(
     x_next = plant(t, x, u, w0, scenario.exo_expr(t + dt / 2), scenario.exo_expr((k + 1) * dt))[0]
     refs = scenario.reference_expr(t, params, order=1)
     tr = truths(model, x, w0, p)
-    est_names, extra_names = _logged_names(scheme, scenario, params)
     names: list[str] = []
     cols: list[Any] = []
     for i, nm in enumerate(layout.X.names):

@@ -194,6 +194,7 @@ def check_finite(traj: np.ndarray, t: np.ndarray, names: list[str], bound: float
 def steps_of(t_end: float, dt: float) -> int:
     """Number of fixed steps of length ``dt`` over [0, t_end]: at least one and at most
     :data:`~sfjm_sym.core.limits.MAX_SAMPLES_PER_RUN`, else a clear error."""
+    dt = finite_number(dt, "step dt", positive=True, expected="a finite number of seconds > 0")
     n = round(t_end / dt) if np.isfinite(t_end) else 0
     if n < 1:
         raise SfjmError(f"horizon t_end={t_end!r} s is shorter than one step dt={dt!r} s; use t_end >= dt")
