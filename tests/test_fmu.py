@@ -39,13 +39,13 @@ from fmpy.validation import validate_fmu  # noqa: E402
 from sfjm_codegen.build import default_out  # noqa: E402
 from sfjm_codegen.fmu.build import build_all, build_fmus  # noqa: E402
 from sfjm_codegen.fmu.switches import check_against_registry, switch_table  # noqa: E402
-from sfjm_sym.core.layout import Z  # noqa: E402
+from sfjm_sym.core.layout import R, Z  # noqa: E402
 from sfjm_sym.embedded.registry import embedded_set  # noqa: E402
 from sfjm_sym.embedded.sil_reference import sampled_closed_loop  # noqa: E402
 from sfjm_sym.model.plant import EXO_NAMES, STATE_NAMES, default_model  # noqa: E402
 
 DEFAULT_SOURCES = default_out("fmu", "tests")
-NAMES = ("sfjm_plant", "sfjm_controller", "sfjm_closed_loop", "sfjm_plant_me")
+NAMES = ("sfjm_plant", "sfjm_controller", "sfjm_closed_loop", "sfjm_plant_me", "sfjm_reference")
 T_END = 20.0
 
 
@@ -96,10 +96,10 @@ def test_model_description_content(built, name):
         if v.unit is not None:
             assert v.unit in units
     states = [v for v in md.modelVariables if v.name in STATE_NAMES]
-    if name != "sfjm_controller":
+    if name not in ("sfjm_controller", "sfjm_reference"):
         assert len(states) == 4 and all(v.initial == "exact" and v.start is not None for v in states)
     params = [v for v in md.modelVariables if v.causality == "parameter"]
-    assert params and all(v.start is not None for v in params)
+    assert (params or name == "sfjm_reference") and all(v.start is not None for v in params)
     iface = md.coSimulation or md.modelExchange
     assert not iface.providesDirectionalDerivative  # fmpy's name for both FMI versions
     with zipfile.ZipFile(built[name]) as zf:
@@ -303,6 +303,16 @@ def test_closed_loop_fmu_reproduces_sampled_closed_loop(built, es, reference):
     dz = np.max(np.abs(zk - reference.z))
     print(f"sfjm_closed_loop vs sampled_closed_loop: max|dx| = {dx:.3e}, max|du| = {du:.3e}, max|dz| = {dz:.3e}")
     assert dx <= 1e-12 and du <= 1e-12 and dz <= 1e-12  # same CasADi C, same operations: measured 0
+
+
+def test_reference_fmu_is_the_scenario_reference_at_the_samples(built, es):
+    """sfjm_reference under fmpy: r(k dt) of sfjm_sil_ref (the scenario's reference expressions) at every sample."""
+    r = simulate_fmu(str(built["sfjm_reference"]), stop_time=12.0, output_interval=es.dt)
+    k = np.round(r["time"] / es.dt)
+    assert np.all(np.abs(k * es.dt - r["time"]) < 1e-12)
+    ref = np.array(es.functions["sfjm_sil_ref"].map(len(k))(k * es.dt))
+    got = np.stack([r[n] for n in R.fmu_names])
+    assert np.max(np.abs(got - ref)) <= 1e-15 and np.ptp(got[1]) > 0.5
 
 
 def test_closed_loop_switch_time_parameter_moves_the_fault(built, es):
@@ -540,7 +550,7 @@ def test_fmus_for_another_plant_reproduce_its_sampled_closed_loop(tmp_path, caps
     from sfjm_codegen.build import registry_for
     from sfjm_codegen.options import CodegenError
 
-    assert len(build_fmus(tmp_path, registry_for("printed"))) == 4
+    assert len(build_fmus(tmp_path, registry_for("printed"))) == len(NAMES)
     es_p = embedded_set("printed")
     ref = sampled_closed_loop(es_p.scenario, es_p.params, es_p.scheme, es_p.dt, 2.0, ideal_sensor=True)
     fmu = tmp_path / "sfjm_closed_loop.fmu"

@@ -683,6 +683,46 @@ static int model_event(ModelInstance *m) {{
     )
 
 
+# ------------------------------------------------------------------ sfjm_reference (FMI 2.0 CS)
+def reference_cs(es: EmbeddedSet) -> FmuSpec:
+    """The scenario's reference r = [x_r; dx_r/dt] as an FMI 2.0 co-simulation source (no inputs): r(t_k) of
+    :meth:`~sfjm_sym.scenarios.scenario.Scenario.reference_expr` at t_k = k dt (integer sample counter k), the
+    sample the controller FMU's reference inputs take (same names)."""
+    k = cs.SX.sym("k")
+    refs = es.scenario.reference_expr(k * es.dt, es.params, order=1)
+    ref = cs.Function("sfjm_fmu_reference", [k], [cs.vertcat(refs[0], refs[1])], ["k"], ["r"])
+    variables = signal_vars(R, "output", "discrete", f"r(t_k) at t_k = k dt, dt = {es.dt!r} s, held between samples")
+    deps: dict[str, list[str] | None] = {n: [] for n in R.fmu_names}
+    model_c = f"""
+static Status model_initialize(ModelInstance *m) {{ (void)m; return OK; }}
+
+/* r(t_k), t_k = k * dt (k = m->sample) */
+static Status model_update(ModelInstance *m) {{
+    m->arg[0] = &m->sample;
+    m->res[0] = &m->v[{_VR_R}];
+    return callCasadi(m, sfjm_fmu_reference, "sfjm_fmu_reference");
+}}
+
+/* no state: the glue advances the sample counter */
+static Status model_step(ModelInstance *m) {{ (void)m; return OK; }}
+"""
+    return FmuSpec(
+        identifier="sfjm_reference",
+        kind="fmi2-cs",
+        description=(
+            f"Reference r = [x_r; dx_r/dt] of scenario {es.scenario.name} (preset {es.params.name}) sampled at "
+            f"t_k = k dt, dt = {es.dt!r} s: the reference inputs of sfjm_controller"
+        ),
+        variables=variables,
+        functions=[ref],
+        model_c=model_c,
+        stop_time=es.scenario.t_end,
+        step=es.dt,
+        dependencies=deps,
+        provenance=f"scenario {es.scenario.name}, dt = {es.dt!r} s",
+    )
+
+
 def all_specs(es: EmbeddedSet | None = None) -> list[FmuSpec]:
     """The four FMU specs (checks the switch-time gating against ``sfjm_sil_exo`` first)."""
     es = es or embedded_set()
@@ -702,7 +742,7 @@ def all_specs(es: EmbeddedSet | None = None) -> list[FmuSpec]:
             "switch times of a scenario with switching signals (the registry uses case2-consistent)"
         )
     check_against_registry(es.scenario, table, es.functions["sfjm_sil_exo"], es.scenario.t_end)
-    specs = [plant_cs(es, table), controller_cs(es), closed_loop_cs(es, table), plant_me(es, table)]
+    specs = [plant_cs(es, table), controller_cs(es), closed_loop_cs(es, table), plant_me(es, table), reference_cs(es)]
     blocks = [
         X.fmu_names,
         Y.fmu_names,
