@@ -662,8 +662,8 @@ def summarize(
         raise ResultsError(f"schemes must be a non-empty list of scheme names, got {schemes!r}")
     for s in schemes:
         r.rows(s)
+    r.metric_values(main_metric)
     main = main_metric.removeprefix("m.")
-    r.metric_values(main)
     missing = [c for c in criteria if c not in r.criteria]
     if missing:
         raise ResultsError(
@@ -701,6 +701,18 @@ def _fmt(x: Any, spec: str = ".3g") -> str:
     return "–" if x is None else format(x, spec)
 
 
+def _cell(text: Any) -> str:
+    """Text safe inside a markdown table cell (``|`` escaped, newlines flattened)."""
+    return str(text).replace("|", "\\|").replace("\n", " ")
+
+
+def _pvalue(p: float | None) -> str:
+    """``p = 0.041``; below double precision's resolution of the test ``p < 1e-16``."""
+    if p is None:
+        return "p = –"
+    return "p < 1e-16" if p < 1e-16 else f"p = {p:.2g}"
+
+
 def _ptext(d: Mapping[str, Any]) -> str:
     if d["pass_probability"] is None:
         return "– (0 runs)"
@@ -731,7 +743,7 @@ def render_report(summary: Mapping[str, Any]) -> str:
     True
     """
     s = summary
-    conf = f"{s['confidence']:.0%}"
+    conf = f"{s['confidence'] * 100:g} %"
     schemes = s["schemes"]
     L: list[str] = [f"# Robustness campaign `{s['campaign']}`", ""]
     L += [
@@ -742,7 +754,7 @@ def render_report(summary: Mapping[str, Any]) -> str:
         "",
         "| criterion | rule |",
         "|---|---|",
-        *(f"| {c} | {rule} |" for c, rule in s["criteria"].items()),
+        *(f"| {_cell(c)} | {_cell(rule)} |" for c, rule in s["criteria"].items()),
         "",
         "Fault kinds (runs): " + ", ".join(f"{k} ({n})" for k, n in s["fault_kinds"].items()) + ".",
         "",
@@ -764,11 +776,11 @@ def render_report(summary: Mapping[str, Any]) -> str:
         p = d["pass_probability"]
         ci = "–" if p is None else f"{p:.2f} [{d['wilson'][0]:.2f}, {d['wilson'][1]:.2f}]"
         st = d["status"]
-        L.append(f"| {name} | {d['n']} | {d['passed']} | {ci} | {st['ok']} | {st['lost']} | {st['error']} |")
+        L.append(f"| {_cell(name)} | {d['n']} | {d['passed']} | {ci} | {st['ok']} | {st['lost']} | {st['error']} |")
     L += ["", "## By fault kind", "", "| fault kind | " + " | ".join(schemes) + " |", "|---|" + "---|" * len(schemes)]
     for kind in s["fault_kinds"]:
         cells = [_ptext(d["by_fault"][kind]) if kind in d["by_fault"] else "–" for d in schemes.values()]
-        L.append(f"| {kind} | " + " | ".join(cells) + " |")
+        L.append(f"| {_cell(kind)} | " + " | ".join(cells) + " |")
     L += ["", "## What breaks each scheme", ""]
     for name, d in schemes.items():
         L.append(f"**{name}**: " + _breaks(d, s["main_metric"]))
@@ -776,10 +788,9 @@ def render_report(summary: Mapping[str, Any]) -> str:
     L += ["## Worst runs", "", f"By `{s['main_metric']}` (lost and error runs first).", ""]
     for name, d in schemes.items():
         L += [f"**{name}**", "", f"| run | fault | status | {s['main_metric']} | reason |", "|---|---|---|---|---|"]
-        L += [
-            f"| {w['run']} | {w['fault']} | {w['status']} | {_fmt(w['value'], '.4g')} | {w['reason'] or '–'} |"
-            for w in d["worst_runs"]
-        ]
+        for w in d["worst_runs"]:
+            value, reason = _fmt(w["value"], ".4g"), _cell(w["reason"] or "–")
+            L.append(f"| {w['run']} | {_cell(w['fault'])} | {w['status']} | {value} | {reason} |")
         L.append("")
     L += _sensitivity_section(s)
     L += [
@@ -849,7 +860,7 @@ def _sensitivity_section(s: Mapping[str, Any]) -> list[str]:
             cells = []
             for d in schemes.values():
                 e = d["sensitivity"]["spearman"].get(q)
-                cells.append("–" if e is None else f"{e['rho']:+.2f} (p = {e['pvalue']:.2g})")
+                cells.append("–" if e is None else f"{e['rho']:+.2f} ({_pvalue(e['pvalue'])})")
             L.append(f"| {q} | " + " | ".join(cells) + " |")
         L.append("")
     for name, d in schemes.items():
@@ -866,6 +877,7 @@ def _sensitivity_section(s: Mapping[str, Any]) -> list[str]:
                 e = d["sobol"]["S1"].get(q)
                 cells.append("–" if e is None else f"{e['S1']:.2f} ± {_fmt(e['conf95'], '.2f')}")
             L.append(f"| {q} | " + " | ".join(cells) + " |")
+        L.append("")
         for name, d in schemes.items():
             if d["sobol"]["failed_runs_left_out"]:
                 L.append(f"- {name}: {d['sobol']['failed_runs_left_out']} lost/error runs left out of S1")
