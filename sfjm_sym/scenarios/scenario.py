@@ -273,6 +273,11 @@ class Scenario:
             raise ScenarioError(f"{who}: measurement: expected a Measurement, got {self.measurement!r}")
         if not isinstance(self.actuator, Actuator):
             raise ScenarioError(f"{who}: actuator: expected an Actuator, got {self.actuator!r}")
+        if self.actuator.faults and self.measurement.ideal and not self.actuator.limited:
+            raise ScenarioError(
+                f"{who}: actuator.faults act in the sampled loop only: give actuator.u_max (inf is no limit, "
+                "but then add a [measurement] chain) or a [measurement] table"
+            )
         if not isinstance(self.references, (ExplicitReferences, InverseDynamicsReferences)):
             raise ScenarioError(
                 f"{who}: references: expected ExplicitReferences or InverseDynamicsReferences, got {self.references!r}"
@@ -384,7 +389,7 @@ class Scenario:
             "signals": {n: _signal_to_data(s) for n, s in self.exo_signals().items() if s.segments},
             "references": self.references.to_data(),
             **({"measurement": self.measurement.to_dict()} if self.measurement != Measurement() else {}),
-            **({"actuator": self.actuator.to_dict()} if self.actuator.limited else {}),
+            **({"actuator": self.actuator.to_dict()} if not self.actuator.ideal else {}),
         }
 
     @classmethod

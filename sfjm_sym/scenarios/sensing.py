@@ -12,12 +12,25 @@ A scenario may carry (``docs/scenarios.md``)::
     theta_m = 1.534e-3
     [actuator]
     u_max = 12.0               # V, symmetric saturation of the applied voltage
+    [[measurement.faults]]     # sensor faults on one channel during [t0, t1) (robustness campaigns)
+    kind = "stuck"             # bias, drift, stuck, dropout
+    channel = "theta_l"
+    t0 = 5.0
+    t1 = inf
+    [[actuator.faults]]        # loss of effectiveness: the motor gets (1 - value) times the voltage
+    kind = "loss"
+    t0 = 5.0
+    value = 0.3
 
 The measurement chain acts at the controller's sample instants t_k = k·T_s, in this order on the
-plant's output y(t_k) of eq (2) (faults u_s, d_s included): add the noise sample, quantize
-(``q·floor(v/q + 1/2)``), replace the velocities by backward differences of the quantized angles
-(if asked; the first sample's difference is 0), delay by ``delay_samples`` (the first measurement
-stands for the samples before it).  Absent tables mean an ideal sensor and an unlimited actuator.
+plant's output y(t_k) of eq (2) (faults u_s, d_s included): add the sensor faults ``bias`` (+ value)
+and ``drift`` (+ value·(t − t0)) of their channel, add the noise sample, quantize
+(``q·floor(v/q + 1/2)``), apply ``stuck`` (the channel keeps the reading of the last sample before
+t0) and ``dropout`` (the channel reads 0), replace the velocities by backward differences of the
+reported angles (if asked; the first sample's difference is 0), delay by ``delay_samples`` (the
+first measurement stands for the samples before it).  An actuator fault ``loss`` multiplies the
+applied (clipped) voltage by ``1 − value`` during its window.  Absent tables mean an ideal sensor
+and an unlimited actuator.
 """
 
 from __future__ import annotations
@@ -32,12 +45,27 @@ import numpy as np
 from sfjm_sym.core.layout import Y
 from sfjm_sym.scenarios.signals import ScenarioError
 
-__all__ = ["ANGLE_CHANNELS", "Actuator", "Measurement", "actuator_from_data", "measurement_from_data"]
+__all__ = [
+    "ACTUATOR_FAULT_KINDS",
+    "ANGLE_CHANNELS",
+    "SENSOR_FAULT_KINDS",
+    "Actuator",
+    "ActuatorFault",
+    "Measurement",
+    "SensorFault",
+    "actuator_from_data",
+    "measurement_from_data",
+]
 
 #: channels that may be quantized or differenced (encoder angles)
 ANGLE_CHANNELS: tuple[str, ...] = ("theta_m", "theta_l")
 _VELOCITY_MODES = ("measured", "difference")
-_MEAS_KEYS = ("seed", "delay_samples", "velocity", "noise", "quantization")
+_MEAS_KEYS = ("seed", "delay_samples", "velocity", "noise", "quantization", "faults")
+#: sensor fault kinds of ``[[measurement.faults]]`` (module docstring)
+SENSOR_FAULT_KINDS: tuple[str, ...] = ("bias", "drift", "stuck", "dropout")
+#: actuator fault kinds of ``[[actuator.faults]]``
+ACTUATOR_FAULT_KINDS: tuple[str, ...] = ("loss",)
+_FAULT_KEYS = ("kind", "channel", "t0", "t1", "value")
 #: the largest delay accepted (samples): a delay line of this length is part of the simulated state
 MAX_DELAY_SAMPLES = 100
 
@@ -62,6 +90,141 @@ def _channel_table(data: Any, where: str, valid: tuple[str, ...], *, strict: boo
     return out
 
 
+def _fault_number(v: Any, where: str, *, allow_inf: bool = False) -> float:
+    ok = not isinstance(v, bool) and isinstance(v, (int, float, np.floating, np.integer)) and not math.isnan(v)
+    if not ok or (not allow_inf and not math.isfinite(v)):
+        raise ScenarioError(f"{where}: expected a finite number{' (or inf)' if allow_inf else ''}, got {v!r}")
+    return float(v)
+
+
+def _check_window(where: str, t0: Any, t1: Any) -> tuple[float, float]:
+    a = _fault_number(t0, f"{where}.t0")
+    b = _fault_number(t1, f"{where}.t1", allow_inf=True)
+    if a < 0 or b <= a:
+        raise ScenarioError(f"{where}: window [t0, t1) = [{a!r}, {b!r}) must have 0 <= t0 < t1 (t1 may be inf)")
+    return a, b
+
+
+@dataclass(frozen=True)
+class SensorFault:
+    """A fault of one sensor channel during ``[t0, t1)`` (module docstring for the order of the chain).
+
+    Parameters
+    ----------
+    kind : {"bias", "drift", "stuck", "dropout"}
+        ``bias``: the reading + ``value``; ``drift``: + ``value·(t − t0)`` (unit of the channel per s);
+        ``stuck``: the reading of the last sample before ``t0`` is repeated; ``dropout``: the channel reads 0.
+    channel : str
+        A channel of y (:data:`sfjm_sym.core.layout.Y`: theta_m, theta_l, w_m, w_l).
+    t0, t1 : float
+        The window, s (``t1`` may be inf).
+    value : float
+        Size of a bias or drift (0 and unused for stuck and dropout).
+
+    Examples
+    --------
+    >>> SensorFault("drift", "theta_l", 2.0, value=0.01).index
+    1
+    """
+
+    kind: str
+    channel: str
+    t0: float
+    t1: float = math.inf
+    value: float = 0.0
+
+    def __post_init__(self) -> None:
+        where = "measurement.faults"
+        if self.kind not in SENSOR_FAULT_KINDS:
+            raise ScenarioError(f"{where}.kind: {self.kind!r}; valid: {', '.join(SENSOR_FAULT_KINDS)}")
+        if self.channel not in Y.names:
+            raise ScenarioError(f"{where}.channel: {self.channel!r}; valid: {', '.join(Y.names)}")
+        t0, t1 = _check_window(where, self.t0, self.t1)
+        v = _fault_number(self.value, f"{where}.value")
+        if self.kind in ("stuck", "dropout") and v != 0.0:
+            raise ScenarioError(f"{where}.value: a {self.kind!r} fault has no value (leave it out), got {v!r}")
+        object.__setattr__(self, "t0", t0)
+        object.__setattr__(self, "t1", t1)
+        object.__setattr__(self, "value", v)
+
+    @property
+    def index(self) -> int:
+        """Position of the channel in y."""
+        return Y.index(self.channel)
+
+    def to_dict(self) -> dict[str, Any]:
+        """The ``[[measurement.faults]]`` entry."""
+        out: dict[str, Any] = {"kind": self.kind, "channel": self.channel, "t0": self.t0, "t1": self.t1}
+        if self.kind in ("bias", "drift"):
+            out["value"] = self.value
+        return out
+
+
+@dataclass(frozen=True)
+class ActuatorFault:
+    """A fault of the motor driver during ``[t0, t1)``: ``loss`` of effectiveness, u applied × (1 − value).
+
+    Parameters
+    ----------
+    kind : {"loss"}
+        The only kind.
+    t0, t1 : float
+        The window, s (``t1`` may be inf).
+    value : float
+        Lost fraction of the voltage, 0 <= value <= 1.
+
+    Examples
+    --------
+    >>> ActuatorFault("loss", 3.0, value=0.25).t1
+    inf
+    """
+
+    kind: str
+    t0: float
+    t1: float = math.inf
+    value: float = 0.0
+
+    def __post_init__(self) -> None:
+        where = "actuator.faults"
+        if self.kind not in ACTUATOR_FAULT_KINDS:
+            raise ScenarioError(f"{where}.kind: {self.kind!r}; valid: {', '.join(ACTUATOR_FAULT_KINDS)}")
+        t0, t1 = _check_window(where, self.t0, self.t1)
+        v = _fault_number(self.value, f"{where}.value")
+        if not 0.0 <= v <= 1.0:
+            raise ScenarioError(f"{where}.value: the lost fraction must be in [0, 1], got {v!r}")
+        object.__setattr__(self, "t0", t0)
+        object.__setattr__(self, "t1", t1)
+        object.__setattr__(self, "value", v)
+
+    def to_dict(self) -> dict[str, Any]:
+        """The ``[[actuator.faults]]`` entry."""
+        return {"kind": self.kind, "t0": self.t0, "t1": self.t1, "value": self.value}
+
+
+def _faults_from_data(data: Any, where: str, cls: type, keys: tuple[str, ...]) -> tuple[Any, ...]:
+    """A list of fault tables (or fault objects) as a tuple of ``cls``."""
+    if not isinstance(data, (list, tuple)):
+        raise ScenarioError(f"{where}: expected a list of fault tables ([[{where}]]), got {data!r}")
+    out = []
+    for i, f in enumerate(data):
+        if isinstance(f, cls):
+            out.append(f)
+            continue
+        if not isinstance(f, Mapping):
+            raise ScenarioError(f"{where}[{i}]: expected a table with keys among {', '.join(keys)}, got {f!r}")
+        for k in f:
+            if k not in keys:
+                raise ScenarioError(f"{where}[{i}].{k}: unknown key; valid: {', '.join(keys)}")
+        for k in ("kind", "t0"):
+            if k not in f:
+                raise ScenarioError(f"{where}[{i}].{k}: missing")
+        try:
+            out.append(cls(**dict(f)))
+        except ScenarioError as exc:
+            raise ScenarioError(str(exc).replace(where, f"{where}[{i}]", 1)) from None
+    return tuple(out)
+
+
 @dataclass(frozen=True)
 class Measurement:
     """The sensor chain of a scenario (module docstring).
@@ -78,6 +241,8 @@ class Measurement:
         Standard deviation per channel of y (names of :data:`sfjm_sym.core.layout.Y`), unit of the channel.
     quantization : dict of str to float
         Quantization step per angle channel (``theta_m``, ``theta_l``).
+    faults : tuple of SensorFault
+        Sensor faults (bias, drift, stuck, dropout), applied in this order within each kind's stage.
 
     Examples
     --------
@@ -93,8 +258,12 @@ class Measurement:
     velocity: str = "measured"
     noise: Mapping[str, float] = field(default_factory=dict, hash=False)
     quantization: Mapping[str, float] = field(default_factory=dict, hash=False)
+    faults: tuple[SensorFault, ...] = ()
 
     def __post_init__(self) -> None:
+        object.__setattr__(
+            self, "faults", _faults_from_data(self.faults, "measurement.faults", SensorFault, _FAULT_KEYS)
+        )
         for name, v in (("seed", self.seed), ("delay_samples", self.delay_samples)):
             if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v < 0:
                 raise ScenarioError(f"measurement.{name}: expected a non-negative integer, got {v!r}")
@@ -119,6 +288,7 @@ class Measurement:
             and not self.quantization
             and self.velocity == "measured"
             and self.delay_samples == 0
+            and not self.faults
         )
 
     @property
@@ -154,6 +324,8 @@ class Measurement:
             out["noise"] = dict(self.noise)
         if self.quantization:
             out["quantization"] = dict(self.quantization)
+        if self.faults:
+            out["faults"] = [f.to_dict() for f in self.faults]
         return out
 
 
@@ -165,6 +337,8 @@ class Actuator:
     ----------
     u_max : float
         |u| limit, V (> 0; ``inf``: no limit).
+    faults : tuple of ActuatorFault
+        Loss-of-effectiveness windows.
 
     Examples
     --------
@@ -173,8 +347,12 @@ class Actuator:
     """
 
     u_max: float = math.inf
+    faults: tuple[ActuatorFault, ...] = ()
 
     def __post_init__(self) -> None:
+        object.__setattr__(
+            self, "faults", _faults_from_data(self.faults, "actuator.faults", ActuatorFault, ("kind", "t0", "t1", "value"))
+        )
         v = self.u_max
         if isinstance(v, bool) or not isinstance(v, (int, float)) or math.isnan(v) or v <= 0:
             raise ScenarioError(f"actuator.u_max: expected a number > 0 (V) or inf, got {v!r}")
@@ -185,9 +363,17 @@ class Actuator:
         """True if the voltage saturates."""
         return math.isfinite(self.u_max)
 
+    @property
+    def ideal(self) -> bool:
+        """True without a limit and without faults."""
+        return not self.limited and not self.faults
+
     def to_dict(self) -> dict[str, Any]:
         """The table in the TOML layout."""
-        return {"u_max": self.u_max}
+        out: dict[str, Any] = {"u_max": self.u_max}
+        if self.faults:
+            out["faults"] = [f.to_dict() for f in self.faults]
+        return out
 
 
 def measurement_from_data(data: Any, source: str) -> Measurement:
@@ -244,8 +430,8 @@ def actuator_from_data(data: Any, source: str) -> Actuator:
     if not isinstance(data, Mapping):
         raise ScenarioError(f"{source}: actuator: expected a table, got {type(data).__name__}")
     for k in data:
-        if k != "u_max":
-            raise ScenarioError(f"{source}: actuator.{k}: unknown key; valid: u_max")
+        if k not in ("u_max", "faults"):
+            raise ScenarioError(f"{source}: actuator.{k}: unknown key; valid: u_max, faults")
     try:
         return Actuator(**dict(data))
     except ScenarioError as exc:
