@@ -76,6 +76,13 @@ def table(n=400, seed=0, schemes=("implementable", "lqr")):
     return pa.table(cols)
 
 
+def one_scheme(passed, fault="none", **cols):
+    """A table of one scheme "a" whose runs all finished: ``passed`` per run and extra columns."""
+    n = len(passed)
+    base = {"run": np.arange(n), "scheme": ["a"] * n, "status": ["ok"] * n, "passed": passed, "fault": [fault] * n}
+    return pa.table(base | cols)
+
+
 CRITERIA = {"tracking": "theta_l_rms <= 0.1 rad", "not_lost": "|theta| <= 2 pi rad"}
 
 
@@ -147,9 +154,7 @@ def test_pass_probability_counts_and_intervals_equal_scipy():
 def test_exact_probability_on_a_known_count():
     n = 200
     passed = [i < 170 for i in range(n)]
-    t = pa.table(
-        {"run": list(range(n)), "scheme": ["a"] * n, "status": ["ok"] * n, "passed": passed, "fault": ["x"] * n}
-    )
+    t = one_scheme(passed, fault="x")
     p = pass_by_fault(t, "a")["x"]
     assert (p.n, p.passed, p.probability) == (200, 170, 0.85)
     assert p.interval == pytest.approx(scipy_wilson(170, 200), abs=1e-12)
@@ -159,16 +164,7 @@ def test_pass_by_bin_finds_the_breaking_range():
     n = 400
     q = np.random.default_rng(3).uniform(0.0, 1.0, n)
     passed = q < np.median(q)  # fails exactly on the upper half of the runs
-    t = pa.table(
-        {
-            "run": np.arange(n),
-            "scheme": ["a"] * n,
-            "status": ["ok"] * n,
-            "passed": passed,
-            "fault": ["none"] * n,
-            "q.x": q,
-        }
-    )
+    t = one_scheme(passed, **{"q.x": q})
     bins = pass_by_bin(t, "a", "q.x", bins=4)
     edges = np.quantile(q, [0, 0.25, 0.5, 0.75, 1.0])
     assert [b["low"] for b in bins] == pytest.approx(edges[:-1]) and bins[-1]["high"] == pytest.approx(q.max())
@@ -268,33 +264,18 @@ def test_spearman_ranks_lost_runs_as_worst():
 
 def test_all_nan_quantity_is_skipped_with_a_note():
     n = 10
-    t = pa.table(
-        {
-            "run": np.arange(n),
-            "scheme": ["a"] * n,
-            "status": ["ok"] * n,
-            "passed": [True] * n,
-            "fault": ["none"] * n,
+    t = one_scheme(
+        np.ones(n, bool),
+        **{
             "m.u_tv": np.arange(n, dtype=float),
-            "q.gone": [None] * n,
+            "q.gone": pa.array([None] * n, type=pa.float64()),  # null in Parquet
+            "q.nan": np.full(n, np.nan),
             "q.x": np.arange(n, dtype=float) ** 3,
         },
-        schema=pa.schema(
-            [
-                ("run", pa.int64()),
-                ("scheme", pa.string()),
-                ("status", pa.string()),
-                ("passed", pa.bool_()),
-                ("fault", pa.string()),
-                ("m.u_tv", pa.float64()),
-                ("q.gone", pa.float64()),
-                ("q.x", pa.float64()),
-            ]
-        ),
     )
     notes: list[str] = []
     assert sensitivity(t, "a", "u_tv", notes=notes) == {"x": pytest.approx(1.0)}
-    assert notes == ["q.gone: skipped, no value in any run (all NaN)"]
+    assert notes == ["q.gone: skipped, no value in any run (all NaN)", "q.nan: skipped, no value in any run (all NaN)"]
 
 
 def test_rbd_fast_s1_matches_the_analytic_sobol_indices():
@@ -303,18 +284,7 @@ def test_rbd_fast_s1_matches_the_analytic_sobol_indices():
     rng = np.random.default_rng(7)
     x1, x2 = rng.uniform(size=n), rng.uniform(size=n)
     # Y = 2 x1 + x2, x uniform and independent: Var = 4/12 + 1/12, S1 = 4/5 and 1/5
-    t = pa.table(
-        {
-            "run": np.arange(n),
-            "scheme": ["a"] * n,
-            "status": ["ok"] * n,
-            "passed": [True] * n,
-            "fault": ["none"] * n,
-            "m.u_tv": 2 * x1 + x2,
-            "q.x1": x1,
-            "q.x2": x2,
-        }
-    )
+    t = one_scheme(np.ones(n, bool), **{"m.u_tv": 2 * x1 + x2, "q.x1": x1, "q.x2": x2})
     s = sobol_indices(t, "a", "u_tv")
     assert s["x1"] == pytest.approx(0.8, abs=0.04)
     assert s["x2"] == pytest.approx(0.2, abs=0.04)

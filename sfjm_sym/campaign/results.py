@@ -850,37 +850,38 @@ def _breaks(d: Mapping[str, Any], metric: str) -> str:
     return "; ".join(parts) + "."
 
 
+def _per_quantity(schemes: Mapping[str, Any], entries: Any, cell: Any) -> list[str]:
+    """A markdown table quantity x scheme: ``entries(d)`` the scheme's quantity -> entry, ``cell(e)`` its text."""
+    qs = list(dict.fromkeys(q for d in schemes.values() for q in entries(d)))
+    if not qs:
+        return []
+    L = ["| quantity | " + " | ".join(schemes) + " |", "|---|" + "---|" * len(schemes)]
+    for q in qs:
+        cells = ["–" if q not in entries(d) else cell(entries(d)[q]) for d in schemes.values()]
+        L.append(f"| {q} | " + " | ".join(cells) + " |")
+    return [*L, ""]
+
+
 def _sensitivity_section(s: Mapping[str, Any]) -> list[str]:
     schemes = s["schemes"]
     L = ["## Sensitivity", "", f"Of `{s['main_metric']}`: " + SPEARMAN_METHOD + " (ρ, p-value).", ""]
-    qs = list(dict.fromkeys(q for d in schemes.values() for q in d["sensitivity"]["spearman"]))
-    if qs:
-        L += ["| quantity | " + " | ".join(schemes) + " |", "|---|" + "---|" * len(schemes)]
-        for q in qs:
-            cells = []
-            for d in schemes.values():
-                e = d["sensitivity"]["spearman"].get(q)
-                cells.append("–" if e is None else f"{e['rho']:+.2f} ({_pvalue(e['pvalue'])})")
-            L.append(f"| {q} | " + " | ".join(cells) + " |")
-        L.append("")
+    L += _per_quantity(
+        schemes, lambda d: d["sensitivity"]["spearman"], lambda e: f"{e['rho']:+.2f} ({_pvalue(e['pvalue'])})"
+    )
     for name, d in schemes.items():
         for q, why in d["sensitivity"]["skipped"].items():
             L.append(f"- {name}: {q} skipped ({why})")
-    if any("sobol" in d for d in schemes.values()):
-        first = next(d["sobol"] for d in schemes.values() if "sobol" in d)
-        L += ["", "Sobol': " + first["method"] + ".", ""]
-        sq = list(dict.fromkeys(q for d in schemes.values() for q in d["sobol"]["S1"]))
-        L += ["| quantity | " + " | ".join(schemes) + " |", "|---|" + "---|" * len(schemes)]
-        for q in sq:
-            cells = []
-            for d in schemes.values():
-                e = d["sobol"]["S1"].get(q)
-                cells.append("–" if e is None else f"{e['S1']:.2f} ± {_fmt(e['conf95'], '.2f')}")
-            L.append(f"| {q} | " + " | ".join(cells) + " |")
-        L.append("")
-        for name, d in schemes.items():
+    with_sobol = {name: d for name, d in schemes.items() if "sobol" in d}
+    if with_sobol:
+        L += ["", "Sobol': " + next(iter(with_sobol.values()))["sobol"]["method"] + ".", ""]
+        L += _per_quantity(
+            with_sobol, lambda d: d["sobol"]["S1"], lambda e: f"{e['S1']:.2f} ± {_fmt(e['conf95'], '.2f')}"
+        )
+        for name, d in with_sobol.items():
             if d["sobol"]["failed_runs_left_out"]:
                 L.append(f"- {name}: {d['sobol']['failed_runs_left_out']} lost/error runs left out of S1")
+            for q, why in d["sobol"]["skipped"].items():
+                L.append(f"- {name}: {q} skipped in S1 ({why})")
     L.append("")
     return L
 

@@ -13,7 +13,7 @@ columns and calls them.  Conventions shared by all of them:
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 from typing import Any
 
@@ -226,6 +226,33 @@ def rank_worst_last(values: ArrayLike, failed: ArrayLike) -> NDArray[np.float64]
     return v
 
 
+def _pairs(
+    y: ArrayLike, columns: Mapping[str, ArrayLike], need: int, what: str
+) -> Iterator[tuple[str, NDArray[np.float64], NDArray[np.float64], str | None]]:
+    """Per column: its name, the (x, y) pairs where both are finite, and why they cannot be used (or None).
+
+    Unusable: the column is NaN everywhere, fewer than ``need`` pairs, x or y constant over the pairs.
+    """
+    yv = np.asarray(y, dtype=float).ravel()
+    for name, col in columns.items():
+        x = np.asarray(col, dtype=float).ravel()
+        if x.shape != yv.shape:
+            raise ResultsError(f"column {name!r} has {x.size} values, the metric {yv.size}")
+        ok = np.isfinite(x) & np.isfinite(yv)
+        xs, ys = x[ok], yv[ok]
+        n = xs.size
+        why = None
+        if not np.any(np.isfinite(x)):
+            why = "no value in any run (all NaN)"
+        elif n < need:
+            why = f"only {n} run(s) where it and the metric are defined ({what} needs {need})"
+        elif np.ptp(xs) == 0.0:
+            why = f"constant ({xs[0]:.6g}) over the {n} runs where it and the metric are defined"
+        elif np.ptp(ys) == 0.0:
+            why = f"the metric is constant over the {n} runs where this quantity is defined"
+        yield name, xs, ys, why
+
+
 @dataclass(frozen=True)
 class Spearman:
     """Spearman rank correlation of a metric with one sampled quantity.
@@ -268,26 +295,14 @@ def spearman_each(y: ArrayLike, columns: Mapping[str, ArrayLike]) -> tuple[dict[
     >>> res["a"].rho, skipped["c"]
     (1.0, 'constant (7) over the 4 runs where it and the metric are defined')
     """
-    yv = np.asarray(y, dtype=float).ravel()
     out: dict[str, Spearman] = {}
     skipped: dict[str, str] = {}
-    for name, col in columns.items():
-        x = np.asarray(col, dtype=float).ravel()
-        if x.shape != yv.shape:
-            raise ResultsError(f"column {name!r} has {x.size} values, the metric {yv.size}")
-        ok = np.isfinite(x) & np.isfinite(yv)
-        n = int(np.count_nonzero(ok))
-        if not np.any(np.isfinite(x)):
-            skipped[name] = "no value in any run (all NaN)"
-        elif n < MIN_PAIRS:
-            skipped[name] = f"only {n} run(s) where it and the metric are defined (need {MIN_PAIRS})"
-        elif np.ptp(x[ok]) == 0.0:
-            skipped[name] = f"constant ({x[ok][0]:.6g}) over the {n} runs where it and the metric are defined"
-        elif np.ptp(yv[ok]) == 0.0:
-            skipped[name] = f"the metric is constant over the {n} runs where this quantity is defined"
+    for name, xs, ys, why in _pairs(y, columns, MIN_PAIRS, "a rank correlation"):
+        if why:
+            skipped[name] = why
         else:
-            res = spearmanr(x[ok], yv[ok])
-            out[name] = Spearman(float(res.statistic), float(res.pvalue), n)
+            res = spearmanr(xs, ys)
+            out[name] = Spearman(float(res.statistic), float(res.pvalue), xs.size)
     return out, skipped
 
 
@@ -348,32 +363,17 @@ def rbd_fast_s1(
             "SALib is not installed (needed for Sobol' indices): pip install 'sfjm-sym[sensitivity]'"
             " (or 'sfjm-sym[all]')"
         ) from None
-    yv = np.asarray(y, dtype=float).ravel()
     out: dict[str, tuple[float, float, int]] = {}
     skipped: dict[str, str] = {}
-    for name, col in columns.items():
-        x = np.asarray(col, dtype=float).ravel()
-        if x.shape != yv.shape:
-            raise ResultsError(f"column {name!r} has {x.size} values, the metric {yv.size}")
-        ok = np.isfinite(x) & np.isfinite(yv)
-        n = int(np.count_nonzero(ok))
-        if n <= 4 * harmonics:
-            skipped[name] = (
-                f"only {n} run(s) with finite values (RBD-FAST with M = {harmonics} needs > {4 * harmonics})"
-            )
-            continue
-        xs, ys = x[ok], yv[ok]
-        if np.ptp(xs) == 0.0:
-            skipped[name] = f"constant ({xs[0]:.6g}) over the {n} runs used"
-            continue
-        if np.ptp(ys) == 0.0:
-            skipped[name] = f"the output is constant over the {n} runs used"
+    for name, xs, ys, why in _pairs(y, columns, 4 * harmonics + 1, f"RBD-FAST with M = {harmonics}"):
+        if why:
+            skipped[name] = why
             continue
         problem = {"num_vars": 1, "names": [name], "bounds": [[float(xs.min()), float(xs.max())]]}
         si = rbd_fast.analyze(
             problem, xs[:, None], ys, M=harmonics, num_resamples=resamples, seed=seed, print_to_console=False
         )
-        out[name] = (float(si["S1"][0]), float(si["S1_conf"][0]), n)
+        out[name] = (float(si["S1"][0]), float(si["S1_conf"][0]), xs.size)
     return out, skipped
 
 
