@@ -19,6 +19,9 @@ from sfjm_sym.core.layout import X, find
 
 __all__ = ["metric_label", "plot_ecdf", "plot_histogram", "plot_pass_probability"]
 
+#: most points drawn per ECDF curve
+ECDF_POINTS = 4000
+
 #: metric name suffix -> label template ({s}: symbol, {e}: " error" for a state, whose metrics are
 #: of the tracking error) and unit suffix; longest suffix first
 _SUFFIXES = (
@@ -160,6 +163,9 @@ def plot_ecdf(
         if n == 0:
             continue
         y = np.arange(1, v.size + 1) / n
+        if v.size > ECDF_POINTS:  # thin a large campaign's curve: the drawn steps are within 1/ECDF_POINTS
+            keep = np.unique(np.linspace(0, v.size - 1, ECDF_POINTS).astype(np.int64))
+            v, y = v[keep], y[keep]
         tail = f", {nfail} lost/error" if nfail else ""
         if v.size:
             ax.step(np.r_[v[0], v], np.r_[0.0, y], where="post", lw=1.2, label=f"{scheme} ({n} runs{tail})")
