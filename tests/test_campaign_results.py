@@ -376,13 +376,17 @@ def test_write_results_files(tmp_path):
     # the lost runs come first among the worst runs, their metric is null (NaN in the table)
     assert d["worst_runs"][0]["status"] == "lost" and d["worst_runs"][0]["value"] is None
     assert d["most_sensitive"] == "a41_rel" and d["by_bin"]["quantity"] == "a41_rel"
+    # the same bins for both schemes (quantiles over the runs), and lqr, lost above a41_rel = 0.9, fails the top one
+    bins = {name: [(b["low"], b["high"]) for b in s["schemes"][name]["by_bin"]["bins"]] for name in s["schemes"]}
+    assert bins["lqr"] == bins["implementable"] and len(bins["lqr"]) == 4
+    assert d["by_bin"]["bins"][-1]["passed"] == 0 and d["by_bin"]["bins"][0]["passed"] > 0
     assert d["sobol"]["failed_runs_left_out"] == d["status"]["lost"] > 0
     assert s["schemes"]["implementable"]["sobol"]["S1"]["a41_rel"]["S1"] > 0.8
     # figures: written, PNG, linked from the report
     names = sorted(p.name for p in (tmp_path / "figures").iterdir())
     assert names == sorted(
         [f"{k}_{m}.png" for k in ("ecdf", "hist") for m in ("theta_l_rms", "u_tv", "theta_l_rms_after_fault")]
-        + ["pass_probability.png"]
+        + ["pass_probability.png", "pass_by_a41_rel.png"]
     )
     for f in s["figures"]:
         data = (tmp_path / f).read_bytes()

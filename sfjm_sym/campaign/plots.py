@@ -298,4 +298,4 @@ def plot_pass_probability(
     ax.set_xlabel(what)
     ax.set_ylabel("pass probability [1]")
     conf = next((p.confidence for ps in data.values() for p in ps), 0.95)
-    return _finish(plt, fig, ax, f"{campaign}: pass probability with {conf * 100:g} % Wilson intervals", path)
+    return _finish(plt, fig, ax, f"{campaign}: pass probability by {what}, {conf * 100:g} % Wilson intervals", path)

@@ -29,7 +29,7 @@ import math
 import re
 from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any, TypeAlias
 
 import numpy as np
 
@@ -45,6 +45,9 @@ from sfjm_sym.campaign.stats import (
     wilson_interval,
 )
 
+if TYPE_CHECKING:
+    import pyarrow as pa
+
 __all__ = [
     "ResultsError",
     "Runs",
@@ -59,6 +62,9 @@ __all__ = [
     "worst_runs",
     "write_results",
 ]
+
+#: the per-run table: a pyarrow.Table, a mapping of column name to values, or an already checked :class:`Runs`
+Table: TypeAlias = "pa.Table | Mapping[str, Any] | Runs"
 
 STATUSES = ("ok", "lost", "error")
 CONFIDENCE = 0.95
@@ -99,7 +105,7 @@ class Runs:
     (('a',), ('theta_l_rms',), 2)
     """
 
-    def __init__(self, table: Any) -> None:
+    def __init__(self, table: pa.Table | Mapping[str, Any]) -> None:
         cols = _columns(table)
         for name in ("run", "scheme", "status", "passed", "fault"):
             if name not in cols:
@@ -124,6 +130,8 @@ class Runs:
         if len(pairs) != self.n:
             raise ResultsError(f"the per-run table has {self.n - len(pairs)} duplicate (run, scheme) row(s)")
         self.failed = self.status != "ok"
+        #: row index of the first row of each run (its sampled quantities and fault, shared by the schemes)
+        self.first = np.unique(self.run, return_index=True)[1]
         self.schemes = tuple(dict.fromkeys(self.scheme.tolist()))
         self.metrics = tuple(self.metric)
         self.quantities = tuple(self.quantity)
@@ -233,7 +241,7 @@ def _floats(v: np.ndarray, name: str) -> np.ndarray:
         raise ResultsError(f"column {name!r} must hold numbers (NaN or null allowed), got dtype {v.dtype}") from None
 
 
-def _runs(table: Any) -> Runs:
+def _runs(table: Table) -> Runs:
     return table if isinstance(table, Runs) else Runs(table)
 
 
@@ -252,7 +260,7 @@ def _worst_order(r: Runs, scheme: str, metric: str) -> np.ndarray:
     return idx[np.lexsort((r.run[idx], key, nan, ~r.failed[idx]))]
 
 
-def worst_runs(table: Any, scheme: str, metric: str, k: int) -> list[int]:
+def worst_runs(table: Table, scheme: str, metric: str, k: int) -> list[int]:
     """Run indices of the ``k`` worst runs of ``scheme`` by ``metric``.
 
     Lost and error runs come first, then the finished runs by descending metric; finished runs whose
@@ -297,7 +305,7 @@ def _ranked(r: Runs, scheme: str, metric: str) -> tuple[np.ndarray, np.ndarray]:
     return rows, rank_worst_last(r.metric_values(metric)[rows], r.failed[rows])
 
 
-def sensitivity(table: Any, scheme: str, metric: str, *, notes: list[str] | None = None) -> dict[str, float]:
+def sensitivity(table: Table, scheme: str, metric: str, *, notes: list[str] | None = None) -> dict[str, float]:
     """Spearman rank correlation of ``metric`` with each sampled quantity ``q.*``, over the runs of ``scheme``.
 
     Each correlation uses the runs where the quantity is defined (not NaN) and the metric is defined
@@ -342,7 +350,7 @@ def _spearman(r: Runs, scheme: str, metric: str) -> tuple[dict[str, Any], dict[s
 
 
 def sobol_indices(
-    table: Any, scheme: str, metric: str, *, harmonics: int = 10, notes: list[str] | None = None
+    table: Table, scheme: str, metric: str, *, harmonics: int = 10, notes: list[str] | None = None
 ) -> dict[str, float]:
     """First-order Sobol' index S1 of ``metric`` to each sampled quantity, estimated by RBD-FAST (SALib).
 
@@ -400,7 +408,7 @@ def _sobol(r: Runs, scheme: str, metric: str, harmonics: int) -> tuple[dict[str,
     return res, skipped, int(np.count_nonzero(r.failed[rows]))
 
 
-def status_counts(table: Any, scheme: str) -> dict[str, int]:
+def status_counts(table: Table, scheme: str) -> dict[str, int]:
     """Number of runs of ``scheme`` per status (``ok``, ``lost``, ``error``; zeros included).
 
     Parameters
@@ -426,7 +434,7 @@ def status_counts(table: Any, scheme: str) -> dict[str, int]:
     return {s: int(np.count_nonzero(st == s)) for s in STATUSES}
 
 
-def pass_by_fault(table: Any, scheme: str, confidence: float = CONFIDENCE) -> dict[str, Proportion]:
+def pass_by_fault(table: Table, scheme: str, confidence: float = CONFIDENCE) -> dict[str, Proportion]:
     """Pass probability of ``scheme`` per fault kind, with Wilson intervals.
 
     Parameters
@@ -457,11 +465,12 @@ def pass_by_fault(table: Any, scheme: str, confidence: float = CONFIDENCE) -> di
 
 
 def pass_by_bin(
-    table: Any, scheme: str, quantity: str, bins: int = BINS, confidence: float = CONFIDENCE
+    table: Table, scheme: str, quantity: str, bins: int = BINS, confidence: float = CONFIDENCE
 ) -> list[dict[str, Any]]:
     """Pass probability of ``scheme`` in each quantile bin of one sampled quantity.
 
-    Runs where the quantity is NaN (not applicable) are in no bin.
+    The bins are quantiles of the quantity over all runs of the campaign (one value per run), so every
+    scheme gets the same bins; runs where the quantity is NaN (not applicable) are in no bin.
 
     Parameters
     ----------
@@ -498,7 +507,7 @@ def pass_by_bin(
     name = quantity.removeprefix("q.")
     if name not in r.quantity:
         raise ResultsError(f"no quantity {quantity!r} in the table; quantities: {', '.join(r.quantities) or 'none'}")
-    edges, which = quantile_bins(r.quantity[name][rows], bins)
+    edges, which = quantile_bins(r.quantity[name][rows], bins, of=r.quantity[name][r.first])
     passed = r.passed[rows]
     return [
         {"low": float(edges[b]), "high": float(edges[b + 1]), "pass": proportion(passed[which == b], confidence)}
@@ -610,7 +619,7 @@ def _scheme_summary(
 
 
 def summarize(
-    table: Any,
+    table: Table,
     *,
     spec_name: str,
     main_metric: str,
@@ -672,7 +681,7 @@ def summarize(
         )
     rules = {c: criteria.get(c, f"c.{c}") for c in [*criteria, *(c for c in r.criteria if c not in criteria)]}
     worst = _k(worst)
-    first = np.unique(r.run, return_index=True)[1]
+    first = r.first
     kinds, counts = np.unique(r.fault[first].astype(str), return_counts=True)
     summary = {
         "campaign": spec_name,
@@ -886,9 +895,14 @@ def _sensitivity_section(s: Mapping[str, Any]) -> list[str]:
     return L
 
 
+def _file_part(name: str) -> str:
+    """``name`` with every character other than letters, digits, ``.``, ``_`` and ``-`` replaced by ``_``."""
+    return re.sub(r"[^A-Za-z0-9._-]", "_", name)
+
+
 def write_results(
     out: Path,
-    table: Any,
+    table: Table,
     *,
     spec_name: str,
     main_metric: str,
@@ -900,7 +914,8 @@ def write_results(
 
     Figures: ``figures/ecdf_<metric>.png`` and ``figures/hist_<metric>.png`` for every metric (schemes
     overlaid, pass thresholds of the criteria drawn), ``figures/pass_probability.png`` (per scheme, overall
-    and per fault kind, Wilson error bars).
+    and per fault kind, Wilson error bars) and ``figures/pass_by_<quantity>.png`` (per quantile bin of each
+    scheme's most sensitive quantity).
 
     Parameters
     ----------
@@ -956,14 +971,21 @@ def write_results(
     for m in r.metrics:
         data = {s: (r.metric[m][rows], r.failed[rows]) for s, rows in masks.items()}
         marks = _thresholds(summary["criteria"], m)
-        figures.append(plots.plot_ecdf(fig_dir / f"ecdf_{m}.png", data, m, spec_name, marks))
-        figures.append(plots.plot_histogram(fig_dir / f"hist_{m}.png", data, m, spec_name, marks))
+        figures.append(plots.plot_ecdf(fig_dir / f"ecdf_{_file_part(m)}.png", data, m, spec_name, marks))
+        figures.append(plots.plot_histogram(fig_dir / f"hist_{_file_part(m)}.png", data, m, spec_name, marks))
     kinds = list(summary["fault_kinds"])
-    props = {}
+    props: dict[str, list[Proportion]] = {}
     for s, rows in masks.items():
         per_kind = pass_by_fault(r, s)
         props[s] = [proportion(r.passed[rows], CONFIDENCE), *(per_kind.get(k, proportion([])) for k in kinds)]
     figures.append(plots.plot_pass_probability(fig_dir / "pass_probability.png", ["all", *kinds], props, spec_name))
+    for q in dict.fromkeys(d["most_sensitive"] for d in summary["schemes"].values() if d["most_sensitive"]):
+        per_bin = {s: pass_by_bin(r, s, q) for s in schemes}
+        first = next(iter(per_bin.values()))
+        labels = [f"[{b['low']:.3g}, {b['high']:.3g}]" for b in first]
+        bin_props = {s: [b["pass"] for b in bins] for s, bins in per_bin.items()}
+        path = fig_dir / f"pass_by_{_file_part(q)}.png"
+        figures.append(plots.plot_pass_probability(path, labels, bin_props, spec_name, what=f"{q} (quantile bins)"))
     summary["figures"] = [p.relative_to(out).as_posix() for p in figures]
     (out / "summary.json").write_text(json.dumps(summary, indent=2, allow_nan=False) + "\n")
     (out / "report.md").write_text(render_report(summary))

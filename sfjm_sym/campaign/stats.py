@@ -377,22 +377,27 @@ def rbd_fast_s1(
     return out, skipped
 
 
-def quantile_bins(x: ArrayLike, bins: int = 4) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
-    """Edges of ``bins`` equal-count bins of the finite values of ``x`` and the bin of each value.
+def quantile_bins(
+    x: ArrayLike, bins: int = 4, of: ArrayLike | None = None
+) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
+    """Edges of ``bins`` equal-count bins of the finite values of ``of`` (default ``x``) and the bin of each ``x``.
 
     Parameters
     ----------
     x : array_like of float
-        Values (NaN: no bin).
+        Values to put in bins (NaN: no bin; values outside the edges go to the first or last bin).
     bins : int
-        Number of quantile bins asked (fewer when ``x`` has fewer distinct values; default 4).
+        Number of quantile bins asked (fewer when the values have fewer distinct quantiles; default 4).
+    of : array_like of float, optional
+        The values whose quantiles are the edges (e.g. one value per run when ``x`` has a row per run and
+        scheme); default ``x``.
 
     Returns
     -------
     edges : numpy.ndarray
-        Increasing bin edges (``len(edges) - 1`` bins, the last one closed).
+        Increasing bin edges (``len(edges) - 1`` bins, the last one closed; empty without a finite value).
     which : numpy.ndarray
-        Bin index per value, -1 for NaN.
+        Bin index per value of ``x``, -1 for NaN.
 
     Examples
     --------
@@ -404,13 +409,14 @@ def quantile_bins(x: ArrayLike, bins: int = 4) -> tuple[NDArray[np.float64], NDA
     if nb < 1:
         raise ResultsError(f"bins must be >= 1, got {bins}")
     v = np.asarray(x, dtype=float).ravel()
+    ref = v if of is None else np.asarray(of, dtype=float).ravel()
+    ref = ref[np.isfinite(ref)]
     ok = np.isfinite(v)
     which = np.full(v.shape, -1, dtype=np.int64)
-    if not np.any(ok):
+    if not ref.size:
         return np.zeros(0), which
-    edges = np.unique(np.quantile(v[ok], np.linspace(0.0, 1.0, nb + 1)))
+    edges = np.unique(np.quantile(ref, np.linspace(0.0, 1.0, nb + 1)))
     if edges.size == 1:
-        which[ok] = 0
-        return np.array([edges[0], edges[0]]), which
+        edges = np.array([edges[0], edges[0]])
     which[ok] = np.clip(np.searchsorted(edges, v[ok], side="right") - 1, 0, edges.size - 2)
     return edges, which
