@@ -312,6 +312,10 @@ def _minimal(**over):
         (lambda: pa.table({"run": [0], "scheme": ["a"]}), "the per-run table has no column 'status'"),
         (lambda: _minimal(status=["ok", "crashed"]), "column 'status' has 'crashed'; valid: ok, lost, error"),
         (lambda: _minimal(run=[1, 1]), "1 duplicate \\(run, scheme\\) row"),
+        (
+            lambda: _minimal(status=["ok", "lost"], passed=[True, True]),
+            "row 1 \\(run 1, scheme 'a'\\) has status 'lost' and passed true; a lost or error run cannot pass",
+        ),
         (lambda: _minimal(passed=[True, None]), "column 'passed' must hold booleans without nulls, got None in row 1"),
         (lambda: _minimal(run=[0.0, 1.0]), "column 'run' must hold integers"),
         (lambda: _minimal(**{"m.u_tv": ["a", "b"]}), "column 'm.u_tv' must hold numbers"),
@@ -429,3 +433,15 @@ def test_docstring_examples_run(mod):
 def test_results_module_exports_are_documented():
     for name in results.__all__:
         assert getattr(results, name).__doc__, name
+
+
+def test_report_says_when_the_largest_correlation_is_not_significant():
+    rng = np.random.default_rng(11)
+    n = 60
+    y, q = rng.uniform(size=n), rng.uniform(size=n)
+    t = one_scheme(y < 0.5, **{"m.u_tv": y, "q.x": q})
+    s = summarize(t, spec_name="noise", main_metric="u_tv", criteria={}, schemes=["a"])
+    p = spearmanr(q, y).pvalue
+    assert s["schemes"]["a"]["sensitivity"]["spearman"]["x"]["pvalue"] == pytest.approx(p, rel=1e-12)
+    md = results.render_report(s)
+    assert p >= 0.05 and "u_tv is most sensitive to x (Spearman ρ = " in md and "not significant at 5 %" in md

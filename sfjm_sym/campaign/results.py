@@ -130,6 +130,13 @@ class Runs:
         if len(pairs) != self.n:
             raise ResultsError(f"the per-run table has {self.n - len(pairs)} duplicate (run, scheme) row(s)")
         self.failed = self.status != "ok"
+        bad_pass = np.flatnonzero(self.failed & self.passed)
+        if bad_pass.size:
+            i = int(bad_pass[0])
+            raise ResultsError(
+                f"row {i} (run {self.run[i]}, scheme {self.scheme[i]!r}) has status {self.status[i]!r} and passed "
+                "true; a lost or error run cannot pass"
+            )
         #: row index of the first row of each run (its sampled quantities and fault, shared by the schemes)
         self.first = np.unique(self.run, return_index=True)[1]
         self.schemes = tuple(dict.fromkeys(self.scheme.tolist()))
@@ -849,9 +856,11 @@ def _breaks(d: Mapping[str, Any], metric: str) -> str:
     bb = d["by_bin"]
     if bb and bb["bins"]:
         low = min(bb["bins"], key=lambda b: b["pass_probability"] if b["pass_probability"] is not None else 2.0)
-        rho = d["sensitivity"]["spearman"][bb["quantity"]]["rho"]
+        e = d["sensitivity"]["spearman"][bb["quantity"]]
+        weak = "" if e["pvalue"] is not None and e["pvalue"] < 0.05 else ", not significant at 5 %"
         parts.append(
-            f"{metric} is most sensitive to {bb['quantity']} (Spearman ρ = {rho:+.2f}); pass probability per "
+            f"{metric} is most sensitive to {bb['quantity']} (Spearman ρ = {e['rho']:+.2f}, {_pvalue(e['pvalue'])}"
+            f"{weak}); pass probability per "
             f"quantile bin (equal run counts): "
             + ", ".join(f"[{_fmt(b['low'], '.4g')}, {_fmt(b['high'], '.4g')}] {_ptext(b)}" for b in bb["bins"])
             + f"; lowest in [{_fmt(low['low'], '.4g')}, {_fmt(low['high'], '.4g')}]"
