@@ -445,3 +445,39 @@ def test_report_says_when_the_largest_correlation_is_not_significant():
     assert s["schemes"]["a"]["sensitivity"]["spearman"]["x"]["pvalue"] == pytest.approx(p, rel=1e-12)
     md = results.render_report(s)
     assert p >= 0.05 and "u_tv is most sensitive to x (Spearman ρ = " in md and "not significant at 5 %" in md
+
+
+def test_a_scheme_that_never_finishes(tmp_path):
+    n = 30
+    rng = np.random.default_rng(5)
+    q = rng.uniform(size=n)
+    cols = {
+        "run": np.r_[np.arange(n), np.arange(n)],
+        "scheme": ["good"] * n + ["bad"] * n,
+        "status": ["ok"] * n + ["lost"] * (n - 1) + ["error"],
+        "passed": np.r_[np.ones(n, bool), np.zeros(n, bool)],
+        "reason": [""] * n + ["theta_l left the workspace"] * (n - 1) + ["integration failed"],
+        "fault": ["none"] * (2 * n),
+        "m.theta_l_rms": np.r_[q, np.full(n, np.nan)],
+        "q.x": np.r_[q, q],
+    }
+    s = write_results(
+        tmp_path, pa.table(cols), spec_name="edge", main_metric="theta_l_rms", criteria={}, schemes=["good", "bad"]
+    )
+    bad = _no_nan((tmp_path / "summary.json").read_text())["schemes"]["bad"]
+    assert bad["status"] == {"ok": 0, "lost": n - 1, "error": 1}
+    assert bad["pass_probability"] == 0.0 and bad["wilson"] == pytest.approx(scipy_wilson(0, n), abs=1e-12)
+    assert bad["sensitivity"]["spearman"] == {} and bad["most_sensitive"] is None
+    assert bad["metrics"]["theta_l_rms"] == {
+        "finite": 0,
+        "failed": n,
+        "median": None,
+        "p90": None,
+        "p99": None,
+        "max": None,
+    }
+    assert [w["run"] for w in bad["worst_runs"]] == [0, 1, 2, 3, 4]  # all failed, no value: by run index
+    assert s["schemes"]["good"]["most_sensitive"] == "x"
+    md = (tmp_path / "report.md").read_text()
+    assert "| bad | 30 | 0 | 0.00 [0.00, 0.11] | 0 | 29 | 1 |" in md and "nan" not in md.lower()
+    assert all((tmp_path / f).stat().st_size > 0 for f in s["figures"])
