@@ -151,24 +151,6 @@ class Proportion:
             "wilson": None if self.interval is None else list(self.interval),
         }
 
-    def text(self) -> str:
-        """``"0.85 [0.78, 0.90] (170/200)"`` (``"– (0 runs)"`` for an empty group).
-
-        Returns
-        -------
-        str
-            Probability, interval and counts, for a report table.
-
-        Examples
-        --------
-        >>> proportion([True, True, False, True]).text()
-        '0.75 [0.30, 0.95] (3/4)'
-        """
-        if self.probability is None or self.interval is None:
-            return "– (0 runs)"
-        lo, hi = self.interval
-        return f"{self.probability:.2f} [{lo:.2f}, {hi:.2f}] ({self.passed}/{self.n})"
-
 
 def proportion(passed: ArrayLike, confidence: float = 0.95) -> Proportion:
     """The pass probability of a group of runs with its Wilson interval.
