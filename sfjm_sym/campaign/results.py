@@ -219,13 +219,15 @@ def _ints(v: np.ndarray, name: str) -> np.ndarray:
 
 
 def _strings(v: np.ndarray, name: str, null: str | None = None) -> np.ndarray:
+    """Object array of str; equal strings share one object (a million rows of a few schemes stay small)."""
     out = np.empty(len(v), dtype=object)
+    shared: dict[str, str] = {}
     for i, s in enumerate(v.tolist()):
         if s is None and null is not None:
             s = null
         if not isinstance(s, str):
             raise ResultsError(f"column {name!r} must hold strings, got {s!r} in row {i}")
-        out[i] = s
+        out[i] = shared.setdefault(s, s)
     return out
 
 
