@@ -36,6 +36,7 @@ from fmpy.fmi2 import (  # noqa: E402
 from fmpy.fmi3 import FMU3Model  # noqa: E402
 from fmpy.validation import validate_fmu  # noqa: E402
 
+import sfjm_sym  # noqa: E402
 from sfjm_codegen.build import default_out  # noqa: E402
 from sfjm_codegen.fmu.build import build_all, build_fmus  # noqa: E402
 from sfjm_codegen.fmu.switches import check_against_registry, switch_table  # noqa: E402
@@ -45,7 +46,18 @@ from sfjm_sym.embedded.sil_reference import sampled_closed_loop  # noqa: E402
 from sfjm_sym.model.plant import EXO_NAMES, STATE_NAMES, default_model  # noqa: E402
 
 DEFAULT_SOURCES = default_out("fmu", "tests")
-NAMES = ("sfjm_plant", "sfjm_controller", "sfjm_closed_loop", "sfjm_plant_me", "sfjm_reference")
+NAMES = (
+    "sfjm_plant",
+    "sfjm_plant_fmi3",
+    "sfjm_plant_me",
+    "sfjm_plant_me_fmi2",
+    "sfjm_controller",
+    "sfjm_controller_fmi3",
+    "sfjm_closed_loop",
+    "sfjm_closed_loop_fmi3",
+    "sfjm_reference",
+    "sfjm_reference_fmi3",
+)
 T_END = 20.0
 
 
@@ -96,12 +108,23 @@ def test_model_description_content(built, name):
         if v.unit is not None:
             assert v.unit in units
     states = [v for v in md.modelVariables if v.name in STATE_NAMES]
-    if name not in ("sfjm_controller", "sfjm_reference"):
+    if not name.startswith(("sfjm_controller", "sfjm_reference")):
         assert len(states) == 4 and all(v.initial == "exact" and v.start is not None for v in states)
     params = [v for v in md.modelVariables if v.causality == "parameter"]
-    assert (params or name == "sfjm_reference") and all(v.start is not None for v in params)
+    assert (params or name.startswith("sfjm_reference")) and all(v.start is not None for v in params)
     iface = md.coSimulation or md.modelExchange
-    assert not iface.providesDirectionalDerivative  # fmpy's name for both FMI versions
+    with zipfile.ZipFile(built[name]) as zf:
+        xml = zf.read("modelDescription.xml").decode()
+    dd = 'providesDirectionalDerivative="true"' in xml or 'providesDirectionalDerivatives="true"' in xml
+    assert dd == (md.modelExchange is not None)
+    assert iface.canGetAndSetFMUstate and iface.canSerializeFMUstate
+    assert md.version == sfjm_sym.__version__ and md.author and md.license and "sfjm-sym" in md.generationTool
+    assert md.generationDateAndTime is None  # byte-reproducible: no wall-clock date
+    assert md.defaultExperiment.tolerance is not None
+    angles = [v for v in md.modelVariables if v.unit == "rad"]
+    assert all(v.displayUnit == "deg" for v in angles)
+    rad = next((u for u in md.unitDefinitions if u.name == "rad"), None)
+    assert rad is None or [(d.name, d.factor) for d in rad.displayUnits] == [("deg", 180 / np.pi)]
     with zipfile.ZipFile(built[name]) as zf:
         assert "sources/buildDescription.xml" in zf.namelist()
 
@@ -132,7 +155,8 @@ def test_only_fmi_symbols_exported(built, name, tmp_path):
     (lib,) = list((tmp_path / "binaries").rglob("*.so"))
     out = subprocess.run([nm, "-D", "--defined-only", str(lib)], capture_output=True, text=True, check=True).stdout
     syms = [line.split()[-1] for line in out.splitlines() if line.strip()]
-    assert syms and all(s.startswith("fmi2" if name != "sfjm_plant_me" else "fmi3") for s in syms), syms
+    prefix = "fmi3" if read_model_description(str(built[name])).fmiVersion == "3.0" else "fmi2"
+    assert syms and all(s.startswith(prefix) for s in syms), syms
 
 
 @pytest.mark.parametrize("name", NAMES)
@@ -155,11 +179,11 @@ def test_rebuild_from_sources_with_fmpy_build(built, name, tmp_path):
     create_zip_archive(rebuilt, unzip)
     assert validate_fmu(str(rebuilt)) == []
     kw = dict(stop_time=0.5, output_interval=0.01)
-    if name == "sfjm_plant_me":
+    if name.startswith("sfjm_plant_me"):
         kw |= dict(fmi_type="ModelExchange", relative_tolerance=1e-8)
     a, b = simulate_fmu(str(built[name]), **kw), simulate_fmu(str(rebuilt), **kw)
     for n in a.dtype.names:
-        np.testing.assert_allclose(a[n], b[n], rtol=0, atol=1e-12 if name == "sfjm_plant_me" else 0.0)
+        np.testing.assert_allclose(a[n], b[n], rtol=0, atol=1e-12 if name.startswith("sfjm_plant_me") else 0.0)
 
 
 # ------------------------------------------------------------------ errors: status + message, no crash
@@ -194,7 +218,7 @@ def test_fmi2_bad_value_reference(built, name):
 def test_fmi2_illegal_call_order(built, name):
     log = Log()
     fmu, vr = _cs(built[name], log)
-    param = next(n for n in vr if n.startswith("switch_") or n.endswith("_start"))
+    param = next(n for n in vr if n.startswith("switch_") or n.endswith("_start"))  # fixed parameters
     checks = [
         (lambda: fmu.doStep(0.0, 0.001), "fmi2DoStep: illegal call sequence"),
         (lambda: fmu.getReal([1]), "fmi2GetReal: illegal call sequence"),
@@ -210,10 +234,12 @@ def test_fmi2_illegal_call_order(built, name):
     later = [
         (lambda: fmu.setReal([vr[param]], [1.0]), "cannot be set in state StepComplete"),
         (lambda: fmu.enterInitializationMode(), "illegal call sequence"),
-        (lambda: fmu.doStep(0.0, 0.0015), "not a positive multiple"),
         (lambda: fmu.doStep(0.5, 0.001), "differs from the FMU time"),
-        (lambda: fmu.getFMUstate(), "not supported"),
+        (lambda: fmu.doStep(0.0, -0.001), "must be > 0"),
+        (lambda: fmu.setFMUstate(ctypes.c_void_p(0)), "NULL FMU state"),
     ]
+    if name == "sfjm_closed_loop":  # whole samples only (canHandleVariableCommunicationStepSize = false)
+        later.append((lambda: fmu.doStep(0.0, 0.0015), "not a positive multiple"))
     for call, msg in later:
         with pytest.raises(FMICallException) as e:
             call()
@@ -265,9 +291,9 @@ def test_fmi3_bad_value_reference_and_call_order(built):
         (lambda: fmu.setFloat64([9999], [0.0]), "unknown value reference 9999"),
         (lambda: fmu.getBoolean([vr["theta_m"]]), "another type"),
         (lambda: fmu.getInt32([1]), "no variables of this type"),
-        (lambda: fmu.setFloat64([vr["a31"]], [1.0]), "cannot be set in state EventMode"),
+        (lambda: fmu.setFloat64([vr["switch_u_f_1"]], [1.0]), "cannot be set in state EventMode"),
         (lambda: fmu.setFloat64([vr["theta_m"]], [float("nan")]), "cannot be set"),
-        (lambda: fmu.getDirectionalDerivative([vr["der(theta_m)"]], [vr["theta_m"]], [1.0]), "not supported"),
+        (lambda: fmu.getDirectionalDerivative([vr["der(theta_m)"]], [vr["a31"]], [1.0]), "not a state or an input"),
         (lambda: fmu.getContinuousStates((ctypes.c_double * 3)(), 3), "expected 4 states"),
     ]:
         n0 = len(log.errors())

@@ -26,6 +26,7 @@ functions at t_k = k·dt behind the scenario's sensor chain and actuator limit, 
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import Any
 
 import casadi as cs
 
@@ -43,7 +44,9 @@ __all__ = [
     "closed_loop_sample",
     "controller_delta_function",
     "controller_init_function",
+    "controller_step_expr",
     "controller_step_function",
+    "plant_rk4_expr",
     "plant_step_function",
 ]
 
@@ -73,10 +76,43 @@ def _controller_parts(scheme: ImplementableScheme, dt: float, method: str):
     return t, z, y, r, u, dz
 
 
+def controller_step_expr(
+    scheme: ImplementableScheme, dt: float = 1e-3, method: str = "rk2"
+) -> tuple[cs.SX, cs.SX, cs.SX, cs.SX, cs.SX, cs.SX]:
+    """The symbols and expressions of ``sfjm_ctrl_step``: ``(t, z, y, r, u, z_next)``.
+
+    For a scheme whose configuration holds SX symbols (e.g. tunable gains of an FMU), the expressions
+    depend on those symbols as well; ``controller_step_function`` is ``Function([t, z, y, r], [u, z_next])``.
+
+    Parameters
+    ----------
+    scheme : ImplementableScheme
+        The scheme.
+    dt : float
+        Sample period (s).
+    method : {"rk2", "rk4"}
+        Integration of z over the sample.
+
+    Returns
+    -------
+    tuple of SX
+        ``(t, z, y, r, u, z_next)``.
+
+    Examples
+    --------
+    >>> from sfjm_sym.embedded.registry import embedded_set
+    >>> t, z, y, r, u, z_next = controller_step_expr(embedded_set().scheme)
+    >>> u.shape, z_next.shape
+    ((1, 1), (12, 1))
+    """
+    t, z, y, r, u, dz = _controller_parts(scheme, dt, method)
+    return t, z, y, r, u, z + dz
+
+
 def controller_step_function(scheme: ImplementableScheme, dt: float = 1e-3, method: str = "rk2") -> cs.Function:
     """``sfjm_ctrl_step(t, z, y, r) -> (u, z_next)`` (see module docstring); ``method`` is "rk2" or "rk4"."""
-    t, z, y, r, u, dz = _controller_parts(scheme, dt, method)
-    return cs.Function("sfjm_ctrl_step", [t, z, y, r], [u, z + dz], ["t", "z", "y", "r"], ["u", "z_next"])
+    t, z, y, r, u, z_next = controller_step_expr(scheme, dt, method)
+    return cs.Function("sfjm_ctrl_step", [t, z, y, r], [u, z_next], ["t", "z", "y", "r"], ["u", "z_next"])
 
 
 def controller_delta_function(scheme: ImplementableScheme, dt: float = 1e-3, method: str = "rk2") -> cs.Function:
@@ -97,6 +133,36 @@ def controller_init_function(scheme: ImplementableScheme) -> cs.Function:
     return cs.Function("sfjm_ctrl_init", [y0, r0], [scheme.initial_state(y0, r0[:4])], ["y0", "r0"], ["z0"])
 
 
+def plant_rk4_expr(dt: float, x: cs.SX, u: cs.SX, w0: cs.SX, wh: cs.SX, w1: cs.SX, p: cs.SX | cs.DM) -> cs.SX:
+    """x_next of one RK4 step of eq (2) over ``dt`` with the exogenous signals sampled at the stage times
+    (``w0``, ``wh``, ``w1`` at 0, dt/2, dt) and the parameter vector ``p`` (numbers or SX symbols).
+
+    Parameters
+    ----------
+    dt : float
+        Step (s).
+    x, u, w0, wh, w1 : SX
+        State (4), input, exogenous signals (8 each) at the stage times.
+    p : SX or DM
+        Plant parameters (PARAM_NAMES order).
+
+    Returns
+    -------
+    SX
+        The state at the end of the step.
+
+    Examples
+    --------
+    >>> import casadi as cs
+    >>> x, u, w = cs.SX.sym("x", 4), cs.SX.sym("u"), cs.SX.sym("w", 8)
+    >>> plant_rk4_expr(1e-3, x, u, w, w, w, cs.SX.sym("p", 8)).shape
+    (4, 1)
+    """
+    m = default_model()
+    w = stage_sampled(dt, w0, wh, w1)  # the exogenous signals at the stage times (local time 0, dt/2, dt)
+    return rk4_step(lambda tau, xx: m.rhs_expr(xx, u, w(tau), p), 0.0, x, dt)
+
+
 def plant_step_function(params: Params, dt: float = 1e-3) -> cs.Function:
     """``sfjm_plant_step(t, x, u, w0, wh, w1) -> (x_next, y)``: RK4 of eq (2), parameters embedded."""
     dt = _check_dt(dt)
@@ -106,8 +172,7 @@ def plant_step_function(params: Params, dt: float = 1e-3) -> cs.Function:
     x = cs.SX.sym("x", 4)
     u = cs.SX.sym("u")
     w0, wh, w1 = (cs.SX.sym(n, m.nw) for n in ("w0", "wh", "w1"))
-    w = stage_sampled(dt, w0, wh, w1)  # the exogenous signals at the stage times (local time 0, dt/2, dt)
-    x_next = rk4_step(lambda tau, xx: m.rhs_expr(xx, u, w(tau), p), 0.0, x, dt)
+    x_next = plant_rk4_expr(dt, x, u, w0, wh, w1, p)
     x_next, y = cs.cse([x_next, m.output_expr(x, w0)])
     return cs.Function(
         "sfjm_plant_step", [t, x, u, w0, wh, w1], [x_next, y], ["t", "x", "u", "w0", "wh", "w1"], ["x_next", "y"]
@@ -115,8 +180,8 @@ def plant_step_function(params: Params, dt: float = 1e-3) -> cs.Function:
 
 
 def closed_loop_sample(
-    ctrl: cs.Function,
-    plant: cs.Function,
+    ctrl: cs.Function | Callable[..., Any],
+    plant: cs.Function | Callable[..., Any],
     dt: float,
     k: cs.SX,
     x: cs.SX,
@@ -140,7 +205,12 @@ def closed_loop_sample(
 
 
 def closed_loop_initial_state(
-    init: cs.Function, plant: cs.Function, t: cs.SX, x: cs.SX, w: Callable[[cs.SX], cs.SX], r: cs.SX
+    init: cs.Function,
+    plant: cs.Function | Callable[..., Any],
+    t: cs.SX,
+    x: cs.SX,
+    w: Callable[[cs.SX], cs.SX],
+    r: cs.SX,
 ) -> cs.SX:
     """z(t_0) = ``init(y(t_0), r(t_0))`` with y the plant output at (x(t_0), w(t_0)) (as the C SIL starts)."""
     return init(default_model().output_expr(x, w(t)), r)

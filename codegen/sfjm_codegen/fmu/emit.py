@@ -40,8 +40,8 @@ CFLAGS = [
     "-Wno-unused-function",
 ]
 _HEADERS = {
-    "fmi2-cs": ("fmi2Functions.h", "fmi2FunctionTypes.h", "fmi2TypesPlatform.h", "fmi2_cs.c"),
-    "fmi3-me": ("fmi3Functions.h", "fmi3FunctionTypes.h", "fmi3PlatformTypes.h", "fmi3_me.c"),
+    "2.0": ("fmi2Functions.h", "fmi2FunctionTypes.h", "fmi2TypesPlatform.h", "fmi2.c"),
+    "3.0": ("fmi3Functions.h", "fmi3FunctionTypes.h", "fmi3PlatformTypes.h", "fmi3.c"),
 }
 
 
@@ -62,7 +62,7 @@ def platform_dir(spec: FmuSpec) -> str:
     """``binaries/`` subfolder of the host platform (FMI 2: linux64, FMI 3: x86_64-linux)."""
     import fmpy
 
-    return fmpy.platform if spec.kind == "fmi2-cs" else fmpy.platform_tuple
+    return fmpy.platform_tuple if spec.fmi3 else fmpy.platform
 
 
 def _write(path: Path, text: str) -> None:
@@ -104,7 +104,7 @@ def emit_fmu(spec: FmuSpec, directory: str | os.PathLike) -> Emitted:
     )
     _write(src / spec.source_file, spec.unit_c())
     _write(src / "buildDescription.xml", spec.build_description())
-    for name in ("fmu_common.h", *_HEADERS[spec.kind]):
+    for name in ("fmu_common.h", *_HEADERS[spec.fmi_version]):
         _write(src / name, (TEMPLATES / name).read_text())
     keep = {
         spec.casadi_file,
@@ -113,7 +113,7 @@ def emit_fmu(spec: FmuSpec, directory: str | os.PathLike) -> Emitted:
         spec.source_file,
         "buildDescription.xml",
         "fmu_common.h",
-        *_HEADERS[spec.kind],
+        *_HEADERS[spec.fmi_version],
     }
     for stale in src.iterdir():
         if stale.name not in keep:

@@ -1,32 +1,63 @@
-"""The four sfjm FMUs as :class:`~sfjm_codegen.fmu.spec.FmuSpec` objects, built from the registry.
+"""The sfjm FMUs as :class:`~sfjm_codegen.fmu.spec.FmuSpec` objects, built from the registry.
 
-* ``sfjm_plant``      FMI 2.0 CS: the plant, one RK4 step of ``sfjm_plant_step`` per 1 ms.
-* ``sfjm_plant_me``   FMI 3.0 ME: the continuous plant ``sfjm_plant_rhs`` with time events.
-* ``sfjm_controller`` FMI 2.0 CS: ``sfjm_ctrl_step`` sampled at 1 ms.
-* ``sfjm_closed_loop`` FMI 2.0 CS: plant + controller with Case 2 built in (the loop of
-  :func:`sfjm_sym.embedded.sil_reference.sampled_closed_loop`).
+* ``sfjm_plant`` (FMI 2.0 CS), ``sfjm_plant_fmi3`` (3.0 CS): the plant, one RK4 step per sample (any
+  communication step: a remainder is an RK4 step of its length).
+* ``sfjm_plant_me`` (FMI 3.0 ME), ``sfjm_plant_me_fmi2`` (2.0 ME): the continuous plant with time events
+  and directional derivatives (CasADi forward mode).
+* ``sfjm_controller`` (2.0 CS), ``sfjm_controller_fmi3`` (3.0 CS): the implementable controller sampled at dt.
+* ``sfjm_closed_loop`` (2.0 CS), ``sfjm_closed_loop_fmi3`` (3.0 CS): plant + controller with Case 2 built in
+  (the loop of :func:`sfjm_sym.embedded.sil_reference.sampled_closed_loop`) and fault inputs.
+* ``sfjm_reference`` (2.0 CS), ``sfjm_reference_fmi3`` (3.0 CS): the scenario's reference sampled at t_k.
 
-Every CasADi function emitted here is a composition of registry / model functions called
-symbolically (no math is rewritten); the only new construction is the switch-time gating of
-:mod:`sfjm_codegen.fmu.switches`.  Output dependencies are read from CasADi sparsity.
+Every CasADi function emitted here is a composition of library expressions with the parameters as
+symbolic inputs: plant parameters (:func:`sfjm_sym.embedded.sampled.plant_rk4_expr`,
+``rhs_function``), controller gains (:func:`sfjm_sym.embedded.sampled.controller_step_expr` on a scheme
+whose configuration holds symbols), switch times and amplitudes (:mod:`sfjm_codegen.fmu.switches`).
+At the default values they are checked bitwise against the registry before anything is emitted.
+Dependencies are read from CasADi sparsity.
 """
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+import copy
+import dataclasses
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 
 import casadi as cs
 import numpy as np
 
+from sfjm_sym.core.integrators import rk4_step
 from sfjm_sym.core.layout import P, R, SignalVector, U, W, X, Y, Z, rate_unit
 from sfjm_sym.embedded.registry import PLAUSIBLE, EmbeddedSet, embedded_set
-from sfjm_sym.embedded.sampled import closed_loop_initial_state, closed_loop_sample
+from sfjm_sym.embedded.sampled import (
+    closed_loop_initial_state,
+    closed_loop_sample,
+    controller_step_expr,
+    plant_rk4_expr,
+)
+from sfjm_sym.model.params import _NON_NEGATIVE, _STRICTLY_POSITIVE  # the validity rules of Params
 from sfjm_sym.model.plant import default_model
+from sfjm_sym.simulation.observer_schemes import ImplementableScheme
 
-from .spec import FmuSpec, SpecError, Var, vr_macro
-from .switches import SwitchTable, check_against_registry, exo_gated, switch_table
+from .spec import FmiKind, FmuSpec, SpecError, Var, vr_macro
+from .switches import AmplitudeParam, SwitchTable, amplitude_table, check_against_registry, exo_gated, switch_table
 
-__all__ = ["all_specs", "der_name", "signal_vars", "start_name"]
+__all__ = ["GAINS", "all_specs", "der_name", "in_name", "signal_vars", "start_name"]
+
+#: the controller gains exposed as tunable parameters (ControllerConfig fields; u_max when finite):
+#: name -> (rule, description)
+GAINS: dict[str, tuple[str, str]] = {
+    "beta1": ("> 0", "beta_1 of (49), (51): weight of s in sigma"),
+    "beta2": ("> 0", "beta_2 of (49), (51): weight of ds/dt in sigma"),
+    "beta3": ("> 0", "beta_3 of (49), (51): weight of the integral of s in sigma"),
+    "k_a": (">= 0", "k_a of (52): linear gain of u_n"),
+    "eta": (">= 0", "eta of (52): switching gain offset of u_n"),
+    "gamma": (">= 0", "gamma of (53): adaptation rate of k_xi"),
+    "rho": (">= 0", "rho of (57): deadzone of the adaptation"),
+    "eps": ("> 0", "boundary layer of the switching function tanh(sigma/eps) of (52) (Remark 15)"),
+    "u_max": ("> 0", "actuator limit: u is clipped to [-u_max, u_max] with anti-windup"),
+}
 
 NX = len(X)  #: plant states (θ_m, θ_l, w_m, w_l); also the number of outputs y
 NW = len(W)  #: exogenous signals w of the model
@@ -51,6 +82,27 @@ def start_name(fmu_name: str) -> str:
     'z_int_s_start'
     """
     return f"{fmu_name}_start"
+
+
+def in_name(fmu_name: str) -> str:
+    """Name of the closed-loop FMU's input added to the built-in signal ``fmu_name`` (``u_f`` -> ``u_f_in``).
+
+    Parameters
+    ----------
+    fmu_name : str
+        An exogenous signal's FMU name.
+
+    Returns
+    -------
+    str
+        ``fmu_name + "_in"``.
+
+    Examples
+    --------
+    >>> in_name(W.fmu_name("u_f"))
+    'u_f_in'
+    """
+    return f"{fmu_name}_in"
 
 
 def der_name(fmu_name: str) -> str:
@@ -82,6 +134,7 @@ def signal_vars(
     starts: float | Sequence[float] | None = None,
     initial: str | None = None,
     count: int | None = None,
+    names: Sequence[str] | None = None,
 ) -> list[Var]:
     """FMU variables of the entries of ``vec``: name, unit and description from the signal table.
 
@@ -99,6 +152,8 @@ def signal_vars(
         FMI ``initial`` attribute.
     count : int, optional
         Only the first ``count`` entries (e.g. the reference values of ``R`` without their rates).
+    names : sequence of str, optional
+        FMU names instead of the table's (e.g. :func:`in_name` of each).
 
     Returns
     -------
@@ -119,23 +174,30 @@ def signal_vars(
         values = [float(starts)] * len(sigs)
     else:
         values = [float(v) for v in starts]
+    fmu_names = [vec.fmu_name(s.name) for s in sigs] if names is None else list(names)
     return [
         Var(
-            vec.fmu_name(s.name),
+            n,
             causality,
             variability,
             s.description if note is None else f"{s.description}; {note}",
             s.unit,
             v,
             initial=initial,
+            nominal=_NOMINAL.get(s.unit) if vec is X else None,
         )
-        for s, v in zip(sigs, values, strict=True)
+        for s, v, n in zip(sigs, values, fmu_names, strict=True)
     ]
+
+
+#: nominal magnitudes of the plant states (rad; rad/s: on Case 2 |w| < 15 rad/s)
+_NOMINAL = {"rad": 1.0, "rad/s": 10.0}
 
 
 #: value-reference macros of the first variable of each block the model C indexes from
 _VR_X, _VR_Y, _VR_W, _VR_R, _VR_Z, _VR_P = (vr_macro(v.fmu_names[0]) for v in (X, Y, W, R, Z, P))
 _VR_U = vr_macro(U.fmu_names[0])
+_VR_W_IN = vr_macro(in_name(W.fmu_names[0]))
 _VR_Z_START = vr_macro(start_name(Z.fmu_names[0]))
 _VR_DER_X = vr_macro(der_name(X.fmu_names[0]))
 _U = U.fmu_names[0]
@@ -160,7 +222,52 @@ def _u(causality: str, note: str | None = None) -> Var:
 
 
 def _switch_params(table: SwitchTable) -> list[Var]:
-    return [Var(p.name, "parameter", "fixed", p.description, "s", p.value) for p in table.params]
+    return [Var(p.name, "parameter", "fixed", p.description, "s", p.value, min=0.0) for p in table.params]
+
+
+def _amp_params(amps: tuple[AmplitudeParam, ...]) -> list[Var]:
+    return [
+        Var(a.name, "parameter", "tunable", a.description + "; a change applies from the next step", a.unit, a.value)
+        for a in amps
+    ]
+
+
+def _plant_params(es: EmbeddedSet, note: str) -> list[Var]:
+    out = signal_vars(
+        P, "parameter", "tunable", f"plant parameter, preset {es.params.name}; {note}", es.params.vector()
+    )
+    for v in out:
+        v.min, v.nominal = 0.0, abs(float(v.start)) or 1.0  # type: ignore[arg-type]
+    return out
+
+
+def _rule_checks(names: Sequence[str], rules: dict[str, str], what: str) -> str:
+    """C statements refusing a value of ``names`` that breaks its rule ("> 0" / ">= 0")."""
+    return "\n".join(
+        f"    if (!(m->v[{vr_macro(n)}] {rules[n][:-2]} 0.0)) {{ "
+        f'logError(m, "{what} {n} = %g must be {rules[n]}", m->v[{vr_macro(n)}]); return Error; }}'
+        for n in names
+        if n in rules
+    )
+
+
+_PLANT_RULES = {n: "> 0" for n in _STRICTLY_POSITIVE} | {n: ">= 0" for n in _NON_NEGATIVE}
+
+
+def _check_plant_c() -> str:
+    return (
+        "static Status check_plant(ModelInstance *m) {\n"
+        + _rule_checks(P.fmu_names, _PLANT_RULES, "parameter")
+        + "\n    return OK;\n}\n"
+    )
+
+
+def _c_call(fn: str, args: Sequence[str], res: Sequence[str]) -> str:
+    """C lines calling the CasADi function ``fn`` with argument / result pointers."""
+    lines = [f"    m->arg[{i}] = {a};" for i, a in enumerate(args)]
+    lines += [f"    m->res[{i}] = {r};" for i, r in enumerate(res)]
+    lines.append(f'    if (callCasadi(m, {fn}, "{fn}") != OK) return Error;')
+    return "\n".join(lines)
 
 
 def _scenario_flag() -> Var:
@@ -205,99 +312,223 @@ def _check_switches_c(table: SwitchTable, first_vr_name: str) -> str:
     return "\n".join(lines)
 
 
-def _exo_function(es: EmbeddedSet, table: SwitchTable):
-    """(t, tg, T, on, w_in) -> w = (on ? exo_gated(t, tg, T) : 0) + w_in as a callable on SX."""
+@dataclass(frozen=True)
+class _Scenario:
+    """The symbols of a scenario FMU: switch times T, amplitudes A, the on flag, the w inputs, the plant p."""
 
-    def w(t, tg, T, on, w_in):
-        return cs.if_else(on, exo_gated(es.scenario, table, t, tg, T), cs.SX.zeros(NW)) + w_in
+    es: EmbeddedSet
+    table: SwitchTable
+    amps: tuple[AmplitudeParam, ...]
+    T: cs.SX
+    A: cs.SX
+    on: cs.SX
+    w_in: cs.SX
+    p: cs.SX
 
-    return w
+    @classmethod
+    def of(cls, es: EmbeddedSet, table: SwitchTable, amps: tuple[AmplitudeParam, ...]) -> _Scenario:
+        return cls(
+            es,
+            table,
+            amps,
+            cs.SX.sym("T", table.n),
+            cs.SX.sym("A", len(amps)),
+            cs.SX.sym("on"),
+            cs.SX.sym("w_in", NW),
+            cs.SX.sym("p", len(P)),
+        )
+
+    def w(self, t: cs.SX, tg: cs.SX | None = None, switchable: bool = True) -> cs.SX:
+        """w = (on ? scenario(t) : 0) + w_in, the scenario with the switch times T and amplitudes A."""
+        built_in = exo_gated(self.es.scenario, self.table, t, t if tg is None else tg, self.T, self.A, self.amps)
+        if switchable:
+            built_in = cs.if_else(self.on, built_in, cs.SX.zeros(NW))
+        return built_in + self.w_in
+
+    def knowns(self, with_on: bool = True) -> dict[str, cs.SX]:
+        """Parameter name -> symbol (for dependencies at initialisation)."""
+        out = {**_scalars(P.fmu_names, self.p), **_scalars([q.name for q in self.table.params], self.T)}
+        out.update(_scalars([a.name for a in self.amps], self.A))
+        if with_on:
+            out["scenario"] = self.on
+        return out
 
 
-# ------------------------------------------------------------------ sfjm_plant (FMI 2.0 CS)
-def plant_cs(es: EmbeddedSet, table: SwitchTable) -> FmuSpec:
-    """The plant as FMI 2.0 co-simulation: ``sfjm_plant_step`` over each 1-ms sample, u an input, the scenario's
-    exogenous signals gated by the (settable) switch times of ``table``."""
-    plant = es.functions["sfjm_plant_step"]
-    dt = es.dt
-    exo = _exo_function(es, table)
-    k, on = cs.SX.sym("k"), cs.SX.sym("on")  # k: the integer sample counter, t_k = k*dt (as simulate_sampled)
-    x, u = cs.SX.sym("x", NX), cs.SX.sym("u")
-    w_in, T = cs.SX.sym("w_in", NW), cs.SX.sym("T", table.n)
-    t, t_half, t1 = k * dt, k * dt + dt / 2, (k + 1) * dt
-    w0 = exo(t, t, T, on, w_in)
-    x_next = plant(t, x, u, w0, exo(t_half, t_half, T, on, w_in), exo(t1, t1, T, on, w_in))[0]
-    y = default_model().output_expr(x, w0)
-    step = cs.Function(
-        "sfjm_fmu_plant_step", [k, x, u, w_in, T, on], [x_next], ["k", "x", "u", "w_in", "T", "on"], ["x_next"]
+def _symbolic_scheme(es: EmbeddedSet) -> tuple[ImplementableScheme, cs.SX, list[str], np.ndarray]:
+    """The registry's scheme with the :data:`GAINS` of its configuration replaced by SX symbols ``g``:
+    ``(scheme, g, names, defaults)``.  The configuration is copied field by field (no validation runs on
+    symbols); the law, the observer and the integration are the library's."""
+    cfg = copy.copy(es.scheme.config)
+    names = [n for n in GAINS if getattr(cfg, n) is not None]
+    defaults = np.array([float(getattr(cfg, n)) for n in names])
+    g = cs.SX.sym("g", len(names))
+    for i, n in enumerate(names):
+        object.__setattr__(cfg, n, g[i])
+    return dataclasses.replace(es.scheme, config=cfg), g, names, defaults
+
+
+def _gain_params(names: list[str], defaults: np.ndarray) -> list[Var]:
+    out = []
+    for n, v in zip(names, defaults, strict=True):
+        rule, what = GAINS[n]
+        out.append(
+            Var(
+                n,
+                "parameter",
+                "tunable",
+                f"controller gain {what} (must be {rule}); a change applies from the next sample",
+                "V" if n == "u_max" else None,
+                float(v),
+                min=0.0,
+                nominal=float(v) or 1.0,
+            )
+        )
+    return out
+
+
+def _controller_function(es: EmbeddedSet) -> tuple[cs.Function, list[str], np.ndarray]:
+    """``sfjm_fmu_ctrl_step(t, z, y, r, g) -> (u, z_next)`` with the gains g symbolic; checked against the
+    registry's ``sfjm_ctrl_step`` at the default gains on random samples (<= 1e-13 relative)."""
+    scheme, g, names, defaults = _symbolic_scheme(es)
+    t, z, y, r, u, z_next = controller_step_expr(scheme, es.dt)
+    f = cs.Function("sfjm_fmu_ctrl_step", [t, z, y, r, g], [u, z_next], ["t", "z", "y", "r", "g"], ["u", "z_next"])
+    rng = np.random.default_rng(0)
+    ref = es.functions["sfjm_ctrl_step"]
+    for _ in range(20):
+        args = (rng.uniform(0, 20), rng.normal(size=es.nz) * 0.3, rng.normal(size=NX) * 0.3, rng.normal(size=es.nr))
+        a, b = f(*args, defaults), ref(*args)
+        for p_, q_ in zip(a, b, strict=True):
+            d = np.max(np.abs(np.array(p_) - np.array(q_)))
+            if d > 1e-13 * max(1.0, float(np.max(np.abs(np.array(q_))))):
+                raise SpecError(f"controller with symbolic gains differs from sfjm_ctrl_step by {d:g}")
+    return f, names, defaults
+
+
+def _gain_checks_c(names: list[str]) -> str:
+    return (
+        "static Status check_gains(ModelInstance *m) {\n"
+        + _rule_checks(names, {n: GAINS[n][0] for n in names}, "controller gain")
+        + "\n    return OK;\n}\n"
     )
-    out = cs.Function("sfjm_fmu_plant_output", [k, x, w_in, T, on], [y], ["k", "x", "w_in", "T", "on"], ["y"])
+
+
+# ------------------------------------------------------------------ plant (FMI 2.0 / 3.0 CS)
+_PLANT_TIMING = (
+    "any communication step: whole samples of dt are RK4 steps from t_k = k dt (integer sample counter k, the "
+    "signals at t_k, t_k + dt/2, t_k + dt), a remainder is one RK4 step of its length; u and the w inputs are "
+    "held over the step"
+)
+
+
+def plant_cs(es: EmbeddedSet, sc: _Scenario, identifier: str = "sfjm_plant", kind: FmiKind = "fmi2-cs") -> FmuSpec:
+    """The plant as a co-simulation FMU: ``plant_rk4_expr`` over each sample (and over any remainder of a
+    communication step), u an input, the scenario's exogenous signals gated by the (settable) switch times,
+    plant parameters and amplitudes tunable."""
+    dt = es.dt
+    k, tau, h = cs.SX.sym("k"), cs.SX.sym("tau"), cs.SX.sym("h")  # t = k*dt + tau (k: the integer sample counter)
+    x, u = cs.SX.sym("x", NX), cs.SX.sym("u")
+    t, t_half, t1 = k * dt, k * dt + dt / 2, (k + 1) * dt
+    x_next = plant_rk4_expr(dt, x, u, sc.w(t), sc.w(t_half), sc.w(t1), sc.p)
+    model = default_model()
+    t0 = k * dt + tau
+    x_sub = rk4_step(lambda s_, xx: model.rhs_expr(xx, u, sc.w(t0 + s_), sc.p), 0.0, x, h)  # type: ignore[arg-type]
+    y = model.output_expr(x, sc.w(t0))
+    blocks = [sc.w_in, sc.T, sc.on, sc.p, sc.A]
+    bnames = ["w_in", "T", "on", "p", "A"]
+    step = cs.Function("sfjm_fmu_plant_step", [k, x, u, *blocks], [x_next], ["k", "x", "u", *bnames], ["x_next"])
+    sub = cs.Function(
+        "sfjm_fmu_plant_substep", [k, tau, h, x, u, *blocks], [x_sub], ["k", "tau", "h", "x", "u", *bnames], ["x_next"]
+    )
+    out = cs.Function("sfjm_fmu_plant_output", [k, tau, x, *blocks], [y], ["k", "tau", "x", *bnames], ["y"])
     variables = (
         _states(es.scenario.x0)
         + _outputs_y()
         + [_u("input", "held over the communication step")]
         + _exo_inputs("added to the built-in Case 2 value if scenario = true; held over the step")
         + [_scenario_flag()]
-        + _switch_params(table)
+        + _plant_params(es, "tunable: a change applies from the next step")
+        + _switch_params(sc.table)
+        + _amp_params(sc.amps)
     )
-    inputs = {_U: u, **_scalars(W.fmu_names, w_in)}
+    inputs = {_U: u, **_scalars(W.fmu_names, sc.w_in)}
     deps: dict[str, list[str] | None] = {n: [] for n in X.fmu_names}
     deps.update({n: _deps(y[i], inputs) for i, n in enumerate(Y.fmu_names)})
+    init_knowns = {**_scalars(X.fmu_names, x), **inputs, **sc.knowns()}
+    ideps: dict[str, list[str] | None] = {n: _deps(y[i], init_knowns) for i, n in enumerate(Y.fmu_names)}
+    blk = [f"&m->v[{_VR_W}]", f"&m->v[{_first(sc.table.params[0].name)}]", "&m->v[VR_scenario]"]
+    blk += [f"&m->v[{_VR_P}]", _amp_ptr(sc)]
+    state_u = [f"&m->v[{_VR_X}]", f"&m->v[{_VR_U}]"]
     model_c = (
-        _check_switches_c(table, table.params[0].name)
+        _check_switches_c(sc.table, sc.table.params[0].name)
+        + _check_plant_c()
         + f"""
-static Status model_initialize(ModelInstance *m) {{ return check_switches(m); }}
-
-/* y(t_k) = output of eq (2) at (x, w(t_k)), w = scenario(t_k) + w_in, t_k = k * dt (k = m->sample) */
-static Status model_update(ModelInstance *m) {{
-    m->arg[0] = &m->sample;
-    m->arg[1] = &m->v[{_VR_X}];
-    m->arg[2] = &m->v[{_VR_W}];
-    m->arg[3] = &m->v[{vr_macro(table.params[0].name)}];
-    m->arg[4] = &m->v[VR_scenario];
-    m->res[0] = &m->v[{_VR_Y}];
-    return callCasadi(m, sfjm_fmu_plant_output, "sfjm_fmu_plant_output");
+static Status model_initialize(ModelInstance *m) {{
+    if (check_plant(m) != OK) return Error;
+    return check_switches(m);
 }}
 
-/* x <- RK4 step of sfjm_plant_step over FIXED_SOLVER_STEP from t_k = k * dt (w at k*dt, k*dt + dt/2,
-   (k+1)*dt; k = m->sample), u and w_in held */
-static Status model_step(ModelInstance *m) {{
-    double x_next[{NX}];
+/* y(t) = output of eq (2) at (x, w(t)), w = scenario(t) + w_in, t = k * dt + tau (k = m->sample) */
+static Status model_update(ModelInstance *m) {{
+{_c_call("sfjm_fmu_plant_output", ["&m->sample", "&m->tau", f"&m->v[{_VR_X}]", *blk], [f"&m->v[{_VR_Y}]"])}
+    return OK;
+}}
+
+static Status store_state(ModelInstance *m, const double *x_next) {{
     int i;
-    m->arg[0] = &m->sample;
-    m->arg[1] = &m->v[{_VR_X}];
-    m->arg[2] = &m->v[{_VR_U}];
-    m->arg[3] = &m->v[{_VR_W}];
-    m->arg[4] = &m->v[{vr_macro(table.params[0].name)}];
-    m->arg[5] = &m->v[VR_scenario];
-    m->res[0] = x_next;
-    if (callCasadi(m, sfjm_fmu_plant_step, "sfjm_fmu_plant_step") != OK) return Error;
     for (i = 0; i < {NX}; i++) {{
         if (!isfinite(x_next[i])) {{ logError(m, "plant state %d is not finite at t = %g", i, m->time); return Error; }}
         m->v[{_VR_X} + i] = x_next[i];
     }}
     return OK;
 }}
+
+/* x <- RK4 step over the sample [t_k, t_k + dt] (w at k*dt, k*dt + dt/2, (k+1)*dt; k = m->sample), u, w_in held */
+static Status model_step(ModelInstance *m) {{
+    double x_next[{NX}];
+    if (check_plant(m) != OK) return Error;
+{_c_call("sfjm_fmu_plant_step", ["&m->sample", *state_u, *blk], ["x_next"])}
+    return store_state(m, x_next);
+}}
+
+/* x <- one RK4 step of length h from t = k*dt + tau (a piece of a sample) */
+static Status model_substep(ModelInstance *m, double h) {{
+    double x_next[{NX}];
+    if (check_plant(m) != OK) return Error;
+{_c_call("sfjm_fmu_plant_substep", ["&m->sample", "&m->tau", "&h", *state_u, *blk], ["x_next"])}
+    return store_state(m, x_next);
+}}
 """
     )
     return FmuSpec(
-        identifier="sfjm_plant",
-        kind="fmi2-cs",
+        identifier=identifier,
+        kind=kind,
         description=(
             f"SFJM plant eq (2)/(3), preset {es.params.name}: fixed RK4 step of {dt!r} s with the "
-            "exogenous signals sampled at t, t+dt/2, t+dt inside the FMU (built-in Case 2) plus held w inputs"
+            "exogenous signals sampled at t, t+dt/2, t+dt inside the FMU (built-in Case 2, switch times, "
+            "amplitudes and plant parameters settable) plus held w inputs"
         ),
         variables=variables,
-        functions=[step, out],
+        functions=[step, sub, out],
         model_c=model_c,
         stop_time=es.scenario.t_end,
         step=dt,
         dependencies=deps,
+        initial_dependencies=ideps,
         provenance=f"scenario {es.scenario.name}, dt = {dt!r} s",
+        substeps=True,
+        timing=_PLANT_TIMING,
     )
 
 
-# ------------------------------------------------------------------ sfjm_controller (FMI 2.0 CS)
+def _first(name: str) -> str:
+    return vr_macro(name)
+
+
+def _amp_ptr(sc: _Scenario) -> str:
+    return f"&m->v[{vr_macro(sc.amps[0].name)}]" if sc.amps else "NULL"
+
+
+# ------------------------------------------------------------------ controller (FMI 2.0 / 3.0 CS)
 def _guarded(vars_: list[Var]) -> list[Var]:
     """The controller's inputs with the plausibility bound of their unit (registry.PLAUSIBLE) as their guard."""
     for v in vars_:
@@ -305,15 +536,21 @@ def _guarded(vars_: list[Var]) -> list[Var]:
     return vars_
 
 
-def controller_cs(es: EmbeddedSet) -> FmuSpec:
-    """The implementable controller as FMI 2.0 co-simulation: ``sfjm_ctrl_step`` at each sample, y and r inputs,
-    u and the state z outputs, the input guard of the C (warning and hold on a bad input)."""
-    ctrl, init = es.functions["sfjm_ctrl_step"], es.functions["sfjm_ctrl_init"]
+_CONTROLLER_TIMING = (
+    "sampled at t_k = k dt (integer sample counter k): any communication step; the sample k runs when a step "
+    "leaves t_k (with the y, r inputs set at t_k), u and z are held between sample instants"
+)
+
+
+def controller_cs(es: EmbeddedSet, identifier: str = "sfjm_controller", kind: FmiKind = "fmi2-cs") -> FmuSpec:
+    """The implementable controller as a co-simulation FMU: ``controller_step_expr`` with the gains as tunable
+    parameters at each sample, y and r inputs, u and the state z outputs, the input guard of the C."""
+    ctrl, gains, g0 = _controller_function(es)
+    init = es.functions["sfjm_ctrl_init"]
     z_start = np.array(init(np.zeros(NX), np.zeros(es.nr)).full()).ravel()
-    u_max = float(es.u_max) if np.isfinite(es.u_max) else 1.7976931348623157e308
     variables = (
-        _guarded(signal_vars(Y, "input", "continuous", "held over the sample", 0.0))
-        + _guarded(signal_vars(R, "input", "continuous", "r = [x_r; dx_r/dt], held over the sample", 0.0))
+        _guarded(signal_vars(Y, "input", "continuous", "read at the sample instants", 0.0))
+        + _guarded(signal_vars(R, "input", "continuous", "r = [x_r; dx_r/dt], read at the sample instants", 0.0))
         + [_u("output", "u_k = u(z_k, y_k, r_k) of (51) clipped to +-u_max, zero-order hold")]
         + signal_vars(Z, "output", "continuous")
         + [
@@ -325,15 +562,8 @@ def controller_cs(es: EmbeddedSet) -> FmuSpec:
                 f"2^({NX}+j) for every rejected r entry j (not finite or beyond its plausibility range): then "
                 "the state is kept and u is the last good command (sfjm_controller_step's return code)",
                 "1",
-            ),
-            Var(
-                "u_max",
-                "parameter",
-                "fixed",
-                "actuator limit: u is clipped to [-u_max, u_max] inside the compiled controller (with "
-                "anti-windup); read-only: it is compiled in, a different value is refused at initialisation",
-                "V",
-                u_max,
+                min=0.0,
+                max=float(2 ** (NX + es.nr) - 1),
             ),
             Var(
                 "init_from_y",
@@ -346,6 +576,7 @@ def controller_cs(es: EmbeddedSet) -> FmuSpec:
                 type="Boolean",
             ),
         ]
+        + _gain_params(gains, g0)
         + [
             Var(
                 start_name(Z.fmu_name(s.name)),
@@ -359,11 +590,15 @@ def controller_cs(es: EmbeddedSet) -> FmuSpec:
         ]
     )
     t, z, y, r = (cs.SX.sym("t"), cs.SX.sym("z", es.nz), cs.SX.sym("y", NX), cs.SX.sym("r", es.nr))
-    u = ctrl(t, z, y, r)[0]
+    g = cs.SX.sym("g", len(gains))
+    u = ctrl(t, z, y, r, g)[0]
     deps: dict[str, list[str] | None] = {_U: _deps(u, {**_scalars(Y.fmu_names, y), **_scalars(R.fmu_names, r)})}
     deps.update({n: [] for n in Z.fmu_names})
     deps["input_status"] = [*Y.fmu_names, *R.fmu_names]
-    model_c = f"""
+    vr_g = vr_macro(gains[0])
+    model_c = (
+        _gain_checks_c(gains)
+        + f"""
 /* the input guard (as sfjm_controller_step of the embedded C): bit i for y entry i, bit {NX} + j for r entry j */
 static int input_bits(ModelInstance *m) {{
     int i, bad = 0;
@@ -381,11 +616,7 @@ static int input_bits(ModelInstance *m) {{
 
 static Status model_initialize(ModelInstance *m) {{
     int i;
-    if (m->v[VR_u_max] != VAR_INFO[VR_u_max].start) {{
-        logError(m, "u_max = %g: the limit is compiled into the controller (%g V); build the FMU for another "
-                    "limit (sfjm fmu)", m->v[VR_u_max], VAR_INFO[VR_u_max].start);
-        return Error;
-    }}
+    if (check_gains(m) != OK) return Error;
     m->v[{_VR_U}] = 0.0;  /* the last good command before the first sample */
     if (m->v[VR_init_from_y] != 0.0) {{
         double z0[{es.nz}];
@@ -405,22 +636,26 @@ static Status model_initialize(ModelInstance *m) {{
     return OK;
 }}
 
-/* u = sfjm_ctrl_step(t, z, y, r).u with the current inputs; a rejected input keeps u (the last good command) */
+/* at a sample instant: u = u(t_k, z, y, r) with the current inputs; between sample instants u is held;
+   a rejected input keeps u (the last good command) */
 static Status model_update(ModelInstance *m) {{
-    if (input_bits(m) != 0) return OK;
+    if (m->tau != 0.0 || input_bits(m) != 0) return OK;
+    if (check_gains(m) != OK) return Error;
     m->arg[0] = &m->time;
     m->arg[1] = &m->v[{_VR_Z}];
     m->arg[2] = &m->v[{_VR_Y}];
     m->arg[3] = &m->v[{_VR_R}];
+    m->arg[4] = &m->v[{vr_g}];
     m->res[0] = &m->v[{_VR_U}];
     m->res[1] = NULL;
-    return callCasadi(m, sfjm_ctrl_step, "sfjm_ctrl_step");
+    return callCasadi(m, sfjm_fmu_ctrl_step, "sfjm_fmu_ctrl_step");
 }}
 
-/* one sample: (u_k, z_k+1) = sfjm_ctrl_step(t_k, z_k, y_k, r_k); a rejected input: z and u kept, warning */
+/* one sample: (u_k, z_k+1) = ctrl(t_k, z_k, y_k, r_k, gains); a rejected input: z and u kept, warning */
 static Status model_step(ModelInstance *m) {{
     double z_next[{es.nz}];
     int i, bad = input_bits(m);
+    if (check_gains(m) != OK) return Error;
     if (bad != 0) {{
         for (i = 0; i < {NX + es.nr}; i++) {{
             int vr = i < {NX} ? {_VR_Y} + i : {_VR_R} + i - {NX};
@@ -434,9 +669,10 @@ static Status model_step(ModelInstance *m) {{
     m->arg[1] = &m->v[{_VR_Z}];
     m->arg[2] = &m->v[{_VR_Y}];
     m->arg[3] = &m->v[{_VR_R}];
+    m->arg[4] = &m->v[{vr_g}];
     m->res[0] = &m->v[{_VR_U}];
     m->res[1] = z_next;
-    if (callCasadi(m, sfjm_ctrl_step, "sfjm_ctrl_step") != OK) return Error;
+    if (callCasadi(m, sfjm_fmu_ctrl_step, "sfjm_fmu_ctrl_step") != OK) return Error;
     for (i = 0; i < {es.nz}; i++) {{
         if (!isfinite(z_next[i])) {{
             logError(m, "controller state %d is not finite at t = %g", i, m->time);
@@ -446,14 +682,22 @@ static Status model_step(ModelInstance *m) {{
     }}
     return OK;
 }}
+
+/* a piece of a sample: the sample runs when leaving the sample instant, nothing in between */
+static Status model_substep(ModelInstance *m, double h) {{
+    (void)h;
+    return m->tau == 0.0 ? model_step(m) : OK;
+}}
 """
+    )
     return FmuSpec(
-        identifier="sfjm_controller",
-        kind="fmi2-cs",
+        identifier=identifier,
+        kind=kind,
         description=(
             "Implementable observer + sliding-mode controller (scheme implementable), sampled at "
-            f"{es.dt!r} s, u clipped at {es.u_max!r} V with anti-windup, guarded inputs; gains compiled in "
-            f"(gains hash {es.gains_hash()[:16]})"
+            f"{es.dt!r} s, u clipped at u_max with anti-windup, guarded inputs; the scalar gains are tunable "
+            f"parameters, the observer gain L and the surface weights lambda are compiled in (design hash "
+            f"{es.gains_hash()[:16]})"
         ),
         variables=variables,
         functions=[ctrl, init],
@@ -462,73 +706,114 @@ static Status model_step(ModelInstance *m) {{
         step=es.dt,
         dependencies=deps,
         provenance=f"gains sha256 {es.gains_hash()}, dt = {es.dt!r} s",
+        substeps=True,
+        timing=_CONTROLLER_TIMING,
     )
 
 
-# ------------------------------------------------------------------ sfjm_closed_loop (FMI 2.0 CS)
-def closed_loop_cs(es: EmbeddedSet, table: SwitchTable) -> FmuSpec:
-    """Plant and controller in one FMI 2.0 co-simulation FMU: the sampled closed loop of the registry's
-    scenario (ideal sensor; docs/fmu.md), one :func:`~sfjm_sym.embedded.sampled.closed_loop_sample` per step."""
-    plant, ctrl, init = (es.functions[k] for k in ("sfjm_plant_step", "sfjm_ctrl_step", "sfjm_ctrl_init"))
+# ------------------------------------------------------------------ closed loop (FMI 2.0 / 3.0 CS)
+def _ctrl_call(ctrl: cs.Function, g: cs.SX) -> Callable:
+    return lambda t, z, y, r: ctrl(t, z, y, r, g)
+
+
+def _plant_call(dt: float, p: cs.SX) -> Callable:
+    return lambda t, x, u, w0, wh, w1: [plant_rk4_expr(dt, x, u, w0, wh, w1, p)]
+
+
+def closed_loop_cs(
+    es: EmbeddedSet, sc: _Scenario, identifier: str = "sfjm_closed_loop", kind: FmiKind = "fmi2-cs"
+) -> FmuSpec:
+    """Plant and controller in one co-simulation FMU: the sampled closed loop of the registry's scenario (ideal
+    sensor; docs/fmu.md), one :func:`~sfjm_sym.embedded.sampled.closed_loop_sample` per sample, with the plant
+    parameters, switch times, amplitudes and gains as parameters and fault inputs added to the scenario."""
+    ctrl_f, gains, g0 = _controller_function(es)
+    init = es.functions["sfjm_ctrl_init"]
     dt = es.dt
-    k, x, z, T = cs.SX.sym("k"), cs.SX.sym("x", NX), cs.SX.sym("z", es.nz), cs.SX.sym("T", table.n)
-    w = lambda tt: exo_gated(es.scenario, table, tt, tt, T)  # noqa: E731
+    g = cs.SX.sym("g", len(gains))
+    k, x, z = cs.SX.sym("k"), cs.SX.sym("x", NX), cs.SX.sym("z", es.nz)
     t = k * dt  # k: the integer sample counter (as simulate_sampled)
     refs = es.scenario.reference_expr(t, es.params, order=1)
     r = cs.vertcat(refs[0], refs[1])
+    w = lambda tt: sc.w(tt, switchable=False)  # noqa: E731
+    ctrl, plant = _ctrl_call(ctrl_f, g), _plant_call(dt, sc.p)
     x_next, z_next, u, y = closed_loop_sample(ctrl, plant, dt, k, x, z, w, r)  # as sampled_closed_loop
-    step = cs.Function("sfjm_fmu_cl_step", [k, x, z, T], [x_next, z_next], ["k", "x", "z", "T"], ["x_next", "z_next"])
+    blocks, bnames = [sc.w_in, sc.T, sc.p, sc.A, g], ["w_in", "T", "p", "A", "g"]
+    step = cs.Function(
+        "sfjm_fmu_cl_step", [k, x, z, *blocks], [x_next, z_next], ["k", "x", "z", *bnames], ["x_next", "z_next"]
+    )
     outs = cs.Function(
-        "sfjm_fmu_cl_outputs", [k, x, z, T], [u, y, r[:NX], w(t)], ["k", "x", "z", "T"], ["u", "y", "x_ref", "w"]
+        "sfjm_fmu_cl_outputs",
+        [k, x, z, *blocks],
+        [u, y, r[:NX], w(t)],
+        ["k", "x", "z", *bnames],
+        ["u", "y", "x_ref", "w"],
     )
     z0 = cs.Function(
-        "sfjm_fmu_cl_init", [k, x, T], [closed_loop_initial_state(init, plant, t, x, w, r)], ["k", "x", "T"], ["z0"]
+        "sfjm_fmu_cl_init",
+        [k, x, *blocks],
+        [closed_loop_initial_state(init, plant, t, x, w, r)],
+        ["k", "x", *bnames],
+        ["z0"],
     )
+    w_in_names = [in_name(n) for n in W.fmu_names]
     variables = (
         _states(es.scenario.x0)
         + [_u("output", "u_k applied over [t_k, t_k + dt)")]
         + _outputs_y()
         + signal_vars(R, "output", "continuous", count=NX)
-        + signal_vars(W, "output", "continuous", "built-in Case 2 signal")
+        + signal_vars(W, "output", "continuous", "applied: built-in Case 2 signal + input")
         + signal_vars(Z, "output", "continuous")
-        + _switch_params(table)
+        + signal_vars(
+            W,
+            "input",
+            "continuous",
+            "own fault/disturbance added to the built-in signal, held over the step",
+            0.0,
+            names=w_in_names,
+        )
+        + _plant_params(es, "of the plant (the controller keeps its design model); a change applies from the next step")
+        + _switch_params(sc.table)
+        + _amp_params(sc.amps)
+        + _gain_params(gains, g0)
     )
-    deps: dict[str, list[str] | None] = {v.name: [] for v in variables if v.causality == "output"}  # no inputs
+    inputs = _scalars(w_in_names, sc.w_in)
+    deps: dict[str, list[str] | None] = {v.name: [] for v in variables if v.causality == "output"}
+    for i, n in enumerate(Y.fmu_names):
+        deps[n] = _deps(y[i], inputs)
+    deps[_U] = _deps(u, inputs)
+    wt = w(t)
+    for i, n in enumerate(W.fmu_names):
+        deps[n] = _deps(wt[i], inputs)
+    blk = [f"&m->v[{_VR_W_IN}]", f"&m->v[{vr_macro(sc.table.params[0].name)}]", f"&m->v[{_VR_P}]", _amp_ptr(sc)]
+    blk.append(f"&m->v[{vr_macro(gains[0])}]")
     model_c = (
-        _check_switches_c(table, table.params[0].name)
+        _check_switches_c(sc.table, sc.table.params[0].name)
+        + _check_plant_c()
+        + _gain_checks_c(gains)
         + f"""
 /* z(0) = sfjm_ctrl_init(y(0), r(0)), y(0) the plant output at the start time and state */
 static Status model_initialize(ModelInstance *m) {{
-    if (check_switches(m) != OK) return Error;
-    m->arg[0] = &m->sample;
-    m->arg[1] = &m->v[{_VR_X}];
-    m->arg[2] = &m->v[{vr_macro(table.params[0].name)}];
-    m->res[0] = &m->v[{_VR_Z}];
-    return callCasadi(m, sfjm_fmu_cl_init, "sfjm_fmu_cl_init");
+    if (check_switches(m) != OK || check_plant(m) != OK || check_gains(m) != OK) return Error;
+{_c_call("sfjm_fmu_cl_init", ["&m->sample", f"&m->v[{_VR_X}]", *blk], [f"&m->v[{_VR_Z}]"])}
+    return OK;
 }}
 
 static Status model_update(ModelInstance *m) {{
-    m->arg[0] = &m->sample;
-    m->arg[1] = &m->v[{_VR_X}];
-    m->arg[2] = &m->v[{_VR_Z}];
-    m->arg[3] = &m->v[{vr_macro(table.params[0].name)}];
-    m->res[0] = &m->v[{_VR_U}];
-    m->res[1] = &m->v[{_VR_Y}];
-    m->res[2] = &m->v[{_VR_R}];
-    m->res[3] = &m->v[{_VR_W}];
-    return callCasadi(m, sfjm_fmu_cl_outputs, "sfjm_fmu_cl_outputs");
+{
+            _c_call(
+                "sfjm_fmu_cl_outputs",
+                ["&m->sample", f"&m->v[{_VR_X}]", f"&m->v[{_VR_Z}]", *blk],
+                [f"&m->v[{_VR_U}]", f"&m->v[{_VR_Y}]", f"&m->v[{_VR_R}]", f"&m->v[{_VR_W}]"],
+            )
+        }
+    return OK;
 }}
 
 static Status model_step(ModelInstance *m) {{
     double x_next[{NX}], z_next[{es.nz}];
     int i;
-    m->arg[0] = &m->sample;
-    m->arg[1] = &m->v[{_VR_X}];
-    m->arg[2] = &m->v[{_VR_Z}];
-    m->arg[3] = &m->v[{vr_macro(table.params[0].name)}];
-    m->res[0] = x_next;
-    m->res[1] = z_next;
-    if (callCasadi(m, sfjm_fmu_cl_step, "sfjm_fmu_cl_step") != OK) return Error;
+    if (check_plant(m) != OK || check_gains(m) != OK) return Error;
+{_c_call("sfjm_fmu_cl_step", ["&m->sample", f"&m->v[{_VR_X}]", f"&m->v[{_VR_Z}]", *blk], ["x_next", "z_next"])}
     for (i = 0; i < {NX}; i++) {{
         if (!isfinite(x_next[i])) {{ logError(m, "plant state %d is not finite at t = %g", i, m->time); return Error; }}
         m->v[{_VR_X} + i] = x_next[i];
@@ -545,11 +830,12 @@ static Status model_step(ModelInstance *m) {{
 """
     )
     return FmuSpec(
-        identifier="sfjm_closed_loop",
-        kind="fmi2-cs",
+        identifier=identifier,
+        kind=kind,
         description=(
             "SFJM plant + implementable observer/sliding-mode controller, Case 2 built in "
-            f"(scenario {es.scenario.name}; switch times are parameters), sampled at {dt!r} s"
+            f"(scenario {es.scenario.name}; switch times, amplitudes, plant parameters and gains are parameters, "
+            f"own faults are inputs), sampled at {dt!r} s"
         ),
         variables=variables,
         functions=[step, outs, z0],
@@ -558,31 +844,35 @@ static Status model_step(ModelInstance *m) {{
         step=dt,
         dependencies=deps,
         provenance=f"scenario {es.scenario.name}, gains sha256 {es.gains_hash()}, dt = {dt!r} s",
+        timing=f"communication steps must be whole multiples of dt = {dt!r} s from a sample instant",
     )
 
 
-# ------------------------------------------------------------------ sfjm_plant_me (FMI 3.0 ME)
-def plant_me(es: EmbeddedSet, table: SwitchTable) -> FmuSpec:
-    """The plant as FMI 3.0 model exchange: eq (2)'s right-hand side, settable parameters, switch times as
-    time events."""
-    from sfjm_sym.model.params import _NON_NEGATIVE, _STRICTLY_POSITIVE  # the same validity rules as Params
-
+# ------------------------------------------------------------------ plant (FMI 3.0 / 2.0 ME)
+def plant_me(es: EmbeddedSet, sc: _Scenario, identifier: str = "sfjm_plant_me", kind: FmiKind = "fmi3-me") -> FmuSpec:
+    """The plant as model exchange: eq (2)'s right-hand side, tunable parameters and amplitudes, switch times as
+    time events, directional derivatives by CasADi forward mode."""
     model = default_model()
-    exo = _exo_function(es, table)
-    t, tg, on = cs.SX.sym("t"), cs.SX.sym("tg"), cs.SX.sym("on")
+    t, tg = cs.SX.sym("t"), cs.SX.sym("tg")
     x, u = cs.SX.sym("x", NX), cs.SX.sym("u")
-    w_in, p, T = cs.SX.sym("w_in", NW), cs.SX.sym("p", len(P)), cs.SX.sym("T", table.n)
-    w = exo(t, tg, T, on, w_in)
-    xdot = model.rhs_function(t, x, u, w, p)
-    y = model.output_function(t, x, u, w, p)
+    w = sc.w(t, tg)
+    xdot = model.rhs_function(t, x, u, w, sc.p)
+    y = model.output_function(t, x, u, w, sc.p)
+    blocks = [sc.w_in, sc.p, sc.T, sc.on, sc.A]
+    bnames = ["w_in", "p", "T", "on", "A"]
     ev = cs.Function(
-        "sfjm_fmu_plant_me_eval",
-        [t, tg, x, u, w_in, p, T, on],
-        [xdot, y],
-        ["t", "tg", "x", "u", "w_in", "p", "T", "on"],
-        ["xdot", "y"],
+        "sfjm_fmu_plant_me_eval", [t, tg, x, u, *blocks], [xdot, y], ["t", "tg", "x", "u", *bnames], ["xdot", "y"]
     )
-    pv = es.params.vector()
+    known = cs.vertcat(x, u, sc.w_in)
+    seed = cs.SX.sym("seed", known.numel())
+    dxdot, dy = cs.jtimes(xdot, known, seed), cs.jtimes(y, known, seed)  # forward mode
+    fwd = cs.Function(
+        "sfjm_fmu_plant_me_fwd",
+        [t, tg, x, u, *blocks, seed],
+        [dxdot, dy],
+        ["t", "tg", "x", "u", *bnames, "seed"],
+        ["dxdot", "dy"],
+    )
     variables = (
         _states(es.scenario.x0)
         + [
@@ -600,43 +890,36 @@ def plant_me(es: EmbeddedSet, table: SwitchTable) -> FmuSpec:
         + [_u("input")]
         + _exo_inputs("added to the built-in Case 2 value if scenario = true")
         + [_scenario_flag()]
-        + signal_vars(P, "parameter", "fixed", f"plant parameter, preset {es.params.name}", pv)
-        + _switch_params(table)
+        + _plant_params(es, "tunable (in event mode)")
+        + _switch_params(sc.table)
+        + _amp_params(sc.amps)
     )
-    knowns = {**_scalars(X.fmu_names, x), _U: u, **_scalars(W.fmu_names, w_in)}
-    deps: dict[str, list[str] | None] = {n: None for n in X.fmu_names}  # a state output: conservative (all knowns)
+    knowns = {**_scalars(X.fmu_names, x), _U: u, **_scalars(W.fmu_names, sc.w_in)}
+    deps: dict[str, list[str] | None] = {n: [n] for n in X.fmu_names}  # a state output is the state
     deps.update({n: _deps(y[i], knowns) for i, n in enumerate(Y.fmu_names)})
     dder: dict[str, list[str] | None] = {der_name(n): _deps(xdot[i], knowns) for i, n in enumerate(X.fmu_names)}
-    first_sw = table.params[0].name
-    checks = "\n".join(
-        f"    if (!(m->v[{vr_macro(n)}] {'>' if n in _STRICTLY_POSITIVE else '>='} 0.0)) {{ "
-        f'logError(m, "parameter {n} = %g must be {"> 0" if n in _STRICTLY_POSITIVE else ">= 0"}", '
-        f"m->v[{vr_macro(n)}]); return Error; }}"
-        for n in P.fmu_names
-        if n in _STRICTLY_POSITIVE or n in _NON_NEGATIVE
-    )
+    init_knowns = {**knowns, **sc.knowns()}
+    ideps: dict[str, list[str] | None] = {n: _deps(y[i], init_knowns) for i, n in enumerate(Y.fmu_names)}
+    ideps.update({der_name(n): _deps(xdot[i], init_knowns) for i, n in enumerate(X.fmu_names)})
+    first_sw = sc.table.params[0].name
+    blk = [f"&m->v[{_VR_W}]", f"&m->v[{_VR_P}]", f"&m->v[{vr_macro(first_sw)}]", "&m->v[VR_scenario]", _amp_ptr(sc)]
+    args = ["&m->time", "&m->gateTime", f"&m->v[{_VR_X}]", f"&m->v[{_VR_U}]", *blk]
+    nk = NX + 1 + NW
     model_c = (
-        _check_switches_c(table, first_sw)
+        _check_switches_c(sc.table, first_sw)
+        + _check_plant_c()
         + f"""
 static Status model_initialize(ModelInstance *m) {{
-{checks}
+    if (check_plant(m) != OK) return Error;
     return check_switches(m);
 }}
 
 /* der(x), y from sfjm_plant_rhs / sfjm_plant_output at (t, x, u, w, p); the scenario segments
    are those active at gateTime (the last event), their terms are evaluated at t */
 static Status model_update(ModelInstance *m) {{
-    m->arg[0] = &m->time;
-    m->arg[1] = &m->gateTime;
-    m->arg[2] = &m->v[{_VR_X}];
-    m->arg[3] = &m->v[{_VR_U}];
-    m->arg[4] = &m->v[{_VR_W}];
-    m->arg[5] = &m->v[{_VR_P}];
-    m->arg[6] = &m->v[{vr_macro(first_sw)}];
-    m->arg[7] = &m->v[VR_scenario];
-    m->res[0] = &m->v[{_VR_DER_X}];
-    m->res[1] = &m->v[{_VR_Y}];
-    return callCasadi(m, sfjm_fmu_plant_me_eval, "sfjm_fmu_plant_me_eval");
+    if (check_plant(m) != OK) return Error;
+{_c_call("sfjm_fmu_plant_me_eval", args, [f"&m->v[{_VR_DER_X}]", f"&m->v[{_VR_Y}]"])}
+    return OK;
 }}
 
 /* the first switch time strictly after `after` (INFINITY if none or the scenario is off) */
@@ -644,7 +927,7 @@ static double model_next_event(ModelInstance *m, double after) {{
     double next = INFINITY;
     int i;
     if (m->v[VR_scenario] == 0.0) return INFINITY;
-    for (i = 0; i < {table.n}; i++) {{
+    for (i = 0; i < {sc.table.n}; i++) {{
         double T = m->v[{vr_macro(first_sw)} + i];
         if (T > after && T < next) next = T;
     }}
@@ -655,7 +938,7 @@ static double model_next_event(ModelInstance *m, double after) {{
 static int model_event(ModelInstance *m) {{
     int i, changed = 0;
     if (m->v[VR_scenario] != 0.0) {{
-        for (i = 0; i < {table.n}; i++) {{
+        for (i = 0; i < {sc.table.n}; i++) {{
             double T = m->v[{vr_macro(first_sw)} + i];
             if (T > m->gateTime && T <= m->time) changed = 1;
         }}
@@ -663,29 +946,58 @@ static int model_event(ModelInstance *m) {{
     m->gateTime = m->time;
     return changed;
 }}
+
+/* sensitivities of der(x), y (and of the states themselves) along the knowns x, u, w (CasADi forward mode) */
+static Status model_directional(ModelInstance *m, const unsigned *unknowns, size_t nUnknowns, const unsigned *knowns,
+                                size_t nKnowns, const double *seed, double *sensitivity) {{
+    double s[{nk}], dxdot[{NX}], dy[{NX}];
+    size_t i;
+    for (i = 0; i < {nk}; i++) s[i] = 0.0;
+    for (i = 0; i < nKnowns; i++) {{
+        unsigned vr = knowns[i];
+        if (vr >= {_VR_X} && vr < {_VR_X} + {NX}) s[vr - {_VR_X}] += seed[i];
+        else if (vr == {_VR_U}) s[{NX}] += seed[i];
+        else if (vr >= {_VR_W} && vr < {_VR_W} + {NW}) s[{NX + 1} + vr - {_VR_W}] += seed[i];
+        else {{ logError(m, "directional derivative: known %u is not a state or an input", vr); return Error; }}
+    }}
+{_c_call("sfjm_fmu_plant_me_fwd", [*args, "s"], ["dxdot", "dy"])}
+    for (i = 0; i < nUnknowns; i++) {{
+        unsigned vr = unknowns[i];
+        if (vr >= {_VR_DER_X} && vr < {_VR_DER_X} + {NX}) sensitivity[i] = dxdot[vr - {_VR_DER_X}];
+        else if (vr >= {_VR_Y} && vr < {_VR_Y} + {NX}) sensitivity[i] = dy[vr - {_VR_Y}];
+        else if (vr >= {_VR_X} && vr < {_VR_X} + {NX}) sensitivity[i] = s[vr - {_VR_X}];
+        else {{
+            logError(m, "directional derivative: unknown %u is not a derivative, an output or a state", vr);
+            return Error;
+        }}
+    }}
+    return OK;
+}}
 """
     )
     return FmuSpec(
-        identifier="sfjm_plant_me",
-        kind="fmi3-me",
+        identifier=identifier,
+        kind=kind,
         description=(
-            "SFJM plant eq (2)/(3) in continuous time (sfjm_plant_rhs), parameters settable; built-in "
-            "Case 2 signals with time events at their switch times, plus w inputs"
+            "SFJM plant eq (2)/(3) in continuous time (sfjm_plant_rhs), parameters and amplitudes tunable; "
+            "built-in Case 2 signals with time events at their switch times, plus w inputs; directional "
+            "derivatives by CasADi forward mode"
         ),
         variables=variables,
-        functions=[ev],
+        functions=[ev, fwd],
         model_c=model_c,
         stop_time=es.scenario.t_end,
         dependencies=deps,
         derivative_dependencies=dder,
-        tolerance=1e-8,
+        initial_dependencies=ideps,
         provenance=f"scenario {es.scenario.name}",
+        directional=True,
     )
 
 
-# ------------------------------------------------------------------ sfjm_reference (FMI 2.0 CS)
-def reference_cs(es: EmbeddedSet) -> FmuSpec:
-    """The scenario's reference r = [x_r; dx_r/dt] as an FMI 2.0 co-simulation source (no inputs): r(t_k) of
+# ------------------------------------------------------------------ reference (FMI 2.0 / 3.0 CS)
+def reference_cs(es: EmbeddedSet, identifier: str = "sfjm_reference", kind: FmiKind = "fmi2-cs") -> FmuSpec:
+    """The scenario's reference r = [x_r; dx_r/dt] as a co-simulation source (no inputs): r(t_k) of
     :meth:`~sfjm_sym.scenarios.scenario.Scenario.reference_expr` at t_k = k dt (integer sample counter k), the
     sample the controller FMU's reference inputs take (same names)."""
     k = cs.SX.sym("k")
@@ -703,12 +1015,13 @@ static Status model_update(ModelInstance *m) {{
     return callCasadi(m, sfjm_fmu_reference, "sfjm_fmu_reference");
 }}
 
-/* no state: the glue advances the sample counter */
+/* no state: the glue advances the sample counter; r is held between sample instants */
 static Status model_step(ModelInstance *m) {{ (void)m; return OK; }}
+static Status model_substep(ModelInstance *m, double h) {{ (void)m; (void)h; return OK; }}
 """
     return FmuSpec(
-        identifier="sfjm_reference",
-        kind="fmi2-cs",
+        identifier=identifier,
+        kind=kind,
         description=(
             f"Reference r = [x_r; dx_r/dt] of scenario {es.scenario.name} (preset {es.params.name}) sampled at "
             f"t_k = k dt, dt = {es.dt!r} s: the reference inputs of sfjm_controller"
@@ -720,11 +1033,26 @@ static Status model_step(ModelInstance *m) {{ (void)m; return OK; }}
         step=es.dt,
         dependencies=deps,
         provenance=f"scenario {es.scenario.name}, dt = {es.dt!r} s",
+        substeps=True,
+        timing="any communication step: the outputs are r(t_k) of the last sample instant t_k = k dt",
     )
 
 
 def all_specs(es: EmbeddedSet | None = None) -> list[FmuSpec]:
-    """The four FMU specs (checks the switch-time gating against ``sfjm_sil_exo`` first)."""
+    """Every FMU spec, in build order (checks the switch-time and amplitude gating against ``sfjm_sil_exo``
+    and the controller with symbolic gains against ``sfjm_ctrl_step`` first).
+
+    Parameters
+    ----------
+    es : EmbeddedSet or None
+        The registry (None: :func:`sfjm_sym.embedded.registry.embedded_set`).
+
+    Returns
+    -------
+    list of FmuSpec
+        Plant (2.0 CS, 3.0 CS, 3.0 ME, 2.0 ME), controller (2.0 CS, 3.0 CS), closed loop (2.0 CS, 3.0 CS),
+        reference (2.0 CS, 3.0 CS).
+    """
     es = es or embedded_set()
     if not isinstance(es, EmbeddedSet):
         raise SpecError(
@@ -741,18 +1069,36 @@ def all_specs(es: EmbeddedSet | None = None) -> list[FmuSpec]:
             f"scenario {es.scenario.name!r} has no signal switch times; the FMUs parameterise the "
             "switch times of a scenario with switching signals (the registry uses case2-consistent)"
         )
+    amps = amplitude_table(es.scenario)
     check_against_registry(es.scenario, table, es.functions["sfjm_sil_exo"], es.scenario.t_end)
-    specs = [plant_cs(es, table), controller_cs(es), closed_loop_cs(es, table), plant_me(es, table), reference_cs(es)]
+    check_against_registry(es.scenario, table, es.functions["sfjm_sil_exo"], es.scenario.t_end, amps)
+    sc = _Scenario.of(es, table, amps)
+    specs = [
+        plant_cs(es, sc),
+        plant_cs(es, sc, "sfjm_plant_fmi3", "fmi3-cs"),
+        plant_me(es, sc),
+        plant_me(es, sc, "sfjm_plant_me_fmi2", "fmi2-me"),
+        controller_cs(es),
+        controller_cs(es, "sfjm_controller_fmi3", "fmi3-cs"),
+        closed_loop_cs(es, sc),
+        closed_loop_cs(es, sc, "sfjm_closed_loop_fmi3", "fmi3-cs"),
+        reference_cs(es),
+        reference_cs(es, "sfjm_reference_fmi3", "fmi3-cs"),
+    ]
+    _, _, gain_names, _ = _symbolic_scheme(es)
     blocks = [
         X.fmu_names,
         Y.fmu_names,
         R.fmu_names,
         W.fmu_names,
+        tuple(in_name(n) for n in W.fmu_names),
         Z.fmu_names,
         P.fmu_names,
         tuple(start_name(n) for n in Z.fmu_names),
         tuple(der_name(n) for n in X.fmu_names),
         tuple(q.name for q in table.params),
+        tuple(a.name for a in amps),
+        tuple(gain_names),
     ]
     for spec in specs:
         _check_contiguous(spec, blocks)

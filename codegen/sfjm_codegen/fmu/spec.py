@@ -11,6 +11,7 @@ caller, never written by hand).  ``modelDescription.xml``, ``buildDescription.xm
 from __future__ import annotations
 
 import hashlib
+import math
 import uuid
 from dataclasses import dataclass, field
 from typing import Literal
@@ -18,11 +19,16 @@ from xml.sax.saxutils import quoteattr
 
 import casadi as cs
 
+import sfjm_sym
 from sfjm_sym.core.errors import SfjmError
 
-__all__ = ["UNITS", "FmuSpec", "SpecError", "Var", "vr_macro"]
+__all__ = ["AUTHOR", "DISPLAY_UNITS", "LICENSE", "UNITS", "FmuSpec", "SpecError", "Var", "vr_macro"]
 
-FmiKind = Literal["fmi2-cs", "fmi3-me"]
+FmiKind = Literal["fmi2-cs", "fmi2-me", "fmi3-cs", "fmi3-me"]
+
+#: author and license fields of every model description (the project's, pyproject.toml)
+AUTHOR = "sfjm-sym authors"
+LICENSE = "MIT (generated code); FMI headers: 2-clause BSD (Modelica Association)"
 
 
 class SpecError(SfjmError, ValueError):
@@ -43,6 +49,13 @@ UNITS: dict[str, dict[str, int]] = {
     "1/s2": {"s": -2},
     "V/s": {"kg": 1, "m": 2, "s": -4, "A": -1},
     "rad/(V.s2)": {"rad": 1, "kg": -1, "m": -2, "s": 1, "A": 1},
+}
+
+#: display units (name, factor: display = factor * value) of the angular units
+DISPLAY_UNITS: dict[str, tuple[str, float]] = {
+    "rad": ("deg", 180.0 / math.pi),
+    "rad/s": ("deg/s", 180.0 / math.pi),
+    "rad/s2": ("deg/s2", 180.0 / math.pi),
 }
 
 
@@ -82,17 +95,21 @@ class Var:
     type: str = "Float64"  # Float64 | Boolean
     derivative_of: str | None = None  # ME: name of the state this is the derivative of
     guard: float = 0.0  # > 0: a guarded input: a value that is not finite or beyond ±guard is stored with a warning
+    min: float | None = None
+    max: float | None = None
+    nominal: float | None = None
     vr: int = -1
 
     def settable(self, kind: FmiKind) -> str:
         """C mask of the instance states in which fmiXSet* may write this variable."""
+        cs_ = kind.endswith("-cs")
         if self.causality == "parameter" and self.variability == "fixed":
             return "Instantiated | InitializationMode"
         if self.causality == "parameter" and self.variability == "tunable":
-            return "Instantiated | InitializationMode | " + ("StepComplete" if kind == "fmi2-cs" else "EventMode")
+            return "Instantiated | InitializationMode | " + ("StepComplete" if cs_ else "EventMode")
         if self.causality == "input":
             return "Instantiated | InitializationMode | " + (
-                "StepComplete" if kind == "fmi2-cs" else "EventMode | ContinuousTimeMode"
+                "StepComplete" if cs_ else "EventMode | ContinuousTimeMode"
             )
         if self.initial in ("exact", "approx"):
             return "Instantiated | InitializationMode"
@@ -115,7 +132,13 @@ class FmuSpec:
     dependencies: dict[str, list[str] | None] = field(default_factory=dict)
     derivative_dependencies: dict[str, list[str] | None] = field(default_factory=dict)
     provenance: str = ""
-    tolerance: float | None = None
+    tolerance: float | None = 1e-8
+    #: initial unknown name -> the knowns (inputs, exact start values, parameters) it depends on; None: all
+    initial_dependencies: dict[str, list[str] | None] = field(default_factory=dict)
+    substeps: bool = False  #: CS: any communication step (pieces of a sample: model_substep)
+    directional: bool = False  #: ME: model_directional (CasADi forward mode)
+    #: what a communication step does (into the description of a CS FMU)
+    timing: str = ""
 
     def __post_init__(self) -> None:
         first = 1
@@ -162,13 +185,26 @@ class FmuSpec:
     @property
     def units(self) -> list[str]:
         used = {v.unit for v in self.variables if v.unit}
-        if self.kind == "fmi3-me":
+        if self.fmi3:
             used.add("s")
         return sorted(used)
 
     @property
+    def fmi3(self) -> bool:
+        return self.kind.startswith("fmi3")
+
+    @property
+    def is_cs(self) -> bool:
+        return self.kind.endswith("-cs")
+
+    @property
+    def interface(self) -> str:
+        """``"CS"`` or ``"ME"``."""
+        return "CS" if self.is_cs else "ME"
+
+    @property
     def fmi_version(self) -> str:
-        return "2.0" if self.kind == "fmi2-cs" else "3.0"
+        return "3.0" if self.fmi3 else "2.0"
 
     @property
     def source_file(self) -> str:
@@ -203,42 +239,73 @@ class FmuSpec:
         out = ["  <UnitDefinitions>"]
         for u in self.units:
             exps = " ".join(f'{k}="{e}"' for k, e in UNITS[u].items())
-            out.append(f"    <Unit name={quoteattr(u)}><BaseUnit{(' ' + exps) if exps else ''}/></Unit>")
+            display = ""
+            if u in DISPLAY_UNITS:
+                dn, factor = DISPLAY_UNITS[u]
+                display = f'<DisplayUnit name="{dn}" factor="{factor!r}"/>'
+            out.append(f"    <Unit name={quoteattr(u)}><BaseUnit{(' ' + exps) if exps else ''}/>{display}</Unit>")
         out.append("  </UnitDefinitions>")
         return out
 
     def _model_description(self, token: str) -> str:
-        casadi_version = cs.CasadiMeta.version()
-
+        tool = f"sfjm-sym {sfjm_sym.__version__} sfjm_codegen.fmu (CasADi {cs.CasadiMeta.version()})"
+        description = self.description + (f"; {self.timing}" if self.timing else "")
         common = (
             f'fmiVersion="{self.fmi_version}" modelName="{self.identifier}" '
-            f"description={quoteattr(self.description)} "
-            f"generationTool={quoteattr('sfjm-sym sfjm_codegen.fmu (CasADi ' + casadi_version + ')')} "
+            f"description={quoteattr(description)} author={quoteattr(AUTHOR)} "
+            f'version="{sfjm_sym.__version__}" license={quoteattr(LICENSE)} '
+            f"generationTool={quoteattr(tool)} "
             'variableNamingConvention="structured"'
         )
+        state = "true"  # every sfjm FMU saves and restores its state (fmu_common.h)
         lines = ['<?xml version="1.0" encoding="UTF-8"?>']
-        if self.kind == "fmi2-cs":
+        dd = "true" if self.directional else "false"
+        if not self.fmi3:
             lines.append(f'<fmiModelDescription {common} guid="{token}" numberOfEventIndicators="0">')
-            lines.append(
-                f'  <CoSimulation modelIdentifier="{self.identifier}" '
-                'canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="false" '
-                'canSerializeFMUstate="false" providesDirectionalDerivative="false">'
+            flags = (
+                f'canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="{state}" '
+                f'canSerializeFMUstate="{state}" providesDirectionalDerivative="{dd}"'
             )
+            if self.is_cs:
+                variable = "true" if self.substeps else "false"
+                lines.append(
+                    f'  <CoSimulation modelIdentifier="{self.identifier}" '
+                    f'canHandleVariableCommunicationStepSize="{variable}" {flags}>'
+                )
+                tag = "CoSimulation"
+            else:
+                lines.append(
+                    f'  <ModelExchange modelIdentifier="{self.identifier}" completedIntegratorStepNotNeeded="true" '
+                    f"{flags}>"
+                )
+                tag = "ModelExchange"
             lines.append("    <SourceFiles>")
             lines.append(f'      <File name="{self.source_file}"/>')
             lines.append("    </SourceFiles>")
-            lines.append("  </CoSimulation>")
+            lines.append(f"  </{tag}>")
         else:
             lines.append(f'<fmiModelDescription {common} instantiationToken="{token}">')
-            lines.append(
-                f'  <ModelExchange modelIdentifier="{self.identifier}" canGetAndSetFMUState="false" '
-                'canSerializeFMUState="false" providesDirectionalDerivatives="false" '
-                'providesAdjointDerivatives="false" needsCompletedIntegratorStep="false"/>'
+            flags = (
+                f'canGetAndSetFMUState="{state}" canSerializeFMUState="{state}" '
+                f'providesDirectionalDerivatives="{dd}" providesAdjointDerivatives="false"'
             )
+            if self.is_cs:
+                variable = "true" if self.substeps else "false"
+                lines.append(
+                    f'  <CoSimulation modelIdentifier="{self.identifier}" {flags} '
+                    f'canHandleVariableCommunicationStepSize="{variable}" fixedInternalStepSize="{self.step!r}" '
+                    'hasEventMode="false"/>'
+                )
+            else:
+                lines.append(
+                    f'  <ModelExchange modelIdentifier="{self.identifier}" {flags} '
+                    'needsCompletedIntegratorStep="false"/>'
+                )
         lines += self._unit_definitions()
         lines += [
             "  <LogCategories>",
             '    <Category name="logEvents" description="Time events (scenario switches)"/>',
+            '    <Category name="logStatusWarning" description="Warnings: rejected (implausible) inputs"/>',
             '    <Category name="logStatusError" description="Errors: bad value references, call order, '
             'invalid values"/>',
             "  </LogCategories>",
@@ -250,7 +317,7 @@ class FmuSpec:
             exp += f' stepSize="{self.step!r}"'
         lines.append(exp + "/>")
         lines.append("  <ModelVariables>")
-        if self.kind == "fmi2-cs":
+        if not self.fmi3:
             lines += self._variables_fmi2()
         else:
             lines += self._variables_fmi3()
@@ -265,6 +332,19 @@ class FmuSpec:
             return "true" if value else "false"
         return repr(float(value))
 
+    def _value_attrs(self, v: Var) -> str:
+        """unit, displayUnit, min, max, nominal of a Float64 variable (FMI 2 and 3 spell them alike)."""
+        out = ""
+        if v.unit is not None:
+            out += f" unit={quoteattr(v.unit)}"
+            if v.unit in DISPLAY_UNITS:
+                out += f' displayUnit="{DISPLAY_UNITS[v.unit][0]}"'
+        for attr in ("min", "max", "nominal"):
+            value = getattr(v, attr)
+            if value is not None:
+                out += f' {attr}="{float(value)!r}"'
+        return out
+
     def _variables_fmi2(self) -> list[str]:
         out = []
         for i, v in enumerate(self.variables, start=1):
@@ -276,10 +356,12 @@ class FmuSpec:
                 attrs += f' initial="{v.initial}"'
             tag = "Real" if v.type == "Float64" else "Boolean"
             inner = ""
+            if v.type == "Float64" and v.derivative_of is not None:
+                inner += f' derivative="{self.vr(v.derivative_of)}"'
             if v.start is not None:
                 inner += f' start="{self._fmt(v.start)}"'
-            if v.unit is not None:
-                inner += f" unit={quoteattr(v.unit)}"
+            if v.type == "Float64":
+                inner += self._value_attrs(v)
             out.append(f"    <!-- index {i} -->")
             out.append(f"    <ScalarVariable {attrs}>")
             out.append(f"      <{tag}{inner}/>")
@@ -300,8 +382,8 @@ class FmuSpec:
                 attrs += f' initial="{v.initial}"'
             if v.start is not None:
                 attrs += f' start="{self._fmt(v.start)}"'
-            if v.unit is not None:
-                attrs += f" unit={quoteattr(v.unit)}"
+            if v.type == "Float64":
+                attrs += self._value_attrs(v)
             if v.derivative_of is not None:
                 attrs += f' derivative="{self.vr(v.derivative_of)}"'
             out.append(f"    <{v.type} {attrs}/>")
@@ -325,15 +407,20 @@ class FmuSpec:
             if (v.causality == "output" and v.initial in (None, "calculated", "approx")) or v.derivative_of is not None
         ]
         out = ["  <ModelStructure>"]
-        if self.kind == "fmi2-cs":
+        if not self.fmi3:
             out.append("    <Outputs>")
             for v in outputs:
                 out.append(f'      <Unknown index="{v.vr}"{self._deps(self.dependencies.get(v.name))}/>')
             out.append("    </Outputs>")
+            if self.derivatives:
+                out.append("    <Derivatives>")
+                for v in self.derivatives:
+                    out.append(f'      <Unknown index="{v.vr}"{self._deps(self.derivative_dependencies.get(v.name))}/>')
+                out.append("    </Derivatives>")
             if initial:
                 out.append("    <InitialUnknowns>")
                 for v in initial:
-                    out.append(f'      <Unknown index="{v.vr}"/>')
+                    out.append(f'      <Unknown index="{v.vr}"{self._deps(self.initial_dependencies.get(v.name))}/>')
                 out.append("    </InitialUnknowns>")
         else:
             for v in outputs:
@@ -344,7 +431,9 @@ class FmuSpec:
                     f"{self._deps(self.derivative_dependencies.get(v.name))}/>"
                 )
             for v in initial:
-                out.append(f'    <InitialUnknown valueReference="{v.vr}"/>')
+                out.append(
+                    f'    <InitialUnknown valueReference="{v.vr}"{self._deps(self.initial_dependencies.get(v.name))}/>'
+                )
         out.append("  </ModelStructure>")
         return out
 
@@ -382,21 +471,29 @@ class FmuSpec:
         ]
         for k, size in sz.items():
             lines.append(f"#define {k} {size}")
+        lines.append(f"#define INTERFACE_CS {int(self.is_cs)}")
+        lines.append(f"#define SUBSTEPS {int(self.substeps)}")
+        lines.append(f"#define HAS_DIRECTIONAL {int(self.directional)}")
         if self.step is not None:
             lines.append(f"#define FIXED_SOLVER_STEP {self.step!r}")
         lines.append("")
         lines.append("/* value references */")
-        if self.kind == "fmi3-me":
+        if self.fmi3:
             lines.append("#define VR_time 0")
         for v in self.variables:
             lines.append(f"#define {vr_macro(v.name)} {v.vr}  /* {v.name} */")
         lines.append("")
-        if self.kind == "fmi3-me":
+        if not self.is_cs:
             lines.append(f"#define NX {len(self.states)}")
             lines.append("static const unsigned STATE_VR[NX] = {" + ", ".join(str(v.vr) for v in self.states) + "};")
             by_state = {v.derivative_of: v for v in self.derivatives}
             lines.append(
                 "static const unsigned DER_VR[NX] = {" + ", ".join(str(by_state[s.name].vr) for s in self.states) + "};"
+            )
+            lines.append(
+                "static const double STATE_NOMINAL[NX] = {"
+                + ", ".join(repr(float(s.nominal or 1.0)) for s in self.states)
+                + "};"
             )
             lines.append("")
         lines.append(
@@ -404,7 +501,7 @@ class FmuSpec:
             " (> 0: plausibility bound of a guarded input) */"
         )
         lines.append("#define VAR_TABLE { \\")
-        if self.kind == "fmi3-me":
+        if self.fmi3:
             lines.append('    {"time", TYPE_FLOAT64, 0, 0.0, "independent", 0.0}, \\')
         else:
             lines.append('    {NULL, TYPE_FLOAT64, 0, 0.0, "", 0.0}, \\')
@@ -421,7 +518,7 @@ class FmuSpec:
 
     def unit_c(self) -> str:
         """The single translation unit: model code hidden, only fmi* exported."""
-        glue = "fmi2_cs.c" if self.kind == "fmi2-cs" else "fmi3_me.c"
+        glue = "fmi3.c" if self.fmi3 else "fmi2.c"
         return (
             f"/* {self.source_file}: the whole FMU {self.identifier} as one translation unit.\n"
             " * Everything but the fmi* functions has hidden visibility (GCC/Clang), so two sfjm FMUs\n"

@@ -1,42 +1,46 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="sfjm_closed_loop" description="SFJM plant + implementable observer/sliding-mode controller, Case 2 built in (scenario case2-realistic; switch times are parameters), sampled at 0.001 s" generationTool="sfjm-sym sfjm_codegen.fmu (CasADi 3.8.2)" variableNamingConvention="structured" guid="{80465ca3-bab6-1b2c-4b9f-cfe3e7349a5f}" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="sfjm_closed_loop" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false">
+<fmiModelDescription fmiVersion="2.0" modelName="sfjm_closed_loop" description="SFJM plant + implementable observer/sliding-mode controller, Case 2 built in (scenario case2-realistic; switch times, amplitudes, plant parameters and gains are parameters, own faults are inputs), sampled at 0.001 s; communication steps must be whole multiples of dt = 0.001 s from a sample instant" author="sfjm-sym authors" version="0.2.0" license="MIT (generated code); FMI headers: 2-clause BSD (Modelica Association)" generationTool="sfjm-sym 0.2.0 sfjm_codegen.fmu (CasADi 3.8.2)" variableNamingConvention="structured" guid="{408ad78a-249b-a8c9-3c51-526a632b97d7}" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="sfjm_closed_loop" canHandleVariableCommunicationStepSize="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false">
     <SourceFiles>
       <File name="sfjm_closed_loop.c"/>
     </SourceFiles>
   </CoSimulation>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
+    <Unit name="1/s"><BaseUnit s="-1"/></Unit>
+    <Unit name="1/s2"><BaseUnit s="-2"/></Unit>
     <Unit name="N.m/rad"><BaseUnit kg="1" m="2" s="-2" rad="-1"/></Unit>
     <Unit name="V"><BaseUnit kg="1" m="2" s="-3" A="-1"/></Unit>
     <Unit name="V/s"><BaseUnit kg="1" m="2" s="-4" A="-1"/></Unit>
     <Unit name="kg.m2"><BaseUnit kg="1" m="2"/></Unit>
-    <Unit name="rad"><BaseUnit rad="1"/></Unit>
-    <Unit name="rad/s"><BaseUnit rad="1" s="-1"/></Unit>
-    <Unit name="rad/s2"><BaseUnit rad="1" s="-2"/></Unit>
+    <Unit name="rad"><BaseUnit rad="1"/><DisplayUnit name="deg" factor="57.29577951308232"/></Unit>
+    <Unit name="rad/(V.s2)"><BaseUnit rad="1" kg="-1" m="-2" s="1" A="1"/></Unit>
+    <Unit name="rad/s"><BaseUnit rad="1" s="-1"/><DisplayUnit name="deg/s" factor="57.29577951308232"/></Unit>
+    <Unit name="rad/s2"><BaseUnit rad="1" s="-2"/><DisplayUnit name="deg/s2" factor="57.29577951308232"/></Unit>
     <Unit name="s"><BaseUnit s="1"/></Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Time events (scenario switches)"/>
+    <Category name="logStatusWarning" description="Warnings: rejected (implausible) inputs"/>
     <Category name="logStatusError" description="Errors: bad value references, call order, invalid values"/>
   </LogCategories>
-  <DefaultExperiment startTime="0" stopTime="20.0" stepSize="0.001"/>
+  <DefaultExperiment startTime="0" stopTime="20.0" tolerance="1e-08" stepSize="0.001"/>
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="theta_m" valueReference="1" description="motor angle; plant state, start value settable" causality="output" variability="continuous" initial="exact">
-      <Real start="0.0" unit="rad"/>
+      <Real start="0.0" unit="rad" displayUnit="deg" nominal="1.0"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="theta_l" valueReference="2" description="link angle; plant state, start value settable" causality="output" variability="continuous" initial="exact">
-      <Real start="0.01" unit="rad"/>
+      <Real start="0.01" unit="rad" displayUnit="deg" nominal="1.0"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="w_m" valueReference="3" description="motor speed; plant state, start value settable" causality="output" variability="continuous" initial="exact">
-      <Real start="0.01" unit="rad/s"/>
+      <Real start="0.01" unit="rad/s" displayUnit="deg/s" nominal="10.0"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="w_l" valueReference="4" description="link speed; plant state, start value settable" causality="output" variability="continuous" initial="exact">
-      <Real start="0.01" unit="rad/s"/>
+      <Real start="0.01" unit="rad/s" displayUnit="deg/s" nominal="10.0"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="u" valueReference="5" description="motor command; u_k applied over [t_k, t_k + dt)" causality="output" variability="continuous">
@@ -44,91 +48,91 @@
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="y_theta_m" valueReference="6" description="measured motor angle; y = x + D_s u_s + D_N d_s" causality="output" variability="continuous">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="y_theta_l" valueReference="7" description="measured link angle; y = x + D_s u_s + D_N d_s" causality="output" variability="continuous">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable name="y_w_m" valueReference="8" description="measured motor speed; y = x + D_s u_s + D_N d_s" causality="output" variability="continuous">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="y_w_l" valueReference="9" description="measured link speed; y = x + D_s u_s + D_N d_s" causality="output" variability="continuous">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="theta_m_ref" valueReference="10" description="reference motor angle" causality="output" variability="continuous">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="theta_l_ref" valueReference="11" description="reference link angle" causality="output" variability="continuous">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable name="w_m_ref" valueReference="12" description="reference motor speed" causality="output" variability="continuous">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable name="w_l_ref" valueReference="13" description="reference link speed" causality="output" variability="continuous">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="u_f" valueReference="14" description="actuator fault; built-in Case 2 signal" causality="output" variability="continuous">
+    <ScalarVariable name="u_f" valueReference="14" description="actuator fault; applied: built-in Case 2 signal + input" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="d_m" valueReference="15" description="motor-side disturbance; built-in Case 2 signal" causality="output" variability="continuous">
-      <Real unit="rad/s2"/>
+    <ScalarVariable name="d_m" valueReference="15" description="motor-side disturbance; applied: built-in Case 2 signal + input" causality="output" variability="continuous">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="d_l" valueReference="16" description="link-side disturbance; built-in Case 2 signal" causality="output" variability="continuous">
-      <Real unit="rad/s2"/>
+    <ScalarVariable name="d_l" valueReference="16" description="link-side disturbance; applied: built-in Case 2 signal + input" causality="output" variability="continuous">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="u_s" valueReference="17" description="sensor fault; built-in Case 2 signal" causality="output" variability="continuous">
+    <ScalarVariable name="u_s" valueReference="17" description="sensor fault; applied: built-in Case 2 signal + input" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="d_s" valueReference="18" description="output disturbance; built-in Case 2 signal" causality="output" variability="continuous">
+    <ScalarVariable name="d_s" valueReference="18" description="output disturbance; applied: built-in Case 2 signal + input" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="dk" valueReference="19" description="stiffness uncertainty Delta k; built-in Case 2 signal" causality="output" variability="continuous">
+    <ScalarVariable name="dk" valueReference="19" description="stiffness uncertainty Delta k; applied: built-in Case 2 signal + input" causality="output" variability="continuous">
       <Real unit="N.m/rad"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="dJ_m" valueReference="20" description="motor inertia uncertainty Delta J_m; built-in Case 2 signal" causality="output" variability="continuous">
+    <ScalarVariable name="dJ_m" valueReference="20" description="motor inertia uncertainty Delta J_m; applied: built-in Case 2 signal + input" causality="output" variability="continuous">
       <Real unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="dJ_l" valueReference="21" description="link inertia uncertainty Delta J_l; built-in Case 2 signal" causality="output" variability="continuous">
+    <ScalarVariable name="dJ_l" valueReference="21" description="link inertia uncertainty Delta J_l; applied: built-in Case 2 signal + input" causality="output" variability="continuous">
       <Real unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 22 -->
     <ScalarVariable name="z_theta_m_hat" valueReference="22" description="observer estimate of the motor angle" causality="output" variability="continuous">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 23 -->
     <ScalarVariable name="z_theta_l_hat" valueReference="23" description="observer estimate of the link angle" causality="output" variability="continuous">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 24 -->
     <ScalarVariable name="z_w_m_hat" valueReference="24" description="observer estimate of the motor speed" causality="output" variability="continuous">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 25 -->
     <ScalarVariable name="z_w_l_hat" valueReference="25" description="observer estimate of the link speed" causality="output" variability="continuous">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 26 -->
     <ScalarVariable name="z_v_hat" valueReference="26" description="estimate of the virtual fault v = d_m + b u_f" causality="output" variability="continuous">
-      <Real unit="rad/s2"/>
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable name="z_d_l_hat" valueReference="27" description="estimate of the link-side disturbance d_l" causality="output" variability="continuous">
-      <Real unit="rad/s2"/>
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 28 -->
     <ScalarVariable name="z_u_s_hat" valueReference="28" description="estimate of the sensor fault u_s" causality="output" variability="continuous">
@@ -140,7 +144,7 @@
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable name="z_int_s" valueReference="30" description="integral of the sliding variable s" causality="output" variability="continuous">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 31 -->
     <ScalarVariable name="z_u_n" valueReference="31" description="u_n of (52)" causality="output" variability="continuous">
@@ -152,55 +156,215 @@
     </ScalarVariable>
     <!-- index 33 -->
     <ScalarVariable name="z_phi" valueReference="33" description="sliding-surface offset phi = s(0) exp(-c t) (erratum E21)" causality="output" variability="continuous">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="switch_u_f_1" valueReference="34" description="switch time 1 of the actuator fault u_f (s), Case 2 value 2.0" causality="parameter" variability="fixed">
-      <Real start="2.0" unit="s"/>
+    <ScalarVariable name="u_f_in" valueReference="34" description="actuator fault; own fault/disturbance added to the built-in signal, held over the step" causality="input" variability="continuous">
+      <Real start="0.0" unit="V"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="switch_u_f_2" valueReference="35" description="switch time 2 of the actuator fault u_f (s), Case 2 value 3.0" causality="parameter" variability="fixed">
-      <Real start="3.0" unit="s"/>
+    <ScalarVariable name="d_m_in" valueReference="35" description="motor-side disturbance; own fault/disturbance added to the built-in signal, held over the step" causality="input" variability="continuous">
+      <Real start="0.0" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="switch_u_f_3" valueReference="36" description="switch time 3 of the actuator fault u_f (s), Case 2 value 14.0" causality="parameter" variability="fixed">
-      <Real start="14.0" unit="s"/>
+    <ScalarVariable name="d_l_in" valueReference="36" description="link-side disturbance; own fault/disturbance added to the built-in signal, held over the step" causality="input" variability="continuous">
+      <Real start="0.0" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="switch_d_m_1" valueReference="37" description="switch time 1 of the motor-side disturbance d_m (s), Case 2 value 8.0" causality="parameter" variability="fixed">
-      <Real start="8.0" unit="s"/>
+    <ScalarVariable name="u_s_in" valueReference="37" description="sensor fault; own fault/disturbance added to the built-in signal, held over the step" causality="input" variability="continuous">
+      <Real start="0.0" unit="1"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="switch_d_m_2" valueReference="38" description="switch time 2 of the motor-side disturbance d_m (s), Case 2 value 10.0" causality="parameter" variability="fixed">
-      <Real start="10.0" unit="s"/>
+    <ScalarVariable name="d_s_in" valueReference="38" description="output disturbance; own fault/disturbance added to the built-in signal, held over the step" causality="input" variability="continuous">
+      <Real start="0.0" unit="1"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="switch_d_l_1" valueReference="39" description="switch time 1 of the link-side disturbance d_l (s), Case 2 value 8.0" causality="parameter" variability="fixed">
-      <Real start="8.0" unit="s"/>
+    <ScalarVariable name="dk_in" valueReference="39" description="stiffness uncertainty Delta k; own fault/disturbance added to the built-in signal, held over the step" causality="input" variability="continuous">
+      <Real start="0.0" unit="N.m/rad"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="switch_d_l_2" valueReference="40" description="switch time 2 of the link-side disturbance d_l (s), Case 2 value 13.0" causality="parameter" variability="fixed">
-      <Real start="13.0" unit="s"/>
+    <ScalarVariable name="dJ_m_in" valueReference="40" description="motor inertia uncertainty Delta J_m; own fault/disturbance added to the built-in signal, held over the step" causality="input" variability="continuous">
+      <Real start="0.0" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="switch_d_l_3" valueReference="41" description="switch time 3 of the link-side disturbance d_l (s), Case 2 value 15.0" causality="parameter" variability="fixed">
-      <Real start="15.0" unit="s"/>
+    <ScalarVariable name="dJ_l_in" valueReference="41" description="link inertia uncertainty Delta J_l; own fault/disturbance added to the built-in signal, held over the step" causality="input" variability="continuous">
+      <Real start="0.0" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="switch_u_s_1" valueReference="42" description="switch time 1 of the sensor fault u_s (s), Case 2 value 4.0" causality="parameter" variability="fixed">
-      <Real start="4.0" unit="s"/>
+    <ScalarVariable name="a31" valueReference="42" description="k/J_m; plant parameter, preset classic; of the plant (the controller keeps its design model); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="48.6" unit="1/s2" min="0.0" nominal="48.6"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="switch_u_s_2" valueReference="43" description="switch time 2 of the sensor fault u_s (s), Case 2 value 10.0" causality="parameter" variability="fixed">
-      <Real start="10.0" unit="s"/>
+    <ScalarVariable name="a33" valueReference="43" description="G/J_m (motor viscous friction); plant parameter, preset classic; of the plant (the controller keeps its design model); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="1.25" unit="1/s" min="0.0" nominal="1.25"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="switch_d_s_1" valueReference="44" description="switch time 1 of the output disturbance d_s (s), Case 2 value 9.0" causality="parameter" variability="fixed">
-      <Real start="9.0" unit="s"/>
+    <ScalarVariable name="b" valueReference="44" description="k_tau/J_m (input gain); plant parameter, preset classic; of the plant (the controller keeps its design model); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="21.6" unit="rad/(V.s2)" min="0.0" nominal="21.6"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="switch_d_s_2" valueReference="45" description="switch time 2 of the output disturbance d_s (s), Case 2 value 14.0" causality="parameter" variability="fixed">
-      <Real start="14.0" unit="s"/>
+    <ScalarVariable name="a41" valueReference="45" description="k/J_l; plant parameter, preset classic; of the plant (the controller keeps its design model); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="19.5" unit="1/s2" min="0.0" nominal="19.5"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="c_g" valueReference="46" description="m g q/J_l (gravity coefficient); plant parameter, preset classic; of the plant (the controller keeps its design model); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="3.33" unit="1/s2" min="0.0" nominal="3.33"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="k" valueReference="47" description="joint stiffness (reference of Delta k); plant parameter, preset classic; of the plant (the controller keeps its design model); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="0.18" unit="N.m/rad" min="0.0" nominal="0.18"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="J_m" valueReference="48" description="motor inertia (reference of Delta J_m); plant parameter, preset classic; of the plant (the controller keeps its design model); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="0.0037" unit="kg.m2" min="0.0" nominal="0.0037"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="J_l" valueReference="49" description="link inertia (reference of Delta J_l); plant parameter, preset classic; of the plant (the controller keeps its design model); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="0.0093" unit="kg.m2" min="0.0" nominal="0.0093"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="switch_u_f_1" valueReference="50" description="switch time 1 of the actuator fault u_f (s), Case 2 value 2.0" causality="parameter" variability="fixed">
+      <Real start="2.0" unit="s" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="switch_u_f_2" valueReference="51" description="switch time 2 of the actuator fault u_f (s), Case 2 value 3.0" causality="parameter" variability="fixed">
+      <Real start="3.0" unit="s" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="switch_u_f_3" valueReference="52" description="switch time 3 of the actuator fault u_f (s), Case 2 value 14.0" causality="parameter" variability="fixed">
+      <Real start="14.0" unit="s" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="switch_d_m_1" valueReference="53" description="switch time 1 of the motor-side disturbance d_m (s), Case 2 value 8.0" causality="parameter" variability="fixed">
+      <Real start="8.0" unit="s" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="switch_d_m_2" valueReference="54" description="switch time 2 of the motor-side disturbance d_m (s), Case 2 value 10.0" causality="parameter" variability="fixed">
+      <Real start="10.0" unit="s" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="switch_d_l_1" valueReference="55" description="switch time 1 of the link-side disturbance d_l (s), Case 2 value 8.0" causality="parameter" variability="fixed">
+      <Real start="8.0" unit="s" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="switch_d_l_2" valueReference="56" description="switch time 2 of the link-side disturbance d_l (s), Case 2 value 13.0" causality="parameter" variability="fixed">
+      <Real start="13.0" unit="s" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="switch_d_l_3" valueReference="57" description="switch time 3 of the link-side disturbance d_l (s), Case 2 value 15.0" causality="parameter" variability="fixed">
+      <Real start="15.0" unit="s" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="switch_u_s_1" valueReference="58" description="switch time 1 of the sensor fault u_s (s), Case 2 value 4.0" causality="parameter" variability="fixed">
+      <Real start="4.0" unit="s" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="switch_u_s_2" valueReference="59" description="switch time 2 of the sensor fault u_s (s), Case 2 value 10.0" causality="parameter" variability="fixed">
+      <Real start="10.0" unit="s" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="switch_d_s_1" valueReference="60" description="switch time 1 of the output disturbance d_s (s), Case 2 value 9.0" causality="parameter" variability="fixed">
+      <Real start="9.0" unit="s" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="switch_d_s_2" valueReference="61" description="switch time 2 of the output disturbance d_s (s), Case 2 value 14.0" causality="parameter" variability="fixed">
+      <Real start="14.0" unit="s" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="u_f_2_sin" valueReference="62" description="amplitude of the sin term Sin(amplitude=0.6, omega=3.141592653589793, phase=0.0) of the actuator fault u_f on its segment 2 [2.0, 3.0) s (Case 2 value 0.6); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="0.6" unit="V"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="u_f_4_sin" valueReference="63" description="amplitude of the sin term Sin(amplitude=0.6, omega=3.141592653589793, phase=0.0) of the actuator fault u_f on its segment 4 [14.0, inf) s (Case 2 value 0.6); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="0.6" unit="V"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="d_m_1_sin1" valueReference="64" description="amplitude of the sin term Sin(amplitude=2.0, omega=3.0, phase=0.0) of the motor-side disturbance d_m on its segment 1 [0.0, 8.0) s (Case 2 value 2.0); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="2.0" unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="d_m_1_exp2" valueReference="65" description="amplitude of the exp term Exp(amplitude=1.0, rate=0.1, t_ref=0.0) of the motor-side disturbance d_m on its segment 1 [0.0, 8.0) s (Case 2 value 1.0); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="1.0" unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="d_m_2_exp" valueReference="66" description="amplitude of the exp term Exp(amplitude=1.0, rate=0.1, t_ref=0.0) of the motor-side disturbance d_m on its segment 2 [8.0, 10.0) s (Case 2 value 1.0); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="1.0" unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="d_m_3_constant" valueReference="67" description="value of the constant term Constant(value=2.0) of the motor-side disturbance d_m on its segment 3 [10.0, inf) s (Case 2 value 2.0); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="2.0" unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="d_l_1_sin" valueReference="68" description="amplitude of the sin term Sin(amplitude=5.0, omega=2.0, phase=0.0) of the link-side disturbance d_l on its segment 1 [0.0, 8.0) s (Case 2 value 5.0); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="5.0" unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="d_l_2_sin" valueReference="69" description="amplitude of the sin term Sin(amplitude=0.6, omega=1.0, phase=0.0) of the link-side disturbance d_l on its segment 2 [8.0, 13.0) s (Case 2 value 0.6); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="0.6" unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="d_l_3_polynomial_scale" valueReference="70" description="scale factor of the polynomial term Polynomial(coeffs=(0.0, 0.002), t_ref=0.0, scale=1.0) of the link-side disturbance d_l on its segment 3 [13.0, 15.0) s (Case 2 value 1.0); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="1.0" unit="1"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="u_s_2_cos" valueReference="71" description="amplitude of the cos term Cos(amplitude=2.0, omega=3.0, phase=0.0) of the sensor fault u_s on its segment 2 [4.0, 10.0) s (Case 2 value 2.0); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="2.0" unit="1"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="u_s_3_constant" valueReference="72" description="value of the constant term Constant(value=1.0) of the sensor fault u_s on its segment 3 [10.0, inf) s (Case 2 value 1.0); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="1.0" unit="1"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="d_s_1_sin" valueReference="73" description="amplitude of the sin term Sin(amplitude=3.0, omega=3.141592653589793, phase=0.0) of the output disturbance d_s on its segment 1 [0.0, 9.0) s (Case 2 value 3.0); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="3.0" unit="1"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="d_s_2_polynomial_scale" valueReference="74" description="scale factor of the polynomial term Polynomial(coeffs=(0.0, 1.0), t_ref=0.0, scale=1.0) of the output disturbance d_s on its segment 2 [9.0, 14.0) s (Case 2 value 1.0); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="1.0" unit="1"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="d_s_3_constant" valueReference="75" description="value of the constant term Constant(value=1.0) of the output disturbance d_s on its segment 3 [14.0, inf) s (Case 2 value 1.0); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="1.0" unit="1"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="dk_1_exp" valueReference="76" description="amplitude of the exp term Exp(amplitude=0.25, rate=-1.0, t_ref=0.0) of the stiffness uncertainty Delta k dk on its segment 1 [0.0, inf) s (Case 2 value 0.25); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="0.25" unit="N.m/rad"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="beta1" valueReference="77" description="controller gain beta_1 of (49), (51): weight of s in sigma (must be &gt; 0); a change applies from the next sample" causality="parameter" variability="tunable">
+      <Real start="0.5" min="0.0" nominal="0.5"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="beta2" valueReference="78" description="controller gain beta_2 of (49), (51): weight of ds/dt in sigma (must be &gt; 0); a change applies from the next sample" causality="parameter" variability="tunable">
+      <Real start="0.45" min="0.0" nominal="0.45"/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="beta3" valueReference="79" description="controller gain beta_3 of (49), (51): weight of the integral of s in sigma (must be &gt; 0); a change applies from the next sample" causality="parameter" variability="tunable">
+      <Real start="0.5" min="0.0" nominal="0.5"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="k_a" valueReference="80" description="controller gain k_a of (52): linear gain of u_n (must be &gt;= 0); a change applies from the next sample" causality="parameter" variability="tunable">
+      <Real start="8.0" min="0.0" nominal="8.0"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="eta" valueReference="81" description="controller gain eta of (52): switching gain offset of u_n (must be &gt;= 0); a change applies from the next sample" causality="parameter" variability="tunable">
+      <Real start="1.8" min="0.0" nominal="1.8"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="gamma" valueReference="82" description="controller gain gamma of (53): adaptation rate of k_xi (must be &gt;= 0); a change applies from the next sample" causality="parameter" variability="tunable">
+      <Real start="1.0" min="0.0" nominal="1.0"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="rho" valueReference="83" description="controller gain rho of (57): deadzone of the adaptation (must be &gt;= 0); a change applies from the next sample" causality="parameter" variability="tunable">
+      <Real start="0.05" min="0.0" nominal="0.05"/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable name="eps" valueReference="84" description="controller gain boundary layer of the switching function tanh(sigma/eps) of (52) (Remark 15) (must be &gt; 0); a change applies from the next sample" causality="parameter" variability="tunable">
+      <Real start="0.1" min="0.0" nominal="0.1"/>
+    </ScalarVariable>
+    <!-- index 85 -->
+    <ScalarVariable name="u_max" valueReference="85" description="controller gain actuator limit: u is clipped to [-u_max, u_max] with anti-windup (must be &gt; 0); a change applies from the next sample" causality="parameter" variability="tunable">
+      <Real start="12.0" unit="V" min="0.0" nominal="12.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -210,22 +374,22 @@
       <Unknown index="3" dependencies=""/>
       <Unknown index="4" dependencies=""/>
       <Unknown index="5" dependencies=""/>
-      <Unknown index="6" dependencies=""/>
-      <Unknown index="7" dependencies=""/>
-      <Unknown index="8" dependencies=""/>
-      <Unknown index="9" dependencies=""/>
+      <Unknown index="6" dependencies="37" dependenciesKind="dependent"/>
+      <Unknown index="7" dependencies="37" dependenciesKind="dependent"/>
+      <Unknown index="8" dependencies="37" dependenciesKind="dependent"/>
+      <Unknown index="9" dependencies="38" dependenciesKind="dependent"/>
       <Unknown index="10" dependencies=""/>
       <Unknown index="11" dependencies=""/>
       <Unknown index="12" dependencies=""/>
       <Unknown index="13" dependencies=""/>
-      <Unknown index="14" dependencies=""/>
-      <Unknown index="15" dependencies=""/>
-      <Unknown index="16" dependencies=""/>
-      <Unknown index="17" dependencies=""/>
-      <Unknown index="18" dependencies=""/>
-      <Unknown index="19" dependencies=""/>
-      <Unknown index="20" dependencies=""/>
-      <Unknown index="21" dependencies=""/>
+      <Unknown index="14" dependencies="34" dependenciesKind="dependent"/>
+      <Unknown index="15" dependencies="35" dependenciesKind="dependent"/>
+      <Unknown index="16" dependencies="36" dependenciesKind="dependent"/>
+      <Unknown index="17" dependencies="37" dependenciesKind="dependent"/>
+      <Unknown index="18" dependencies="38" dependenciesKind="dependent"/>
+      <Unknown index="19" dependencies="39" dependenciesKind="dependent"/>
+      <Unknown index="20" dependencies="40" dependenciesKind="dependent"/>
+      <Unknown index="21" dependencies="41" dependenciesKind="dependent"/>
       <Unknown index="22" dependencies=""/>
       <Unknown index="23" dependencies=""/>
       <Unknown index="24" dependencies=""/>

@@ -7,12 +7,15 @@
 #define casadi_int long long int
 
 #define MODEL_IDENTIFIER "sfjm_closed_loop"
-#define INSTANTIATION_TOKEN "{80465ca3-bab6-1b2c-4b9f-cfe3e7349a5f}"
-#define N_VR 46
-#define SZ_ARG 4
+#define INSTANTIATION_TOKEN "{408ad78a-249b-a8c9-3c51-526a632b97d7}"
+#define N_VR 86
+#define SZ_ARG 8
 #define SZ_RES 4
 #define SZ_IW 0
-#define SZ_W 91
+#define SZ_W 109
+#define INTERFACE_CS 1
+#define SUBSTEPS 0
+#define HAS_DIRECTIONAL 0
 #define FIXED_SOLVER_STEP 0.001
 
 /* value references */
@@ -49,18 +52,58 @@
 #define VR_z_u_n 31  /* z_u_n */
 #define VR_z_k_xi_hat 32  /* z_k_xi_hat */
 #define VR_z_phi 33  /* z_phi */
-#define VR_switch_u_f_1 34  /* switch_u_f_1 */
-#define VR_switch_u_f_2 35  /* switch_u_f_2 */
-#define VR_switch_u_f_3 36  /* switch_u_f_3 */
-#define VR_switch_d_m_1 37  /* switch_d_m_1 */
-#define VR_switch_d_m_2 38  /* switch_d_m_2 */
-#define VR_switch_d_l_1 39  /* switch_d_l_1 */
-#define VR_switch_d_l_2 40  /* switch_d_l_2 */
-#define VR_switch_d_l_3 41  /* switch_d_l_3 */
-#define VR_switch_u_s_1 42  /* switch_u_s_1 */
-#define VR_switch_u_s_2 43  /* switch_u_s_2 */
-#define VR_switch_d_s_1 44  /* switch_d_s_1 */
-#define VR_switch_d_s_2 45  /* switch_d_s_2 */
+#define VR_u_f_in 34  /* u_f_in */
+#define VR_d_m_in 35  /* d_m_in */
+#define VR_d_l_in 36  /* d_l_in */
+#define VR_u_s_in 37  /* u_s_in */
+#define VR_d_s_in 38  /* d_s_in */
+#define VR_dk_in 39  /* dk_in */
+#define VR_dJ_m_in 40  /* dJ_m_in */
+#define VR_dJ_l_in 41  /* dJ_l_in */
+#define VR_a31 42  /* a31 */
+#define VR_a33 43  /* a33 */
+#define VR_b 44  /* b */
+#define VR_a41 45  /* a41 */
+#define VR_c_g 46  /* c_g */
+#define VR_k 47  /* k */
+#define VR_J_m 48  /* J_m */
+#define VR_J_l 49  /* J_l */
+#define VR_switch_u_f_1 50  /* switch_u_f_1 */
+#define VR_switch_u_f_2 51  /* switch_u_f_2 */
+#define VR_switch_u_f_3 52  /* switch_u_f_3 */
+#define VR_switch_d_m_1 53  /* switch_d_m_1 */
+#define VR_switch_d_m_2 54  /* switch_d_m_2 */
+#define VR_switch_d_l_1 55  /* switch_d_l_1 */
+#define VR_switch_d_l_2 56  /* switch_d_l_2 */
+#define VR_switch_d_l_3 57  /* switch_d_l_3 */
+#define VR_switch_u_s_1 58  /* switch_u_s_1 */
+#define VR_switch_u_s_2 59  /* switch_u_s_2 */
+#define VR_switch_d_s_1 60  /* switch_d_s_1 */
+#define VR_switch_d_s_2 61  /* switch_d_s_2 */
+#define VR_u_f_2_sin 62  /* u_f_2_sin */
+#define VR_u_f_4_sin 63  /* u_f_4_sin */
+#define VR_d_m_1_sin1 64  /* d_m_1_sin1 */
+#define VR_d_m_1_exp2 65  /* d_m_1_exp2 */
+#define VR_d_m_2_exp 66  /* d_m_2_exp */
+#define VR_d_m_3_constant 67  /* d_m_3_constant */
+#define VR_d_l_1_sin 68  /* d_l_1_sin */
+#define VR_d_l_2_sin 69  /* d_l_2_sin */
+#define VR_d_l_3_polynomial_scale 70  /* d_l_3_polynomial_scale */
+#define VR_u_s_2_cos 71  /* u_s_2_cos */
+#define VR_u_s_3_constant 72  /* u_s_3_constant */
+#define VR_d_s_1_sin 73  /* d_s_1_sin */
+#define VR_d_s_2_polynomial_scale 74  /* d_s_2_polynomial_scale */
+#define VR_d_s_3_constant 75  /* d_s_3_constant */
+#define VR_dk_1_exp 76  /* dk_1_exp */
+#define VR_beta1 77  /* beta1 */
+#define VR_beta2 78  /* beta2 */
+#define VR_beta3 79  /* beta3 */
+#define VR_k_a 80  /* k_a */
+#define VR_eta 81  /* eta */
+#define VR_gamma 82  /* gamma */
+#define VR_rho 83  /* rho */
+#define VR_eps 84  /* eps */
+#define VR_u_max 85  /* u_max */
 
 /* variable table indexed by value reference: name, type, settable-in states, start, kind, guard (> 0: plausibility bound of a guarded input) */
 #define VAR_TABLE { \
@@ -98,6 +141,22 @@
     {"z_u_n", TYPE_FLOAT64, 0, 0.0, "output, continuous", 0.0}, \
     {"z_k_xi_hat", TYPE_FLOAT64, 0, 0.0, "output, continuous", 0.0}, \
     {"z_phi", TYPE_FLOAT64, 0, 0.0, "output, continuous", 0.0}, \
+    {"u_f_in", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.0, "input, continuous", 0.0}, \
+    {"d_m_in", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.0, "input, continuous", 0.0}, \
+    {"d_l_in", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.0, "input, continuous", 0.0}, \
+    {"u_s_in", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.0, "input, continuous", 0.0}, \
+    {"d_s_in", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.0, "input, continuous", 0.0}, \
+    {"dk_in", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.0, "input, continuous", 0.0}, \
+    {"dJ_m_in", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.0, "input, continuous", 0.0}, \
+    {"dJ_l_in", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.0, "input, continuous", 0.0}, \
+    {"a31", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 48.6, "parameter, tunable", 0.0}, \
+    {"a33", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 1.25, "parameter, tunable", 0.0}, \
+    {"b", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 21.6, "parameter, tunable", 0.0}, \
+    {"a41", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 19.5, "parameter, tunable", 0.0}, \
+    {"c_g", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 3.33, "parameter, tunable", 0.0}, \
+    {"k", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.18, "parameter, tunable", 0.0}, \
+    {"J_m", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.0037, "parameter, tunable", 0.0}, \
+    {"J_l", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.0093, "parameter, tunable", 0.0}, \
     {"switch_u_f_1", TYPE_FLOAT64, Instantiated | InitializationMode, 2.0, "parameter, fixed", 0.0}, \
     {"switch_u_f_2", TYPE_FLOAT64, Instantiated | InitializationMode, 3.0, "parameter, fixed", 0.0}, \
     {"switch_u_f_3", TYPE_FLOAT64, Instantiated | InitializationMode, 14.0, "parameter, fixed", 0.0}, \
@@ -110,6 +169,30 @@
     {"switch_u_s_2", TYPE_FLOAT64, Instantiated | InitializationMode, 10.0, "parameter, fixed", 0.0}, \
     {"switch_d_s_1", TYPE_FLOAT64, Instantiated | InitializationMode, 9.0, "parameter, fixed", 0.0}, \
     {"switch_d_s_2", TYPE_FLOAT64, Instantiated | InitializationMode, 14.0, "parameter, fixed", 0.0}, \
+    {"u_f_2_sin", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.6, "parameter, tunable", 0.0}, \
+    {"u_f_4_sin", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.6, "parameter, tunable", 0.0}, \
+    {"d_m_1_sin1", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 2.0, "parameter, tunable", 0.0}, \
+    {"d_m_1_exp2", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 1.0, "parameter, tunable", 0.0}, \
+    {"d_m_2_exp", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 1.0, "parameter, tunable", 0.0}, \
+    {"d_m_3_constant", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 2.0, "parameter, tunable", 0.0}, \
+    {"d_l_1_sin", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 5.0, "parameter, tunable", 0.0}, \
+    {"d_l_2_sin", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.6, "parameter, tunable", 0.0}, \
+    {"d_l_3_polynomial_scale", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 1.0, "parameter, tunable", 0.0}, \
+    {"u_s_2_cos", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 2.0, "parameter, tunable", 0.0}, \
+    {"u_s_3_constant", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 1.0, "parameter, tunable", 0.0}, \
+    {"d_s_1_sin", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 3.0, "parameter, tunable", 0.0}, \
+    {"d_s_2_polynomial_scale", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 1.0, "parameter, tunable", 0.0}, \
+    {"d_s_3_constant", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 1.0, "parameter, tunable", 0.0}, \
+    {"dk_1_exp", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.25, "parameter, tunable", 0.0}, \
+    {"beta1", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.5, "parameter, tunable", 0.0}, \
+    {"beta2", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.45, "parameter, tunable", 0.0}, \
+    {"beta3", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.5, "parameter, tunable", 0.0}, \
+    {"k_a", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 8.0, "parameter, tunable", 0.0}, \
+    {"eta", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 1.8, "parameter, tunable", 0.0}, \
+    {"gamma", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 1.0, "parameter, tunable", 0.0}, \
+    {"rho", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.05, "parameter, tunable", 0.0}, \
+    {"eps", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.1, "parameter, tunable", 0.0}, \
+    {"u_max", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 12.0, "parameter, tunable", 0.0}, \
 }
 
 #endif

@@ -16,36 +16,74 @@ static Status check_switches(ModelInstance *m) {
     if (!(T[10] < T[11])) { logError(m, "switch times of d_s must increase: switch_d_s_1 = %g, switch_d_s_2 = %g", T[10], T[11]); return Error; }
     return OK;
 }
+static Status check_plant(ModelInstance *m) {
+    if (!(m->v[VR_a31] > 0.0)) { logError(m, "parameter a31 = %g must be > 0", m->v[VR_a31]); return Error; }
+    if (!(m->v[VR_a33] >= 0.0)) { logError(m, "parameter a33 = %g must be >= 0", m->v[VR_a33]); return Error; }
+    if (!(m->v[VR_b] > 0.0)) { logError(m, "parameter b = %g must be > 0", m->v[VR_b]); return Error; }
+    if (!(m->v[VR_a41] > 0.0)) { logError(m, "parameter a41 = %g must be > 0", m->v[VR_a41]); return Error; }
+    if (!(m->v[VR_c_g] >= 0.0)) { logError(m, "parameter c_g = %g must be >= 0", m->v[VR_c_g]); return Error; }
+    if (!(m->v[VR_k] > 0.0)) { logError(m, "parameter k = %g must be > 0", m->v[VR_k]); return Error; }
+    if (!(m->v[VR_J_m] > 0.0)) { logError(m, "parameter J_m = %g must be > 0", m->v[VR_J_m]); return Error; }
+    if (!(m->v[VR_J_l] > 0.0)) { logError(m, "parameter J_l = %g must be > 0", m->v[VR_J_l]); return Error; }
+    return OK;
+}
+static Status check_gains(ModelInstance *m) {
+    if (!(m->v[VR_beta1] > 0.0)) { logError(m, "controller gain beta1 = %g must be > 0", m->v[VR_beta1]); return Error; }
+    if (!(m->v[VR_beta2] > 0.0)) { logError(m, "controller gain beta2 = %g must be > 0", m->v[VR_beta2]); return Error; }
+    if (!(m->v[VR_beta3] > 0.0)) { logError(m, "controller gain beta3 = %g must be > 0", m->v[VR_beta3]); return Error; }
+    if (!(m->v[VR_k_a] >= 0.0)) { logError(m, "controller gain k_a = %g must be >= 0", m->v[VR_k_a]); return Error; }
+    if (!(m->v[VR_eta] >= 0.0)) { logError(m, "controller gain eta = %g must be >= 0", m->v[VR_eta]); return Error; }
+    if (!(m->v[VR_gamma] >= 0.0)) { logError(m, "controller gain gamma = %g must be >= 0", m->v[VR_gamma]); return Error; }
+    if (!(m->v[VR_rho] >= 0.0)) { logError(m, "controller gain rho = %g must be >= 0", m->v[VR_rho]); return Error; }
+    if (!(m->v[VR_eps] > 0.0)) { logError(m, "controller gain eps = %g must be > 0", m->v[VR_eps]); return Error; }
+    if (!(m->v[VR_u_max] > 0.0)) { logError(m, "controller gain u_max = %g must be > 0", m->v[VR_u_max]); return Error; }
+    return OK;
+}
 
 /* z(0) = sfjm_ctrl_init(y(0), r(0)), y(0) the plant output at the start time and state */
 static Status model_initialize(ModelInstance *m) {
-    if (check_switches(m) != OK) return Error;
+    if (check_switches(m) != OK || check_plant(m) != OK || check_gains(m) != OK) return Error;
     m->arg[0] = &m->sample;
     m->arg[1] = &m->v[VR_theta_m];
-    m->arg[2] = &m->v[VR_switch_u_f_1];
+    m->arg[2] = &m->v[VR_u_f_in];
+    m->arg[3] = &m->v[VR_switch_u_f_1];
+    m->arg[4] = &m->v[VR_a31];
+    m->arg[5] = &m->v[VR_u_f_2_sin];
+    m->arg[6] = &m->v[VR_beta1];
     m->res[0] = &m->v[VR_z_theta_m_hat];
-    return callCasadi(m, sfjm_fmu_cl_init, "sfjm_fmu_cl_init");
+    if (callCasadi(m, sfjm_fmu_cl_init, "sfjm_fmu_cl_init") != OK) return Error;
+    return OK;
 }
 
 static Status model_update(ModelInstance *m) {
     m->arg[0] = &m->sample;
     m->arg[1] = &m->v[VR_theta_m];
     m->arg[2] = &m->v[VR_z_theta_m_hat];
-    m->arg[3] = &m->v[VR_switch_u_f_1];
+    m->arg[3] = &m->v[VR_u_f_in];
+    m->arg[4] = &m->v[VR_switch_u_f_1];
+    m->arg[5] = &m->v[VR_a31];
+    m->arg[6] = &m->v[VR_u_f_2_sin];
+    m->arg[7] = &m->v[VR_beta1];
     m->res[0] = &m->v[VR_u];
     m->res[1] = &m->v[VR_y_theta_m];
     m->res[2] = &m->v[VR_theta_m_ref];
     m->res[3] = &m->v[VR_u_f];
-    return callCasadi(m, sfjm_fmu_cl_outputs, "sfjm_fmu_cl_outputs");
+    if (callCasadi(m, sfjm_fmu_cl_outputs, "sfjm_fmu_cl_outputs") != OK) return Error;
+    return OK;
 }
 
 static Status model_step(ModelInstance *m) {
     double x_next[4], z_next[12];
     int i;
+    if (check_plant(m) != OK || check_gains(m) != OK) return Error;
     m->arg[0] = &m->sample;
     m->arg[1] = &m->v[VR_theta_m];
     m->arg[2] = &m->v[VR_z_theta_m_hat];
-    m->arg[3] = &m->v[VR_switch_u_f_1];
+    m->arg[3] = &m->v[VR_u_f_in];
+    m->arg[4] = &m->v[VR_switch_u_f_1];
+    m->arg[5] = &m->v[VR_a31];
+    m->arg[6] = &m->v[VR_u_f_2_sin];
+    m->arg[7] = &m->v[VR_beta1];
     m->res[0] = x_next;
     m->res[1] = z_next;
     if (callCasadi(m, sfjm_fmu_cl_step, "sfjm_fmu_cl_step") != OK) return Error;

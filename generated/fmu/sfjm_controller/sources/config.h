@@ -7,12 +7,15 @@
 #define casadi_int long long int
 
 #define MODEL_IDENTIFIER "sfjm_controller"
-#define INSTANTIATION_TOKEN "{dbdb8d0a-d20b-1f17-ad1b-92f21c1ac472}"
-#define N_VR 41
-#define SZ_ARG 4
+#define INSTANTIATION_TOKEN "{254b2a55-31cf-2db9-d27c-e64f77b8db85}"
+#define N_VR 49
+#define SZ_ARG 5
 #define SZ_RES 2
 #define SZ_IW 0
-#define SZ_W 87
+#define SZ_W 88
+#define INTERFACE_CS 1
+#define SUBSTEPS 1
+#define HAS_DIRECTIONAL 0
 #define FIXED_SOLVER_STEP 0.001
 
 /* value references */
@@ -42,20 +45,28 @@
 #define VR_z_k_xi_hat 24  /* z_k_xi_hat */
 #define VR_z_phi 25  /* z_phi */
 #define VR_input_status 26  /* input_status */
-#define VR_u_max 27  /* u_max */
-#define VR_init_from_y 28  /* init_from_y */
-#define VR_z_theta_m_hat_start 29  /* z_theta_m_hat_start */
-#define VR_z_theta_l_hat_start 30  /* z_theta_l_hat_start */
-#define VR_z_w_m_hat_start 31  /* z_w_m_hat_start */
-#define VR_z_w_l_hat_start 32  /* z_w_l_hat_start */
-#define VR_z_v_hat_start 33  /* z_v_hat_start */
-#define VR_z_d_l_hat_start 34  /* z_d_l_hat_start */
-#define VR_z_u_s_hat_start 35  /* z_u_s_hat_start */
-#define VR_z_d_s_hat_start 36  /* z_d_s_hat_start */
-#define VR_z_int_s_start 37  /* z_int_s_start */
-#define VR_z_u_n_start 38  /* z_u_n_start */
-#define VR_z_k_xi_hat_start 39  /* z_k_xi_hat_start */
-#define VR_z_phi_start 40  /* z_phi_start */
+#define VR_init_from_y 27  /* init_from_y */
+#define VR_beta1 28  /* beta1 */
+#define VR_beta2 29  /* beta2 */
+#define VR_beta3 30  /* beta3 */
+#define VR_k_a 31  /* k_a */
+#define VR_eta 32  /* eta */
+#define VR_gamma 33  /* gamma */
+#define VR_rho 34  /* rho */
+#define VR_eps 35  /* eps */
+#define VR_u_max 36  /* u_max */
+#define VR_z_theta_m_hat_start 37  /* z_theta_m_hat_start */
+#define VR_z_theta_l_hat_start 38  /* z_theta_l_hat_start */
+#define VR_z_w_m_hat_start 39  /* z_w_m_hat_start */
+#define VR_z_w_l_hat_start 40  /* z_w_l_hat_start */
+#define VR_z_v_hat_start 41  /* z_v_hat_start */
+#define VR_z_d_l_hat_start 42  /* z_d_l_hat_start */
+#define VR_z_u_s_hat_start 43  /* z_u_s_hat_start */
+#define VR_z_d_s_hat_start 44  /* z_d_s_hat_start */
+#define VR_z_int_s_start 45  /* z_int_s_start */
+#define VR_z_u_n_start 46  /* z_u_n_start */
+#define VR_z_k_xi_hat_start 47  /* z_k_xi_hat_start */
+#define VR_z_phi_start 48  /* z_phi_start */
 
 /* variable table indexed by value reference: name, type, settable-in states, start, kind, guard (> 0: plausibility bound of a guarded input) */
 #define VAR_TABLE { \
@@ -86,8 +97,16 @@
     {"z_k_xi_hat", TYPE_FLOAT64, 0, 0.0, "output, continuous", 0.0}, \
     {"z_phi", TYPE_FLOAT64, 0, 0.0, "output, continuous", 0.0}, \
     {"input_status", TYPE_FLOAT64, 0, 0.0, "output, discrete", 0.0}, \
-    {"u_max", TYPE_FLOAT64, Instantiated | InitializationMode, 12.0, "parameter, fixed", 0.0}, \
     {"init_from_y", TYPE_BOOLEAN, Instantiated | InitializationMode, 1.0, "parameter, fixed", 0.0}, \
+    {"beta1", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.5, "parameter, tunable", 0.0}, \
+    {"beta2", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.45, "parameter, tunable", 0.0}, \
+    {"beta3", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.5, "parameter, tunable", 0.0}, \
+    {"k_a", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 8.0, "parameter, tunable", 0.0}, \
+    {"eta", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 1.8, "parameter, tunable", 0.0}, \
+    {"gamma", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 1.0, "parameter, tunable", 0.0}, \
+    {"rho", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.05, "parameter, tunable", 0.0}, \
+    {"eps", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.1, "parameter, tunable", 0.0}, \
+    {"u_max", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 12.0, "parameter, tunable", 0.0}, \
     {"z_theta_m_hat_start", TYPE_FLOAT64, Instantiated | InitializationMode, 0.0, "parameter, fixed", 0.0}, \
     {"z_theta_l_hat_start", TYPE_FLOAT64, Instantiated | InitializationMode, 0.0, "parameter, fixed", 0.0}, \
     {"z_w_m_hat_start", TYPE_FLOAT64, Instantiated | InitializationMode, 0.0, "parameter, fixed", 0.0}, \

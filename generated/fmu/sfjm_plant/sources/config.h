@@ -7,12 +7,15 @@
 #define casadi_int long long int
 
 #define MODEL_IDENTIFIER "sfjm_plant"
-#define INSTANTIATION_TOKEN "{8d7607c4-5084-6dc0-13e6-25101065d3e3}"
-#define N_VR 31
-#define SZ_ARG 6
+#define INSTANTIATION_TOKEN "{3838e584-e213-707c-aa6c-011f3780a512}"
+#define N_VR 54
+#define SZ_ARG 10
 #define SZ_RES 1
 #define SZ_IW 0
-#define SZ_W 60
+#define SZ_W 67
+#define INTERFACE_CS 1
+#define SUBSTEPS 1
+#define HAS_DIRECTIONAL 0
 #define FIXED_SOLVER_STEP 0.001
 
 /* value references */
@@ -34,18 +37,41 @@
 #define VR_dJ_m 16  /* dJ_m */
 #define VR_dJ_l 17  /* dJ_l */
 #define VR_scenario 18  /* scenario */
-#define VR_switch_u_f_1 19  /* switch_u_f_1 */
-#define VR_switch_u_f_2 20  /* switch_u_f_2 */
-#define VR_switch_u_f_3 21  /* switch_u_f_3 */
-#define VR_switch_d_m_1 22  /* switch_d_m_1 */
-#define VR_switch_d_m_2 23  /* switch_d_m_2 */
-#define VR_switch_d_l_1 24  /* switch_d_l_1 */
-#define VR_switch_d_l_2 25  /* switch_d_l_2 */
-#define VR_switch_d_l_3 26  /* switch_d_l_3 */
-#define VR_switch_u_s_1 27  /* switch_u_s_1 */
-#define VR_switch_u_s_2 28  /* switch_u_s_2 */
-#define VR_switch_d_s_1 29  /* switch_d_s_1 */
-#define VR_switch_d_s_2 30  /* switch_d_s_2 */
+#define VR_a31 19  /* a31 */
+#define VR_a33 20  /* a33 */
+#define VR_b 21  /* b */
+#define VR_a41 22  /* a41 */
+#define VR_c_g 23  /* c_g */
+#define VR_k 24  /* k */
+#define VR_J_m 25  /* J_m */
+#define VR_J_l 26  /* J_l */
+#define VR_switch_u_f_1 27  /* switch_u_f_1 */
+#define VR_switch_u_f_2 28  /* switch_u_f_2 */
+#define VR_switch_u_f_3 29  /* switch_u_f_3 */
+#define VR_switch_d_m_1 30  /* switch_d_m_1 */
+#define VR_switch_d_m_2 31  /* switch_d_m_2 */
+#define VR_switch_d_l_1 32  /* switch_d_l_1 */
+#define VR_switch_d_l_2 33  /* switch_d_l_2 */
+#define VR_switch_d_l_3 34  /* switch_d_l_3 */
+#define VR_switch_u_s_1 35  /* switch_u_s_1 */
+#define VR_switch_u_s_2 36  /* switch_u_s_2 */
+#define VR_switch_d_s_1 37  /* switch_d_s_1 */
+#define VR_switch_d_s_2 38  /* switch_d_s_2 */
+#define VR_u_f_2_sin 39  /* u_f_2_sin */
+#define VR_u_f_4_sin 40  /* u_f_4_sin */
+#define VR_d_m_1_sin1 41  /* d_m_1_sin1 */
+#define VR_d_m_1_exp2 42  /* d_m_1_exp2 */
+#define VR_d_m_2_exp 43  /* d_m_2_exp */
+#define VR_d_m_3_constant 44  /* d_m_3_constant */
+#define VR_d_l_1_sin 45  /* d_l_1_sin */
+#define VR_d_l_2_sin 46  /* d_l_2_sin */
+#define VR_d_l_3_polynomial_scale 47  /* d_l_3_polynomial_scale */
+#define VR_u_s_2_cos 48  /* u_s_2_cos */
+#define VR_u_s_3_constant 49  /* u_s_3_constant */
+#define VR_d_s_1_sin 50  /* d_s_1_sin */
+#define VR_d_s_2_polynomial_scale 51  /* d_s_2_polynomial_scale */
+#define VR_d_s_3_constant 52  /* d_s_3_constant */
+#define VR_dk_1_exp 53  /* dk_1_exp */
 
 /* variable table indexed by value reference: name, type, settable-in states, start, kind, guard (> 0: plausibility bound of a guarded input) */
 #define VAR_TABLE { \
@@ -68,6 +94,14 @@
     {"dJ_m", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.0, "input, continuous", 0.0}, \
     {"dJ_l", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.0, "input, continuous", 0.0}, \
     {"scenario", TYPE_BOOLEAN, Instantiated | InitializationMode, 1.0, "parameter, fixed", 0.0}, \
+    {"a31", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 48.6, "parameter, tunable", 0.0}, \
+    {"a33", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 1.25, "parameter, tunable", 0.0}, \
+    {"b", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 21.6, "parameter, tunable", 0.0}, \
+    {"a41", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 19.5, "parameter, tunable", 0.0}, \
+    {"c_g", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 3.33, "parameter, tunable", 0.0}, \
+    {"k", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.18, "parameter, tunable", 0.0}, \
+    {"J_m", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.0037, "parameter, tunable", 0.0}, \
+    {"J_l", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.0093, "parameter, tunable", 0.0}, \
     {"switch_u_f_1", TYPE_FLOAT64, Instantiated | InitializationMode, 2.0, "parameter, fixed", 0.0}, \
     {"switch_u_f_2", TYPE_FLOAT64, Instantiated | InitializationMode, 3.0, "parameter, fixed", 0.0}, \
     {"switch_u_f_3", TYPE_FLOAT64, Instantiated | InitializationMode, 14.0, "parameter, fixed", 0.0}, \
@@ -80,6 +114,21 @@
     {"switch_u_s_2", TYPE_FLOAT64, Instantiated | InitializationMode, 10.0, "parameter, fixed", 0.0}, \
     {"switch_d_s_1", TYPE_FLOAT64, Instantiated | InitializationMode, 9.0, "parameter, fixed", 0.0}, \
     {"switch_d_s_2", TYPE_FLOAT64, Instantiated | InitializationMode, 14.0, "parameter, fixed", 0.0}, \
+    {"u_f_2_sin", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.6, "parameter, tunable", 0.0}, \
+    {"u_f_4_sin", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.6, "parameter, tunable", 0.0}, \
+    {"d_m_1_sin1", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 2.0, "parameter, tunable", 0.0}, \
+    {"d_m_1_exp2", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 1.0, "parameter, tunable", 0.0}, \
+    {"d_m_2_exp", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 1.0, "parameter, tunable", 0.0}, \
+    {"d_m_3_constant", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 2.0, "parameter, tunable", 0.0}, \
+    {"d_l_1_sin", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 5.0, "parameter, tunable", 0.0}, \
+    {"d_l_2_sin", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.6, "parameter, tunable", 0.0}, \
+    {"d_l_3_polynomial_scale", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 1.0, "parameter, tunable", 0.0}, \
+    {"u_s_2_cos", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 2.0, "parameter, tunable", 0.0}, \
+    {"u_s_3_constant", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 1.0, "parameter, tunable", 0.0}, \
+    {"d_s_1_sin", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 3.0, "parameter, tunable", 0.0}, \
+    {"d_s_2_polynomial_scale", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 1.0, "parameter, tunable", 0.0}, \
+    {"d_s_3_constant", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 1.0, "parameter, tunable", 0.0}, \
+    {"dk_1_exp", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.25, "parameter, tunable", 0.0}, \
 }
 
 #endif

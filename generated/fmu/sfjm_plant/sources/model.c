@@ -16,36 +16,79 @@ static Status check_switches(ModelInstance *m) {
     if (!(T[10] < T[11])) { logError(m, "switch times of d_s must increase: switch_d_s_1 = %g, switch_d_s_2 = %g", T[10], T[11]); return Error; }
     return OK;
 }
-
-static Status model_initialize(ModelInstance *m) { return check_switches(m); }
-
-/* y(t_k) = output of eq (2) at (x, w(t_k)), w = scenario(t_k) + w_in, t_k = k * dt (k = m->sample) */
-static Status model_update(ModelInstance *m) {
-    m->arg[0] = &m->sample;
-    m->arg[1] = &m->v[VR_theta_m];
-    m->arg[2] = &m->v[VR_u_f];
-    m->arg[3] = &m->v[VR_switch_u_f_1];
-    m->arg[4] = &m->v[VR_scenario];
-    m->res[0] = &m->v[VR_y_theta_m];
-    return callCasadi(m, sfjm_fmu_plant_output, "sfjm_fmu_plant_output");
+static Status check_plant(ModelInstance *m) {
+    if (!(m->v[VR_a31] > 0.0)) { logError(m, "parameter a31 = %g must be > 0", m->v[VR_a31]); return Error; }
+    if (!(m->v[VR_a33] >= 0.0)) { logError(m, "parameter a33 = %g must be >= 0", m->v[VR_a33]); return Error; }
+    if (!(m->v[VR_b] > 0.0)) { logError(m, "parameter b = %g must be > 0", m->v[VR_b]); return Error; }
+    if (!(m->v[VR_a41] > 0.0)) { logError(m, "parameter a41 = %g must be > 0", m->v[VR_a41]); return Error; }
+    if (!(m->v[VR_c_g] >= 0.0)) { logError(m, "parameter c_g = %g must be >= 0", m->v[VR_c_g]); return Error; }
+    if (!(m->v[VR_k] > 0.0)) { logError(m, "parameter k = %g must be > 0", m->v[VR_k]); return Error; }
+    if (!(m->v[VR_J_m] > 0.0)) { logError(m, "parameter J_m = %g must be > 0", m->v[VR_J_m]); return Error; }
+    if (!(m->v[VR_J_l] > 0.0)) { logError(m, "parameter J_l = %g must be > 0", m->v[VR_J_l]); return Error; }
+    return OK;
 }
 
-/* x <- RK4 step of sfjm_plant_step over FIXED_SOLVER_STEP from t_k = k * dt (w at k*dt, k*dt + dt/2,
-   (k+1)*dt; k = m->sample), u and w_in held */
+static Status model_initialize(ModelInstance *m) {
+    if (check_plant(m) != OK) return Error;
+    return check_switches(m);
+}
+
+/* y(t) = output of eq (2) at (x, w(t)), w = scenario(t) + w_in, t = k * dt + tau (k = m->sample) */
+static Status model_update(ModelInstance *m) {
+    m->arg[0] = &m->sample;
+    m->arg[1] = &m->tau;
+    m->arg[2] = &m->v[VR_theta_m];
+    m->arg[3] = &m->v[VR_u_f];
+    m->arg[4] = &m->v[VR_switch_u_f_1];
+    m->arg[5] = &m->v[VR_scenario];
+    m->arg[6] = &m->v[VR_a31];
+    m->arg[7] = &m->v[VR_u_f_2_sin];
+    m->res[0] = &m->v[VR_y_theta_m];
+    if (callCasadi(m, sfjm_fmu_plant_output, "sfjm_fmu_plant_output") != OK) return Error;
+    return OK;
+}
+
+static Status store_state(ModelInstance *m, const double *x_next) {
+    int i;
+    for (i = 0; i < 4; i++) {
+        if (!isfinite(x_next[i])) { logError(m, "plant state %d is not finite at t = %g", i, m->time); return Error; }
+        m->v[VR_theta_m + i] = x_next[i];
+    }
+    return OK;
+}
+
+/* x <- RK4 step over the sample [t_k, t_k + dt] (w at k*dt, k*dt + dt/2, (k+1)*dt; k = m->sample), u, w_in held */
 static Status model_step(ModelInstance *m) {
     double x_next[4];
-    int i;
+    if (check_plant(m) != OK) return Error;
     m->arg[0] = &m->sample;
     m->arg[1] = &m->v[VR_theta_m];
     m->arg[2] = &m->v[VR_u];
     m->arg[3] = &m->v[VR_u_f];
     m->arg[4] = &m->v[VR_switch_u_f_1];
     m->arg[5] = &m->v[VR_scenario];
+    m->arg[6] = &m->v[VR_a31];
+    m->arg[7] = &m->v[VR_u_f_2_sin];
     m->res[0] = x_next;
     if (callCasadi(m, sfjm_fmu_plant_step, "sfjm_fmu_plant_step") != OK) return Error;
-    for (i = 0; i < 4; i++) {
-        if (!isfinite(x_next[i])) { logError(m, "plant state %d is not finite at t = %g", i, m->time); return Error; }
-        m->v[VR_theta_m + i] = x_next[i];
-    }
-    return OK;
+    return store_state(m, x_next);
+}
+
+/* x <- one RK4 step of length h from t = k*dt + tau (a piece of a sample) */
+static Status model_substep(ModelInstance *m, double h) {
+    double x_next[4];
+    if (check_plant(m) != OK) return Error;
+    m->arg[0] = &m->sample;
+    m->arg[1] = &m->tau;
+    m->arg[2] = &h;
+    m->arg[3] = &m->v[VR_theta_m];
+    m->arg[4] = &m->v[VR_u];
+    m->arg[5] = &m->v[VR_u_f];
+    m->arg[6] = &m->v[VR_switch_u_f_1];
+    m->arg[7] = &m->v[VR_scenario];
+    m->arg[8] = &m->v[VR_a31];
+    m->arg[9] = &m->v[VR_u_f_2_sin];
+    m->res[0] = x_next;
+    if (callCasadi(m, sfjm_fmu_plant_substep, "sfjm_fmu_plant_substep") != OK) return Error;
+    return store_state(m, x_next);
 }

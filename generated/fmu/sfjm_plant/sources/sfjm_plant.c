@@ -17,4 +17,4 @@
 #if defined(__GNUC__)
 #pragma GCC visibility pop
 #endif
-#include "fmi2_cs.c"
+#include "fmi2.c"

@@ -7,12 +7,15 @@
 #define casadi_int long long int
 
 #define MODEL_IDENTIFIER "sfjm_plant_me"
-#define INSTANTIATION_TOKEN "{40ff025c-e7b8-5bf6-c005-46d36f57c555}"
-#define N_VR 43
-#define SZ_ARG 8
+#define INSTANTIATION_TOKEN "{2a312e35-557e-c7c0-6818-06bfb7413173}"
+#define N_VR 58
+#define SZ_ARG 10
 #define SZ_RES 2
 #define SZ_IW 0
-#define SZ_W 20
+#define SZ_W 21
+#define INTERFACE_CS 0
+#define SUBSTEPS 0
+#define HAS_DIRECTIONAL 1
 
 /* value references */
 #define VR_time 0
@@ -58,10 +61,26 @@
 #define VR_switch_u_s_2 40  /* switch_u_s_2 */
 #define VR_switch_d_s_1 41  /* switch_d_s_1 */
 #define VR_switch_d_s_2 42  /* switch_d_s_2 */
+#define VR_u_f_2_sin 43  /* u_f_2_sin */
+#define VR_u_f_4_sin 44  /* u_f_4_sin */
+#define VR_d_m_1_sin1 45  /* d_m_1_sin1 */
+#define VR_d_m_1_exp2 46  /* d_m_1_exp2 */
+#define VR_d_m_2_exp 47  /* d_m_2_exp */
+#define VR_d_m_3_constant 48  /* d_m_3_constant */
+#define VR_d_l_1_sin 49  /* d_l_1_sin */
+#define VR_d_l_2_sin 50  /* d_l_2_sin */
+#define VR_d_l_3_polynomial_scale 51  /* d_l_3_polynomial_scale */
+#define VR_u_s_2_cos 52  /* u_s_2_cos */
+#define VR_u_s_3_constant 53  /* u_s_3_constant */
+#define VR_d_s_1_sin 54  /* d_s_1_sin */
+#define VR_d_s_2_polynomial_scale 55  /* d_s_2_polynomial_scale */
+#define VR_d_s_3_constant 56  /* d_s_3_constant */
+#define VR_dk_1_exp 57  /* dk_1_exp */
 
 #define NX 4
 static const unsigned STATE_VR[NX] = {1, 2, 3, 4};
 static const unsigned DER_VR[NX] = {5, 6, 7, 8};
+static const double STATE_NOMINAL[NX] = {1.0, 1.0, 10.0, 10.0};
 
 /* variable table indexed by value reference: name, type, settable-in states, start, kind, guard (> 0: plausibility bound of a guarded input) */
 #define VAR_TABLE { \
@@ -88,14 +107,14 @@ static const unsigned DER_VR[NX] = {5, 6, 7, 8};
     {"dJ_m", TYPE_FLOAT64, Instantiated | InitializationMode | EventMode | ContinuousTimeMode, 0.0, "input, continuous", 0.0}, \
     {"dJ_l", TYPE_FLOAT64, Instantiated | InitializationMode | EventMode | ContinuousTimeMode, 0.0, "input, continuous", 0.0}, \
     {"scenario", TYPE_BOOLEAN, Instantiated | InitializationMode, 1.0, "parameter, fixed", 0.0}, \
-    {"a31", TYPE_FLOAT64, Instantiated | InitializationMode, 48.6, "parameter, fixed", 0.0}, \
-    {"a33", TYPE_FLOAT64, Instantiated | InitializationMode, 1.25, "parameter, fixed", 0.0}, \
-    {"b", TYPE_FLOAT64, Instantiated | InitializationMode, 21.6, "parameter, fixed", 0.0}, \
-    {"a41", TYPE_FLOAT64, Instantiated | InitializationMode, 19.5, "parameter, fixed", 0.0}, \
-    {"c_g", TYPE_FLOAT64, Instantiated | InitializationMode, 3.33, "parameter, fixed", 0.0}, \
-    {"k", TYPE_FLOAT64, Instantiated | InitializationMode, 0.18, "parameter, fixed", 0.0}, \
-    {"J_m", TYPE_FLOAT64, Instantiated | InitializationMode, 0.0037, "parameter, fixed", 0.0}, \
-    {"J_l", TYPE_FLOAT64, Instantiated | InitializationMode, 0.0093, "parameter, fixed", 0.0}, \
+    {"a31", TYPE_FLOAT64, Instantiated | InitializationMode | EventMode, 48.6, "parameter, tunable", 0.0}, \
+    {"a33", TYPE_FLOAT64, Instantiated | InitializationMode | EventMode, 1.25, "parameter, tunable", 0.0}, \
+    {"b", TYPE_FLOAT64, Instantiated | InitializationMode | EventMode, 21.6, "parameter, tunable", 0.0}, \
+    {"a41", TYPE_FLOAT64, Instantiated | InitializationMode | EventMode, 19.5, "parameter, tunable", 0.0}, \
+    {"c_g", TYPE_FLOAT64, Instantiated | InitializationMode | EventMode, 3.33, "parameter, tunable", 0.0}, \
+    {"k", TYPE_FLOAT64, Instantiated | InitializationMode | EventMode, 0.18, "parameter, tunable", 0.0}, \
+    {"J_m", TYPE_FLOAT64, Instantiated | InitializationMode | EventMode, 0.0037, "parameter, tunable", 0.0}, \
+    {"J_l", TYPE_FLOAT64, Instantiated | InitializationMode | EventMode, 0.0093, "parameter, tunable", 0.0}, \
     {"switch_u_f_1", TYPE_FLOAT64, Instantiated | InitializationMode, 2.0, "parameter, fixed", 0.0}, \
     {"switch_u_f_2", TYPE_FLOAT64, Instantiated | InitializationMode, 3.0, "parameter, fixed", 0.0}, \
     {"switch_u_f_3", TYPE_FLOAT64, Instantiated | InitializationMode, 14.0, "parameter, fixed", 0.0}, \
@@ -108,6 +127,21 @@ static const unsigned DER_VR[NX] = {5, 6, 7, 8};
     {"switch_u_s_2", TYPE_FLOAT64, Instantiated | InitializationMode, 10.0, "parameter, fixed", 0.0}, \
     {"switch_d_s_1", TYPE_FLOAT64, Instantiated | InitializationMode, 9.0, "parameter, fixed", 0.0}, \
     {"switch_d_s_2", TYPE_FLOAT64, Instantiated | InitializationMode, 14.0, "parameter, fixed", 0.0}, \
+    {"u_f_2_sin", TYPE_FLOAT64, Instantiated | InitializationMode | EventMode, 0.6, "parameter, tunable", 0.0}, \
+    {"u_f_4_sin", TYPE_FLOAT64, Instantiated | InitializationMode | EventMode, 0.6, "parameter, tunable", 0.0}, \
+    {"d_m_1_sin1", TYPE_FLOAT64, Instantiated | InitializationMode | EventMode, 2.0, "parameter, tunable", 0.0}, \
+    {"d_m_1_exp2", TYPE_FLOAT64, Instantiated | InitializationMode | EventMode, 1.0, "parameter, tunable", 0.0}, \
+    {"d_m_2_exp", TYPE_FLOAT64, Instantiated | InitializationMode | EventMode, 1.0, "parameter, tunable", 0.0}, \
+    {"d_m_3_constant", TYPE_FLOAT64, Instantiated | InitializationMode | EventMode, 2.0, "parameter, tunable", 0.0}, \
+    {"d_l_1_sin", TYPE_FLOAT64, Instantiated | InitializationMode | EventMode, 5.0, "parameter, tunable", 0.0}, \
+    {"d_l_2_sin", TYPE_FLOAT64, Instantiated | InitializationMode | EventMode, 0.6, "parameter, tunable", 0.0}, \
+    {"d_l_3_polynomial_scale", TYPE_FLOAT64, Instantiated | InitializationMode | EventMode, 1.0, "parameter, tunable", 0.0}, \
+    {"u_s_2_cos", TYPE_FLOAT64, Instantiated | InitializationMode | EventMode, 2.0, "parameter, tunable", 0.0}, \
+    {"u_s_3_constant", TYPE_FLOAT64, Instantiated | InitializationMode | EventMode, 1.0, "parameter, tunable", 0.0}, \
+    {"d_s_1_sin", TYPE_FLOAT64, Instantiated | InitializationMode | EventMode, 3.0, "parameter, tunable", 0.0}, \
+    {"d_s_2_polynomial_scale", TYPE_FLOAT64, Instantiated | InitializationMode | EventMode, 1.0, "parameter, tunable", 0.0}, \
+    {"d_s_3_constant", TYPE_FLOAT64, Instantiated | InitializationMode | EventMode, 1.0, "parameter, tunable", 0.0}, \
+    {"dk_1_exp", TYPE_FLOAT64, Instantiated | InitializationMode | EventMode, 0.25, "parameter, tunable", 0.0}, \
 }
 
 #endif

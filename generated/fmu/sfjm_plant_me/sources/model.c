@@ -16,8 +16,7 @@ static Status check_switches(ModelInstance *m) {
     if (!(T[10] < T[11])) { logError(m, "switch times of d_s must increase: switch_d_s_1 = %g, switch_d_s_2 = %g", T[10], T[11]); return Error; }
     return OK;
 }
-
-static Status model_initialize(ModelInstance *m) {
+static Status check_plant(ModelInstance *m) {
     if (!(m->v[VR_a31] > 0.0)) { logError(m, "parameter a31 = %g must be > 0", m->v[VR_a31]); return Error; }
     if (!(m->v[VR_a33] >= 0.0)) { logError(m, "parameter a33 = %g must be >= 0", m->v[VR_a33]); return Error; }
     if (!(m->v[VR_b] > 0.0)) { logError(m, "parameter b = %g must be > 0", m->v[VR_b]); return Error; }
@@ -26,12 +25,18 @@ static Status model_initialize(ModelInstance *m) {
     if (!(m->v[VR_k] > 0.0)) { logError(m, "parameter k = %g must be > 0", m->v[VR_k]); return Error; }
     if (!(m->v[VR_J_m] > 0.0)) { logError(m, "parameter J_m = %g must be > 0", m->v[VR_J_m]); return Error; }
     if (!(m->v[VR_J_l] > 0.0)) { logError(m, "parameter J_l = %g must be > 0", m->v[VR_J_l]); return Error; }
+    return OK;
+}
+
+static Status model_initialize(ModelInstance *m) {
+    if (check_plant(m) != OK) return Error;
     return check_switches(m);
 }
 
 /* der(x), y from sfjm_plant_rhs / sfjm_plant_output at (t, x, u, w, p); the scenario segments
    are those active at gateTime (the last event), their terms are evaluated at t */
 static Status model_update(ModelInstance *m) {
+    if (check_plant(m) != OK) return Error;
     m->arg[0] = &m->time;
     m->arg[1] = &m->gateTime;
     m->arg[2] = &m->v[VR_theta_m];
@@ -40,9 +45,11 @@ static Status model_update(ModelInstance *m) {
     m->arg[5] = &m->v[VR_a31];
     m->arg[6] = &m->v[VR_switch_u_f_1];
     m->arg[7] = &m->v[VR_scenario];
+    m->arg[8] = &m->v[VR_u_f_2_sin];
     m->res[0] = &m->v[VR_der_theta_m_];
     m->res[1] = &m->v[VR_y_theta_m];
-    return callCasadi(m, sfjm_fmu_plant_me_eval, "sfjm_fmu_plant_me_eval");
+    if (callCasadi(m, sfjm_fmu_plant_me_eval, "sfjm_fmu_plant_me_eval") != OK) return Error;
+    return OK;
 }
 
 /* the first switch time strictly after `after` (INFINITY if none or the scenario is off) */
@@ -68,4 +75,43 @@ static int model_event(ModelInstance *m) {
     }
     m->gateTime = m->time;
     return changed;
+}
+
+/* sensitivities of der(x), y (and of the states themselves) along the knowns x, u, w (CasADi forward mode) */
+static Status model_directional(ModelInstance *m, const unsigned *unknowns, size_t nUnknowns, const unsigned *knowns,
+                                size_t nKnowns, const double *seed, double *sensitivity) {
+    double s[13], dxdot[4], dy[4];
+    size_t i;
+    for (i = 0; i < 13; i++) s[i] = 0.0;
+    for (i = 0; i < nKnowns; i++) {
+        unsigned vr = knowns[i];
+        if (vr >= VR_theta_m && vr < VR_theta_m + 4) s[vr - VR_theta_m] += seed[i];
+        else if (vr == VR_u) s[4] += seed[i];
+        else if (vr >= VR_u_f && vr < VR_u_f + 8) s[5 + vr - VR_u_f] += seed[i];
+        else { logError(m, "directional derivative: known %u is not a state or an input", vr); return Error; }
+    }
+    m->arg[0] = &m->time;
+    m->arg[1] = &m->gateTime;
+    m->arg[2] = &m->v[VR_theta_m];
+    m->arg[3] = &m->v[VR_u];
+    m->arg[4] = &m->v[VR_u_f];
+    m->arg[5] = &m->v[VR_a31];
+    m->arg[6] = &m->v[VR_switch_u_f_1];
+    m->arg[7] = &m->v[VR_scenario];
+    m->arg[8] = &m->v[VR_u_f_2_sin];
+    m->arg[9] = s;
+    m->res[0] = dxdot;
+    m->res[1] = dy;
+    if (callCasadi(m, sfjm_fmu_plant_me_fwd, "sfjm_fmu_plant_me_fwd") != OK) return Error;
+    for (i = 0; i < nUnknowns; i++) {
+        unsigned vr = unknowns[i];
+        if (vr >= VR_der_theta_m_ && vr < VR_der_theta_m_ + 4) sensitivity[i] = dxdot[vr - VR_der_theta_m_];
+        else if (vr >= VR_y_theta_m && vr < VR_y_theta_m + 4) sensitivity[i] = dy[vr - VR_y_theta_m];
+        else if (vr >= VR_theta_m && vr < VR_theta_m + 4) sensitivity[i] = s[vr - VR_theta_m];
+        else {
+            logError(m, "directional derivative: unknown %u is not a derivative, an output or a state", vr);
+            return Error;
+        }
+    }
+    return OK;
 }

@@ -17,4 +17,4 @@
 #if defined(__GNUC__)
 #pragma GCC visibility pop
 #endif
-#include "fmi3_me.c"
+#include "fmi3.c"

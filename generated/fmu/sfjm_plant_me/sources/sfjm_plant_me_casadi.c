@@ -30,10 +30,13 @@ extern "C" {
 
 /* Add prefix to internal symbols */
 #define casadi_f0 CASADI_PREFIX(f0)
+#define casadi_f1 CASADI_PREFIX(f1)
 #define casadi_s0 CASADI_PREFIX(s0)
 #define casadi_s1 CASADI_PREFIX(s1)
 #define casadi_s2 CASADI_PREFIX(s2)
 #define casadi_s3 CASADI_PREFIX(s3)
+#define casadi_s4 CASADI_PREFIX(s4)
+#define casadi_s5 CASADI_PREFIX(s5)
 
 /* Configuration this file was compiled with */
 void sfjm_plant_me_casadi_casadi_version(int* major, int* minor, int* patch) {
@@ -48,11 +51,13 @@ static const casadi_int casadi_s0[3] = {1, 1, 1};
 static const casadi_int casadi_s1[3] = {4, 1, 1};
 static const casadi_int casadi_s2[3] = {8, 1, 1};
 static const casadi_int casadi_s3[3] = {12, 1, 1};
+static const casadi_int casadi_s4[3] = {15, 1, 1};
+static const casadi_int casadi_s5[3] = {13, 1, 1};
 
-/* sfjm_fmu_plant_me_eval:(t,tg,x[4],u,w_in[8],p[8],T[12],on)->(xdot[4],y[4]) */
+/* sfjm_fmu_plant_me_eval:(t,tg,x[4],u,w_in[8],p[8],T[12],on,A[15])->(xdot[4],y[4]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
-  casadi_real a12, a13, a14, a15, a16, a17, a18, a19;
+  casadi_real a12, a13, a14, a15, a16, a17, a18;
   a00=arg[2]? arg[2][2] : 0;
   if (res[0]!=0) res[0][0]=a00;
   a01=arg[2]? arg[2][3] : 0;
@@ -62,7 +67,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a04=0.;
   a05=arg[1]? arg[1][0] : 0;
   a06=(a04<=a05);
-  a07=2.5000000000000000e-01;
+  a07=arg[8]? arg[8][14] : 0;
   a08=arg[0]? arg[0][0] : 0;
   a09=(-a08);
   a09=exp(a09);
@@ -73,164 +78,183 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a06=(a06+a07);
   a07=arg[5]? arg[5][5] : 0;
   a06=(a06/a07);
-  a06=(a02+a06);
-  a07=arg[5]? arg[5][6] : 0;
-  a09=arg[4]? arg[4][6] : 0;
-  a09=(a07+a09);
-  a07=(a07/a09);
-  a09=(a06*a07);
-  a10=arg[5]? arg[5][0] : 0;
-  a09=(a09*a10);
-  a10=arg[2]? arg[2][1] : 0;
-  a11=arg[2]? arg[2][0] : 0;
-  a12=(a10-a11);
-  a09=(a09*a12);
-  a13=arg[5]? arg[5][1] : 0;
-  a13=(a07*a13);
-  a13=(a13*a00);
-  a09=(a09-a13);
-  a13=arg[5]? arg[5][2] : 0;
-  a07=(a07*a13);
-  a13=arg[3]? arg[3][0] : 0;
-  a14=arg[6]? arg[6][0] : 0;
-  a14=(a14<=a05);
-  a15=arg[6]? arg[6][1] : 0;
-  a15=(a05<a15);
-  a14=(a14&&a15);
-  a15=5.9999999999999998e-01;
-  a16=3.1415926535897931e+00;
-  a17=(a16*a08);
-  a17=sin(a17);
-  a17=(a15*a17);
-  a14=(a14?a17:0);
-  a17=arg[6]? arg[6][2] : 0;
-  a17=(a17<=a05);
-  a18=(a16*a08);
-  a18=sin(a18);
-  a18=(a15*a18);
-  a17=(a17?a18:0);
-  a14=(a14+a17);
-  a14=(a03?a14:0);
-  a17=arg[4]? arg[4][0] : 0;
-  a14=(a14+a17);
-  a13=(a13+a14);
-  a07=(a07*a13);
-  a09=(a09+a07);
-  a07=(a04<=a05);
-  a13=arg[6]? arg[6][3] : 0;
-  a14=(a05<a13);
-  a07=(a07&&a14);
-  a14=3.;
-  a17=(a14*a08);
-  a17=sin(a17);
-  a17=(2.*a17);
-  a18=1.0000000000000001e-01;
-  a19=(a18*a08);
-  a19=exp(a19);
-  a17=(a17+a19);
-  a07=(a07?a17:0);
-  a13=(a13<=a05);
-  a17=arg[6]? arg[6][4] : 0;
-  a19=(a05<a17);
-  a13=(a13&&a19);
-  a18=(a18*a08);
-  a18=exp(a18);
-  a13=(a13?a18:0);
-  a07=(a07+a13);
-  a17=(a17<=a05);
-  a13=2.;
-  a17=(a17?a13:0);
-  a07=(a07+a17);
-  a07=(a03?a07:0);
-  a17=arg[4]? arg[4][1] : 0;
-  a07=(a07+a17);
-  a09=(a09+a07);
-  if (res[0]!=0) res[0][2]=a09;
-  a09=(a04<=a05);
-  a07=arg[6]? arg[6][5] : 0;
-  a17=(a05<a07);
-  a09=(a09&&a17);
-  a17=5.;
-  a13=(2.*a08);
-  a13=sin(a13);
-  a17=(a17*a13);
-  a09=(a09?a17:0);
-  a07=(a07<=a05);
-  a17=arg[6]? arg[6][6] : 0;
-  a13=(a05<a17);
-  a07=(a07&&a13);
-  a13=sin(a08);
-  a15=(a15*a13);
-  a07=(a07?a15:0);
-  a09=(a09+a07);
-  a17=(a17<=a05);
-  a07=arg[6]? arg[6][7] : 0;
-  a07=(a05<a07);
-  a17=(a17&&a07);
-  a07=2.0000000000000000e-03;
-  a07=(a07*a08);
-  a17=(a17?a07:0);
-  a09=(a09+a17);
-  a09=(a03?a09:0);
-  a17=arg[4]? arg[4][2] : 0;
-  a09=(a09+a17);
-  a17=arg[5]? arg[5][7] : 0;
-  a07=arg[4]? arg[4][7] : 0;
-  a07=(a17+a07);
-  a17=(a17/a07);
-  a06=(a06*a17);
-  a07=arg[5]? arg[5][3] : 0;
-  a06=(a06*a07);
+  a02=(a02+a06);
+  a06=arg[5]? arg[5][6] : 0;
+  a07=arg[4]? arg[4][6] : 0;
+  a07=(a06+a07);
+  a06=(a06/a07);
+  a07=(a02*a06);
+  a09=arg[5]? arg[5][0] : 0;
+  a07=(a07*a09);
+  a09=arg[2]? arg[2][1] : 0;
+  a10=arg[2]? arg[2][0] : 0;
+  a11=(a09-a10);
+  a07=(a07*a11);
+  a12=arg[5]? arg[5][1] : 0;
+  a12=(a06*a12);
+  a12=(a12*a00);
+  a07=(a07-a12);
+  a12=arg[5]? arg[5][2] : 0;
   a06=(a06*a12);
-  a12=arg[5]? arg[5][4] : 0;
-  a17=(a17*a12);
-  a12=sin(a10);
-  a17=(a17*a12);
-  a06=(a06+a17);
-  a09=(a09-a06);
-  if (res[0]!=0) res[0][3]=a09;
-  a09=arg[6]? arg[6][8] : 0;
-  a09=(a09<=a05);
-  a06=arg[6]? arg[6][9] : 0;
-  a17=(a05<a06);
-  a09=(a09&&a17);
-  a17=(a14*a08);
-  a17=cos(a17);
-  a17=(2.*a17);
-  a09=(a09?a17:0);
+  a12=arg[3]? arg[3][0] : 0;
+  a13=arg[6]? arg[6][0] : 0;
+  a13=(a13<=a05);
+  a14=arg[6]? arg[6][1] : 0;
+  a14=(a05<a14);
+  a13=(a13&&a14);
+  a14=arg[8]? arg[8][0] : 0;
+  a15=3.1415926535897931e+00;
+  a16=(a15*a08);
+  a16=sin(a16);
+  a14=(a14*a16);
+  a13=(a13?a14:0);
+  a14=arg[6]? arg[6][2] : 0;
+  a14=(a14<=a05);
+  a16=arg[8]? arg[8][1] : 0;
+  a17=(a15*a08);
+  a17=sin(a17);
+  a16=(a16*a17);
+  a14=(a14?a16:0);
+  a13=(a13+a14);
+  a13=(a03?a13:0);
+  a14=arg[4]? arg[4][0] : 0;
+  a13=(a13+a14);
+  a12=(a12+a13);
+  a06=(a06*a12);
+  a07=(a07+a06);
+  a06=(a04<=a05);
+  a12=arg[6]? arg[6][3] : 0;
+  a13=(a05<a12);
+  a06=(a06&&a13);
+  a13=arg[8]? arg[8][2] : 0;
+  a14=3.;
+  a16=(a14*a08);
+  a16=sin(a16);
+  a13=(a13*a16);
+  a06=(a06?a13:0);
+  a13=(a04<=a05);
+  a16=(a05<a12);
+  a13=(a13&&a16);
+  a16=arg[8]? arg[8][3] : 0;
+  a17=1.0000000000000001e-01;
+  a18=(a17*a08);
+  a18=exp(a18);
+  a16=(a16*a18);
+  a13=(a13?a16:0);
+  a06=(a06+a13);
+  a12=(a12<=a05);
+  a13=arg[6]? arg[6][4] : 0;
+  a16=(a05<a13);
+  a12=(a12&&a16);
+  a16=arg[8]? arg[8][4] : 0;
+  a17=(a17*a08);
+  a17=exp(a17);
+  a16=(a16*a17);
+  a12=(a12?a16:0);
+  a06=(a06+a12);
+  a13=(a13<=a05);
+  a12=arg[8]? arg[8][5] : 0;
+  a13=(a13?a12:0);
+  a06=(a06+a13);
+  a06=(a03?a06:0);
+  a13=arg[4]? arg[4][1] : 0;
+  a06=(a06+a13);
+  a07=(a07+a06);
+  if (res[0]!=0) res[0][2]=a07;
+  a07=(a04<=a05);
+  a06=arg[6]? arg[6][5] : 0;
+  a13=(a05<a06);
+  a07=(a07&&a13);
+  a13=arg[8]? arg[8][6] : 0;
+  a12=(2.*a08);
+  a12=sin(a12);
+  a13=(a13*a12);
+  a07=(a07?a13:0);
   a06=(a06<=a05);
-  a06=(a06?a02:0);
-  a09=(a09+a06);
-  a09=(a03?a09:0);
-  a06=arg[4]? arg[4][3] : 0;
-  a09=(a09+a06);
-  a11=(a11+a09);
-  if (res[1]!=0) res[1][0]=a11;
-  a11=-2.;
-  a11=(a11*a09);
-  a10=(a10+a11);
-  if (res[1]!=0) res[1][1]=a10;
-  a10=5.0000000000000000e-01;
-  a10=(a10*a09);
-  a00=(a00+a10);
+  a13=arg[6]? arg[6][6] : 0;
+  a12=(a05<a13);
+  a06=(a06&&a12);
+  a12=arg[8]? arg[8][7] : 0;
+  a16=sin(a08);
+  a12=(a12*a16);
+  a06=(a06?a12:0);
+  a07=(a07+a06);
+  a13=(a13<=a05);
+  a06=arg[6]? arg[6][7] : 0;
+  a06=(a05<a06);
+  a13=(a13&&a06);
+  a06=arg[8]? arg[8][8] : 0;
+  a12=2.0000000000000000e-03;
+  a12=(a12*a08);
+  a06=(a06*a12);
+  a13=(a13?a06:0);
+  a07=(a07+a13);
+  a07=(a03?a07:0);
+  a13=arg[4]? arg[4][2] : 0;
+  a07=(a07+a13);
+  a13=arg[5]? arg[5][7] : 0;
+  a06=arg[4]? arg[4][7] : 0;
+  a06=(a13+a06);
+  a13=(a13/a06);
+  a02=(a02*a13);
+  a06=arg[5]? arg[5][3] : 0;
+  a02=(a02*a06);
+  a02=(a02*a11);
+  a11=arg[5]? arg[5][4] : 0;
+  a13=(a13*a11);
+  a11=sin(a09);
+  a13=(a13*a11);
+  a02=(a02+a13);
+  a07=(a07-a02);
+  if (res[0]!=0) res[0][3]=a07;
+  a07=arg[6]? arg[6][8] : 0;
+  a07=(a07<=a05);
+  a02=arg[6]? arg[6][9] : 0;
+  a13=(a05<a02);
+  a07=(a07&&a13);
+  a13=arg[8]? arg[8][9] : 0;
+  a14=(a14*a08);
+  a14=cos(a14);
+  a13=(a13*a14);
+  a07=(a07?a13:0);
+  a02=(a02<=a05);
+  a13=arg[8]? arg[8][10] : 0;
+  a02=(a02?a13:0);
+  a07=(a07+a02);
+  a07=(a03?a07:0);
+  a02=arg[4]? arg[4][3] : 0;
+  a07=(a07+a02);
+  a10=(a10+a07);
+  if (res[1]!=0) res[1][0]=a10;
+  a10=-2.;
+  a10=(a10*a07);
+  a09=(a09+a10);
+  if (res[1]!=0) res[1][1]=a09;
+  a09=5.0000000000000000e-01;
+  a09=(a09*a07);
+  a00=(a00+a09);
   if (res[1]!=0) res[1][2]=a00;
   a04=(a04<=a05);
   a00=arg[6]? arg[6][10] : 0;
-  a10=(a05<a00);
-  a04=(a04&&a10);
-  a16=(a16*a08);
-  a16=sin(a16);
-  a14=(a14*a16);
-  a04=(a04?a14:0);
+  a09=(a05<a00);
+  a04=(a04&&a09);
+  a09=arg[8]? arg[8][11] : 0;
+  a15=(a15*a08);
+  a15=sin(a15);
+  a09=(a09*a15);
+  a04=(a04?a09:0);
   a00=(a00<=a05);
-  a14=arg[6]? arg[6][11] : 0;
-  a16=(a05<a14);
-  a00=(a00&&a16);
-  a00=(a00?a08:0);
+  a09=arg[6]? arg[6][11] : 0;
+  a15=(a05<a09);
+  a00=(a00&&a15);
+  a15=arg[8]? arg[8][12] : 0;
+  a15=(a15*a08);
+  a00=(a00?a15:0);
   a04=(a04+a00);
-  a14=(a14<=a05);
-  a14=(a14?a02:0);
-  a04=(a04+a14);
+  a09=(a09<=a05);
+  a05=arg[8]? arg[8][13] : 0;
+  a09=(a09?a05:0);
+  a04=(a04+a09);
   a03=(a03?a04:0);
   a04=arg[4]? arg[4][4] : 0;
   a03=(a03+a04);
@@ -256,7 +280,7 @@ void sfjm_fmu_plant_me_eval_incref(void) {
 void sfjm_fmu_plant_me_eval_decref(void) {
 }
 
-casadi_int sfjm_fmu_plant_me_eval_n_in(void) { return 8;}
+casadi_int sfjm_fmu_plant_me_eval_n_in(void) { return 9;}
 
 casadi_int sfjm_fmu_plant_me_eval_n_out(void) { return 2;}
 
@@ -276,6 +300,7 @@ const char* sfjm_fmu_plant_me_eval_name_in(casadi_int i) {
     case 5: return "p";
     case 6: return "T";
     case 7: return "on";
+    case 8: return "A";
     default: return 0;
   }
 }
@@ -298,6 +323,7 @@ const casadi_int* sfjm_fmu_plant_me_eval_sparsity_in(casadi_int i) {
     case 5: return casadi_s2;
     case 6: return casadi_s3;
     case 7: return casadi_s0;
+    case 8: return casadi_s4;
     default: return 0;
   }
 }
@@ -311,7 +337,7 @@ const casadi_int* sfjm_fmu_plant_me_eval_sparsity_out(casadi_int i) {
 }
 
 int sfjm_fmu_plant_me_eval_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 8;
+  if (sz_arg) *sz_arg = 9;
   if (sz_res) *sz_res = 2;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
@@ -319,7 +345,240 @@ int sfjm_fmu_plant_me_eval_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_i
 }
 
 int sfjm_fmu_plant_me_eval_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 8*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 9*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* sfjm_fmu_plant_me_fwd:(t,tg,x[4],u,w_in[8],p[8],T[12],on,A[15],seed[13])->(dxdot[4],dy[4]) */
+static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20;
+  a00=arg[9]? arg[9][2] : 0;
+  if (res[0]!=0) res[0][0]=a00;
+  a01=arg[9]? arg[9][3] : 0;
+  if (res[0]!=0) res[0][1]=a01;
+  a02=arg[2]? arg[2][1] : 0;
+  a03=arg[2]? arg[2][0] : 0;
+  a03=(a02-a03);
+  a04=arg[5]? arg[5][0] : 0;
+  a05=arg[5]? arg[5][6] : 0;
+  a06=arg[4]? arg[4][6] : 0;
+  a06=(a05+a06);
+  a05=(a05/a06);
+  a07=arg[9]? arg[9][10] : 0;
+  a08=arg[5]? arg[5][5] : 0;
+  a07=(a07/a08);
+  a09=(a05*a07);
+  a10=1.;
+  a11=arg[7]? arg[7][0] : 0;
+  a12=0.;
+  a13=arg[1]? arg[1][0] : 0;
+  a12=(a12<=a13);
+  a14=arg[8]? arg[8][14] : 0;
+  a15=arg[0]? arg[0][0] : 0;
+  a16=(-a15);
+  a16=exp(a16);
+  a14=(a14*a16);
+  a12=(a12?a14:0);
+  a12=(a11?a12:0);
+  a14=arg[4]? arg[4][5] : 0;
+  a12=(a12+a14);
+  a12=(a12/a08);
+  a10=(a10+a12);
+  a06=(a05/a06);
+  a12=arg[9]? arg[9][11] : 0;
+  a06=(a06*a12);
+  a12=(a10*a06);
+  a09=(a09-a12);
+  a09=(a04*a09);
+  a09=(a03*a09);
+  a12=(a10*a05);
+  a12=(a12*a04);
+  a04=arg[9]? arg[9][1] : 0;
+  a08=arg[9]? arg[9][0] : 0;
+  a14=(a04-a08);
+  a12=(a12*a14);
+  a09=(a09+a12);
+  a12=arg[5]? arg[5][1] : 0;
+  a16=(a05*a12);
+  a16=(a16*a00);
+  a17=arg[2]? arg[2][2] : 0;
+  a12=(a12*a06);
+  a17=(a17*a12);
+  a16=(a16-a17);
+  a09=(a09-a16);
+  a16=arg[5]? arg[5][2] : 0;
+  a05=(a05*a16);
+  a17=arg[9]? arg[9][4] : 0;
+  a12=arg[9]? arg[9][5] : 0;
+  a17=(a17+a12);
+  a05=(a05*a17);
+  a17=arg[3]? arg[3][0] : 0;
+  a12=arg[6]? arg[6][0] : 0;
+  a12=(a12<=a13);
+  a18=arg[6]? arg[6][1] : 0;
+  a18=(a13<a18);
+  a12=(a12&&a18);
+  a18=arg[8]? arg[8][0] : 0;
+  a19=3.1415926535897931e+00;
+  a20=(a19*a15);
+  a20=sin(a20);
+  a18=(a18*a20);
+  a12=(a12?a18:0);
+  a18=arg[6]? arg[6][2] : 0;
+  a18=(a18<=a13);
+  a13=arg[8]? arg[8][1] : 0;
+  a19=(a19*a15);
+  a19=sin(a19);
+  a13=(a13*a19);
+  a18=(a18?a13:0);
+  a12=(a12+a18);
+  a11=(a11?a12:0);
+  a12=arg[4]? arg[4][0] : 0;
+  a11=(a11+a12);
+  a17=(a17+a11);
+  a16=(a16*a06);
+  a17=(a17*a16);
+  a05=(a05-a17);
+  a09=(a09+a05);
+  a05=arg[9]? arg[9][6] : 0;
+  a09=(a09+a05);
+  if (res[0]!=0) res[0][2]=a09;
+  a09=arg[9]? arg[9][7] : 0;
+  a05=arg[5]? arg[5][3] : 0;
+  a17=arg[5]? arg[5][7] : 0;
+  a16=arg[4]? arg[4][7] : 0;
+  a16=(a17+a16);
+  a17=(a17/a16);
+  a07=(a17*a07);
+  a16=(a17/a16);
+  a06=arg[9]? arg[9][12] : 0;
+  a16=(a16*a06);
+  a06=(a10*a16);
+  a07=(a07-a06);
+  a07=(a05*a07);
+  a03=(a03*a07);
+  a10=(a10*a17);
+  a10=(a10*a05);
+  a10=(a10*a14);
+  a03=(a03+a10);
+  a10=arg[5]? arg[5][4] : 0;
+  a17=(a17*a10);
+  a14=cos(a02);
+  a14=(a14*a04);
+  a17=(a17*a14);
+  a02=sin(a02);
+  a10=(a10*a16);
+  a02=(a02*a10);
+  a17=(a17-a02);
+  a03=(a03+a17);
+  a09=(a09-a03);
+  if (res[0]!=0) res[0][3]=a09;
+  a09=arg[9]? arg[9][8] : 0;
+  a08=(a08+a09);
+  if (res[1]!=0) res[1][0]=a08;
+  a08=-2.;
+  a08=(a08*a09);
+  a04=(a04+a08);
+  if (res[1]!=0) res[1][1]=a04;
+  a04=5.0000000000000000e-01;
+  a04=(a04*a09);
+  a00=(a00+a04);
+  if (res[1]!=0) res[1][2]=a00;
+  a00=arg[9]? arg[9][9] : 0;
+  a01=(a01+a00);
+  if (res[1]!=0) res[1][3]=a01;
+  return 0;
+}
+
+int sfjm_fmu_plant_me_fwd(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f1(arg, res, iw, w, mem);
+}
+
+int sfjm_fmu_plant_me_fwd_checkout(void) {
+  return 0;
+}
+
+void sfjm_fmu_plant_me_fwd_release(int mem) {
+}
+
+void sfjm_fmu_plant_me_fwd_incref(void) {
+}
+
+void sfjm_fmu_plant_me_fwd_decref(void) {
+}
+
+casadi_int sfjm_fmu_plant_me_fwd_n_in(void) { return 10;}
+
+casadi_int sfjm_fmu_plant_me_fwd_n_out(void) { return 2;}
+
+casadi_real sfjm_fmu_plant_me_fwd_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* sfjm_fmu_plant_me_fwd_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "t";
+    case 1: return "tg";
+    case 2: return "x";
+    case 3: return "u";
+    case 4: return "w_in";
+    case 5: return "p";
+    case 6: return "T";
+    case 7: return "on";
+    case 8: return "A";
+    case 9: return "seed";
+    default: return 0;
+  }
+}
+
+const char* sfjm_fmu_plant_me_fwd_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "dxdot";
+    case 1: return "dy";
+    default: return 0;
+  }
+}
+
+const casadi_int* sfjm_fmu_plant_me_fwd_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s0;
+    case 2: return casadi_s1;
+    case 3: return casadi_s0;
+    case 4: return casadi_s2;
+    case 5: return casadi_s2;
+    case 6: return casadi_s3;
+    case 7: return casadi_s0;
+    case 8: return casadi_s4;
+    case 9: return casadi_s5;
+    default: return 0;
+  }
+}
+
+const casadi_int* sfjm_fmu_plant_me_fwd_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s1;
+    case 1: return casadi_s1;
+    default: return 0;
+  }
+}
+
+int sfjm_fmu_plant_me_fwd_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 10;
+  if (sz_res) *sz_res = 2;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int sfjm_fmu_plant_me_fwd_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 10*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 2*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);

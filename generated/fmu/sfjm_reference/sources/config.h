@@ -7,12 +7,15 @@
 #define casadi_int long long int
 
 #define MODEL_IDENTIFIER "sfjm_reference"
-#define INSTANTIATION_TOKEN "{b1f85156-e2ae-53b6-26af-59e39c674f6a}"
+#define INSTANTIATION_TOKEN "{bf7c2bcd-9880-7c7d-0b4a-7ed5f00d58de}"
 #define N_VR 9
 #define SZ_ARG 1
 #define SZ_RES 1
 #define SZ_IW 0
 #define SZ_W 19
+#define INTERFACE_CS 1
+#define SUBSTEPS 1
+#define HAS_DIRECTIONAL 0
 #define FIXED_SOLVER_STEP 0.001
 
 /* value references */

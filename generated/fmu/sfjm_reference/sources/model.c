@@ -9,5 +9,6 @@ static Status model_update(ModelInstance *m) {
     return callCasadi(m, sfjm_fmu_reference, "sfjm_fmu_reference");
 }
 
-/* no state: the glue advances the sample counter */
+/* no state: the glue advances the sample counter; r is held between sample instants */
 static Status model_step(ModelInstance *m) { (void)m; return OK; }
+static Status model_substep(ModelInstance *m, double h) { (void)m; (void)h; return OK; }

@@ -1,11 +1,12 @@
-/* fmi3_me.c: FMI 3.0 Model Exchange glue shared by every sfjm ME FMU (written once).
+/* fmi3.c: FMI 3.0 glue shared by every sfjm FMI 3 FMU (written once): Co-Simulation
+ * (INTERFACE_CS 1 in config.h, the stepping of fmu_common.h, no event mode) or Model Exchange.
  *
- * Continuous states are the value references STATE_VR[0..NX-1] (config.h), their
+ * Model Exchange: continuous states are the value references STATE_VR[0..NX-1] (config.h), their
  * derivatives DER_VR[...].  Time events come from the model hook model_next_event; at
  * each event model_event moves the active scenario segments to the event time and
  * reports valuesOfContinuousStatesChanged so the importer restarts its integrator
- * at the discontinuity.  There are no event indicators, no directional derivatives
- * (not advertised), no FMU state: those functions return fmi3Error with a message.
+ * at the discontinuity.  There are no event indicators; directional derivatives come from
+ * model_directional (HAS_DIRECTIONAL 1).  FMU state get/set/serialize in both interfaces.
  *
  * Every misuse returns fmi3Error and logs a message; nothing is dereferenced unchecked.
  */
@@ -21,7 +22,12 @@ static void fmi3LogAdapter(ModelInstance *m, Status status, const char *category
     if (!m) return fmi3Error;                         \
     if (!allowedIn(m, f, (mask))) return fmi3Error;
 
-#define AFTER_INIT (InitializationMode | EventMode | ContinuousTimeMode | Terminated)
+#if INTERFACE_CS
+#define RUNNING (StepComplete)
+#else
+#define RUNNING (EventMode | ContinuousTimeMode)
+#endif
+#define AFTER_INIT (InitializationMode | RUNNING | Terminated)
 
 /* ------------------------------------------------------------------ inquiry, logging */
 const char *fmi3GetVersion(void) { return fmi3Version; }
@@ -36,30 +42,28 @@ fmi3Status fmi3SetDebugLogging(fmi3Instance instance, fmi3Boolean loggingOn, siz
 }
 
 /* ------------------------------------------------------------------ life cycle */
-fmi3Instance fmi3InstantiateModelExchange(fmi3String instanceName, fmi3String instantiationToken,
-                                          fmi3String resourcePath, fmi3Boolean visible, fmi3Boolean loggingOn,
-                                          fmi3InstanceEnvironment instanceEnvironment,
-                                          fmi3LogMessageCallback logMessage) {
+static fmi3Instance instantiate(const char *f, fmi3String instanceName, fmi3String instantiationToken,
+                                fmi3Boolean loggingOn, fmi3InstanceEnvironment instanceEnvironment,
+                                fmi3LogMessageCallback logMessage) {
     ModelInstance tmp, *m;
-    (void)resourcePath; (void)visible;
     memset(&tmp, 0, sizeof tmp);
     tmp.instanceName = (char *)(instanceName ? instanceName : "?");
     tmp.log = fmi3LogAdapter;
     tmp.callbacks = (const void *)logMessage;
     tmp.environment = instanceEnvironment;
     if (!instanceName || !*instanceName) {
-        logError(&tmp, "fmi3InstantiateModelExchange: missing instance name");
+        logError(&tmp, "%s: missing instance name", f);
         return NULL;
     }
     if (!instantiationToken || strcmp(instantiationToken, INSTANTIATION_TOKEN) != 0) {
-        logError(&tmp, "fmi3InstantiateModelExchange: wrong instantiation token %s, expected %s",
+        logError(&tmp, "%s: wrong instantiation token %s, expected %s", f,
                  instantiationToken ? instantiationToken : "NULL", INSTANTIATION_TOKEN);
         return NULL;
     }
     m = (ModelInstance *)calloc(1, sizeof(ModelInstance));
-    if (!m) { logError(&tmp, "fmi3InstantiateModelExchange: out of memory"); return NULL; }
+    if (!m) { logError(&tmp, "%s: out of memory", f); return NULL; }
     m->instanceName = (char *)malloc(strlen(instanceName) + 1);
-    if (!m->instanceName) { free(m); logError(&tmp, "fmi3InstantiateModelExchange: out of memory"); return NULL; }
+    if (!m->instanceName) { free(m); logError(&tmp, "%s: out of memory", f); return NULL; }
     strcpy(m->instanceName, instanceName);
     m->log = fmi3LogAdapter;
     m->callbacks = (const void *)logMessage;
@@ -70,6 +74,27 @@ fmi3Instance fmi3InstantiateModelExchange(fmi3String instanceName, fmi3String in
     return m;
 }
 
+static fmi3Instance wrongInterface(const char *f, fmi3InstanceEnvironment env, fmi3LogMessageCallback logMessage) {
+    if (logMessage)
+        logMessage(env, fmi3Error, "logStatusError", f);
+    return NULL;
+}
+
+fmi3Instance fmi3InstantiateModelExchange(fmi3String instanceName, fmi3String instantiationToken,
+                                          fmi3String resourcePath, fmi3Boolean visible, fmi3Boolean loggingOn,
+                                          fmi3InstanceEnvironment instanceEnvironment,
+                                          fmi3LogMessageCallback logMessage) {
+    (void)resourcePath; (void)visible;
+#if INTERFACE_CS
+    (void)instanceName; (void)instantiationToken; (void)loggingOn;
+    return wrongInterface("fmi3InstantiateModelExchange: " MODEL_IDENTIFIER " supports Co-Simulation only",
+                          instanceEnvironment, logMessage);
+#else
+    return instantiate("fmi3InstantiateModelExchange", instanceName, instantiationToken, loggingOn,
+                       instanceEnvironment, logMessage);
+#endif
+}
+
 fmi3Instance fmi3InstantiateCoSimulation(fmi3String instanceName, fmi3String instantiationToken,
                                          fmi3String resourcePath, fmi3Boolean visible, fmi3Boolean loggingOn,
                                          fmi3Boolean eventModeUsed, fmi3Boolean earlyReturnAllowed,
@@ -78,13 +103,20 @@ fmi3Instance fmi3InstantiateCoSimulation(fmi3String instanceName, fmi3String ins
                                          fmi3InstanceEnvironment instanceEnvironment,
                                          fmi3LogMessageCallback logMessage,
                                          fmi3IntermediateUpdateCallback intermediateUpdate) {
-    (void)instanceName; (void)instantiationToken; (void)resourcePath; (void)visible; (void)loggingOn;
-    (void)eventModeUsed; (void)earlyReturnAllowed; (void)requiredIntermediateVariables;
+    (void)resourcePath; (void)visible; (void)earlyReturnAllowed; (void)requiredIntermediateVariables;
     (void)nRequiredIntermediateVariables; (void)intermediateUpdate;
-    if (logMessage)
-        logMessage(instanceEnvironment, fmi3Error, "logStatusError",
-                   "fmi3InstantiateCoSimulation: " MODEL_IDENTIFIER " supports Model Exchange only");
-    return NULL;
+#if INTERFACE_CS
+    if (eventModeUsed)
+        return wrongInterface("fmi3InstantiateCoSimulation: " MODEL_IDENTIFIER " has no event mode "
+                              "(hasEventMode = false): instantiate with eventModeUsed = false",
+                              instanceEnvironment, logMessage);
+    return instantiate("fmi3InstantiateCoSimulation", instanceName, instantiationToken, loggingOn,
+                       instanceEnvironment, logMessage);
+#else
+    (void)instanceName; (void)instantiationToken; (void)loggingOn; (void)eventModeUsed;
+    return wrongInterface("fmi3InstantiateCoSimulation: " MODEL_IDENTIFIER " supports Model Exchange only",
+                          instanceEnvironment, logMessage);
+#endif
 }
 
 fmi3Instance fmi3InstantiateScheduledExecution(fmi3String instanceName, fmi3String instantiationToken,
@@ -98,7 +130,7 @@ fmi3Instance fmi3InstantiateScheduledExecution(fmi3String instanceName, fmi3Stri
     (void)clockUpdate; (void)lockPreemption; (void)unlockPreemption;
     if (logMessage)
         logMessage(instanceEnvironment, fmi3Error, "logStatusError",
-                   "fmi3InstantiateScheduledExecution: " MODEL_IDENTIFIER " supports Model Exchange only");
+                   "fmi3InstantiateScheduledExecution: " MODEL_IDENTIFIER " does not support Scheduled Execution");
     return NULL;
 }
 
@@ -117,12 +149,16 @@ fmi3Status fmi3EnterInitializationMode(fmi3Instance instance, fmi3Boolean tolera
         logError(m, "fmi3EnterInitializationMode: invalid start/stop time");
         return fmi3Error;
     }
+#if INTERFACE_CS
+    if (csStart(m, "fmi3EnterInitializationMode", startTime) != OK) return fmi3Error;
+#else
     m->startTime = startTime;
     m->time = startTime;
+#endif
     m->stopTimeDefined = stopTimeDefined ? 1 : 0;
     m->stopTime = stopTime;
     m->state = InitializationMode;
-    m->gateTime = startTime;
+    m->gateTime = m->time;
     m->dirty = 1;
     return fmi3OK;
 }
@@ -131,30 +167,38 @@ fmi3Status fmi3ExitInitializationMode(fmi3Instance instance) {
     GET_INSTANCE("fmi3ExitInitializationMode", InitializationMode)
     m->gateTime = m->time;
     if (model_initialize(m) != OK) return fmi3Error;
+    m->dirty = 1;
+#if INTERFACE_CS
+    m->state = StepComplete;   /* Step Mode */
+#else
     m->nextEventTime = model_next_event(m, m->time);
     m->nextEventTimeDefined = isfinite(m->nextEventTime) ? 1 : 0;
     m->valuesOfContinuousStatesChanged = 0;
-    m->dirty = 1;
     m->state = EventMode;
+#endif
     return fmi3OK;
 }
 
+#if !INTERFACE_CS
 fmi3Status fmi3EnterEventMode(fmi3Instance instance) {
     GET_INSTANCE("fmi3EnterEventMode", ContinuousTimeMode)
     m->state = EventMode;
     return fmi3OK;
 }
+#endif
 
 fmi3Status fmi3Terminate(fmi3Instance instance) {
-    GET_INSTANCE("fmi3Terminate", EventMode | ContinuousTimeMode | ModelError)
+    GET_INSTANCE("fmi3Terminate", RUNNING | ModelError)
     m->state = Terminated;
     return fmi3OK;
 }
 
 fmi3Status fmi3Reset(fmi3Instance instance) {
-    GET_INSTANCE("fmi3Reset", Instantiated | InitializationMode | EventMode | ContinuousTimeMode | Terminated | ModelError)
+    GET_INSTANCE("fmi3Reset", Instantiated | InitializationMode | RUNNING | Terminated | ModelError)
     m->state = Instantiated;
     m->time = 0.0;
+    m->sample = 0.0;
+    m->tau = 0.0;
     m->startTime = 0.0;
     m->gateTime = 0.0;
     m->nextEventTimeDefined = 0;
@@ -290,24 +334,53 @@ fmi3Status fmi3GetVariableDependencies(fmi3Instance instance, fmi3ValueReference
     (void)dependencyKinds; (void)nDependencies;
     return unsupported(instance, "fmi3GetVariableDependencies");
 }
-fmi3Status fmi3GetFMUState(fmi3Instance instance, fmi3FMUState *s) { (void)s; return unsupported(instance, "fmi3GetFMUState"); }
-fmi3Status fmi3SetFMUState(fmi3Instance instance, fmi3FMUState s) { (void)s; return unsupported(instance, "fmi3SetFMUState"); }
-fmi3Status fmi3FreeFMUState(fmi3Instance instance, fmi3FMUState *s) { (void)s; return unsupported(instance, "fmi3FreeFMUState"); }
+fmi3Status fmi3GetFMUState(fmi3Instance instance, fmi3FMUState *s) {
+    GET_INSTANCE("fmi3GetFMUState", AFTER_INIT)
+    return (fmi3Status)stateGet(m, "fmi3GetFMUState", (void **)s);
+}
+fmi3Status fmi3SetFMUState(fmi3Instance instance, fmi3FMUState s) {
+    GET_INSTANCE("fmi3SetFMUState", AFTER_INIT | ModelError)
+    return (fmi3Status)stateSet(m, "fmi3SetFMUState", s);
+}
+fmi3Status fmi3FreeFMUState(fmi3Instance instance, fmi3FMUState *s) {
+    ModelInstance *m = (ModelInstance *)instance;
+    if (!m) return fmi3Error;
+    return (fmi3Status)stateFree(m, "fmi3FreeFMUState", (void **)s);
+}
 fmi3Status fmi3SerializedFMUStateSize(fmi3Instance instance, fmi3FMUState s, size_t *size) {
-    (void)s; (void)size; return unsupported(instance, "fmi3SerializedFMUStateSize");
+    ModelInstance *m = (ModelInstance *)instance;
+    if (!m) return fmi3Error;
+    if (!size || !snapshotValid(m, "fmi3SerializedFMUStateSize", (const Snapshot *)s)) return fmi3Error;
+    *size = sizeof(Snapshot);
+    return fmi3OK;
 }
 fmi3Status fmi3SerializeFMUState(fmi3Instance instance, fmi3FMUState s, fmi3Byte b[], size_t size) {
-    (void)s; (void)b; (void)size; return unsupported(instance, "fmi3SerializeFMUState");
+    ModelInstance *m = (ModelInstance *)instance;
+    if (!m) return fmi3Error;
+    return (fmi3Status)stateSerialize(m, "fmi3SerializeFMUState", s, (unsigned char *)b, size);
 }
 fmi3Status fmi3DeserializeFMUState(fmi3Instance instance, const fmi3Byte b[], size_t size, fmi3FMUState *s) {
-    (void)s; (void)b; (void)size; return unsupported(instance, "fmi3DeserializeFMUState");
+    ModelInstance *m = (ModelInstance *)instance;
+    if (!m) return fmi3Error;
+    return (fmi3Status)stateDeserialize(m, "fmi3DeserializeFMUState", (const unsigned char *)b, size, (void **)s);
 }
 fmi3Status fmi3GetDirectionalDerivative(fmi3Instance instance, const fmi3ValueReference unknowns[], size_t nUnknowns,
                                         const fmi3ValueReference knowns[], size_t nKnowns, const fmi3Float64 seed[],
                                         size_t nSeed, fmi3Float64 sensitivity[], size_t nSensitivity) {
+#if INTERFACE_CS
     (void)unknowns; (void)nUnknowns; (void)knowns; (void)nKnowns; (void)seed; (void)nSeed; (void)sensitivity;
     (void)nSensitivity;
     return unsupported(instance, "fmi3GetDirectionalDerivative");
+#else
+    GET_INSTANCE("fmi3GetDirectionalDerivative", AFTER_INIT)
+    if (nSeed != nKnowns || nSensitivity != nUnknowns) {
+        logError(m, "fmi3GetDirectionalDerivative: all variables are scalars: nSeed (%zu) must be nKnowns (%zu) and "
+                    "nSensitivity (%zu) nUnknowns (%zu)", nSeed, nKnowns, nSensitivity, nUnknowns);
+        return fmi3Error;
+    }
+    return (fmi3Status)meDirectional(m, "fmi3GetDirectionalDerivative", unknowns, nUnknowns, knowns, nKnowns, seed,
+                                     sensitivity);
+#endif
 }
 fmi3Status fmi3GetAdjointDerivative(fmi3Instance instance, const fmi3ValueReference unknowns[], size_t nUnknowns,
                                     const fmi3ValueReference knowns[], size_t nKnowns, const fmi3Float64 seed[],
@@ -348,22 +421,82 @@ fmi3Status fmi3SetShiftFraction(fmi3Instance instance, const fmi3ValueReference 
     (void)vr; (void)n; (void)c; (void)r; return unsupported(instance, "fmi3SetShiftFraction");
 }
 fmi3Status fmi3EvaluateDiscreteStates(fmi3Instance instance) { return unsupported(instance, "fmi3EvaluateDiscreteStates"); }
-fmi3Status fmi3EnterStepMode(fmi3Instance instance) { return unsupported(instance, "fmi3EnterStepMode"); }
+fmi3Status fmi3EnterStepMode(fmi3Instance instance) {
+    return unsupported(instance, "fmi3EnterStepMode (no event mode: hasEventMode = false)");
+}
 fmi3Status fmi3GetOutputDerivatives(fmi3Instance instance, const fmi3ValueReference vr[], size_t n,
                                     const fmi3Int32 orders[], fmi3Float64 values[], size_t nValues) {
     (void)vr; (void)n; (void)orders; (void)values; (void)nValues;
     return unsupported(instance, "fmi3GetOutputDerivatives");
 }
+#if INTERFACE_CS
+fmi3Status fmi3DoStep(fmi3Instance instance, fmi3Float64 t, fmi3Float64 h, fmi3Boolean noSet, fmi3Boolean *ev,
+                      fmi3Boolean *term, fmi3Boolean *early, fmi3Float64 *last) {
+    Status s;
+    GET_INSTANCE("fmi3DoStep", RUNNING)
+    (void)noSet;
+    s = csDoStep(m, "fmi3DoStep", t, h);
+    if (ev) *ev = fmi3False;
+    if (term) *term = fmi3False;
+    if (early) *early = fmi3False;
+    if (last) *last = m->time;
+    if (s == Fatal) { m->state = ModelError; return fmi3Error; }
+    return (fmi3Status)s;
+}
+#else
 fmi3Status fmi3DoStep(fmi3Instance instance, fmi3Float64 t, fmi3Float64 h, fmi3Boolean noSet, fmi3Boolean *ev,
                       fmi3Boolean *term, fmi3Boolean *early, fmi3Float64 *last) {
     (void)t; (void)h; (void)noSet; (void)ev; (void)term; (void)early; (void)last;
     return unsupported(instance, "fmi3DoStep");
 }
+#endif
 fmi3Status fmi3ActivateModelPartition(fmi3Instance instance, fmi3ValueReference clockReference, fmi3Float64 activationTime) {
     (void)clockReference; (void)activationTime;
     return unsupported(instance, "fmi3ActivateModelPartition");
 }
 
+#if INTERFACE_CS
+/* ------------------------------------------------------------------ Model Exchange functions: not in a CS FMU */
+fmi3Status fmi3EnterEventMode(fmi3Instance instance) { return unsupported(instance, "fmi3EnterEventMode"); }
+fmi3Status fmi3UpdateDiscreteStates(fmi3Instance instance, fmi3Boolean *a, fmi3Boolean *b, fmi3Boolean *c,
+                                    fmi3Boolean *d, fmi3Boolean *e, fmi3Float64 *f) {
+    (void)a; (void)b; (void)c; (void)d; (void)e; (void)f; return unsupported(instance, "fmi3UpdateDiscreteStates");
+}
+fmi3Status fmi3EnterContinuousTimeMode(fmi3Instance instance) { return unsupported(instance, "fmi3EnterContinuousTimeMode"); }
+fmi3Status fmi3CompletedIntegratorStep(fmi3Instance instance, fmi3Boolean n, fmi3Boolean *e, fmi3Boolean *t) {
+    (void)n; (void)e; (void)t; return unsupported(instance, "fmi3CompletedIntegratorStep");
+}
+fmi3Status fmi3SetTime(fmi3Instance instance, fmi3Float64 time) { (void)time; return unsupported(instance, "fmi3SetTime"); }
+fmi3Status fmi3SetContinuousStates(fmi3Instance instance, const fmi3Float64 x[], size_t nx) {
+    (void)x; (void)nx; return unsupported(instance, "fmi3SetContinuousStates");
+}
+fmi3Status fmi3GetContinuousStates(fmi3Instance instance, fmi3Float64 x[], size_t nx) {
+    (void)x; (void)nx; return unsupported(instance, "fmi3GetContinuousStates");
+}
+fmi3Status fmi3GetContinuousStateDerivatives(fmi3Instance instance, fmi3Float64 dx[], size_t nx) {
+    (void)dx; (void)nx; return unsupported(instance, "fmi3GetContinuousStateDerivatives");
+}
+fmi3Status fmi3GetNominalsOfContinuousStates(fmi3Instance instance, fmi3Float64 nominals[], size_t nx) {
+    (void)nominals; (void)nx; return unsupported(instance, "fmi3GetNominalsOfContinuousStates");
+}
+fmi3Status fmi3GetEventIndicators(fmi3Instance instance, fmi3Float64 eventIndicators[], size_t n) {
+    (void)eventIndicators; (void)n; return unsupported(instance, "fmi3GetEventIndicators");
+}
+fmi3Status fmi3GetNumberOfEventIndicators(fmi3Instance instance, size_t *n) {
+    ModelInstance *m = (ModelInstance *)instance;
+    if (!m) return fmi3Error;
+    if (!n) { logError(m, "fmi3GetNumberOfEventIndicators: NULL pointer"); return fmi3Error; }
+    *n = 0;
+    return fmi3OK;
+}
+fmi3Status fmi3GetNumberOfContinuousStates(fmi3Instance instance, size_t *n) {
+    ModelInstance *m = (ModelInstance *)instance;
+    if (!m) return fmi3Error;
+    if (!n) { logError(m, "fmi3GetNumberOfContinuousStates: NULL pointer"); return fmi3Error; }
+    *n = 0;
+    return fmi3OK;
+}
+#else
 /* ------------------------------------------------------------------ events */
 fmi3Status fmi3UpdateDiscreteStates(fmi3Instance instance, fmi3Boolean *discreteStatesNeedUpdate,
                                     fmi3Boolean *terminateSimulation, fmi3Boolean *nominalsOfContinuousStatesChanged,
@@ -371,11 +504,7 @@ fmi3Status fmi3UpdateDiscreteStates(fmi3Instance instance, fmi3Boolean *discrete
                                     fmi3Float64 *nextEventTime) {
     int changed;
     GET_INSTANCE("fmi3UpdateDiscreteStates", EventMode)
-    changed = model_event(m);   /* moves gateTime to m->time; 1 if the right-hand side jumped */
-    m->nextEventTime = model_next_event(m, m->time);
-    m->nextEventTimeDefined = isfinite(m->nextEventTime) ? 1 : 0;
-    m->dirty = 1;
-    if (changed) logEvent(m, "time event at t = %.17g: scenario segments switched", m->time);
+    changed = meEvent(m);   /* moves gateTime to m->time; 1 if the right-hand side jumped */
     if (discreteStatesNeedUpdate) *discreteStatesNeedUpdate = fmi3False;
     if (terminateSimulation) *terminateSimulation = fmi3False;
     if (nominalsOfContinuousStatesChanged) *nominalsOfContinuousStatesChanged = fmi3False;
@@ -411,49 +540,23 @@ fmi3Status fmi3SetTime(fmi3Instance instance, fmi3Float64 time) {
 }
 
 fmi3Status fmi3SetContinuousStates(fmi3Instance instance, const fmi3Float64 x[], size_t nx) {
-    size_t i;
     GET_INSTANCE("fmi3SetContinuousStates", EventMode | ContinuousTimeMode)
-    if (nx != NX || !x) { logError(m, "fmi3SetContinuousStates: expected %d states, got %zu", NX, nx); return fmi3Error; }
-    for (i = 0; i < NX; i++) {
-        if (!isfinite(x[i])) { logError(m, "fmi3SetContinuousStates: state %zu is not finite", i); return fmi3Error; }
-    }
-    for (i = 0; i < NX; i++) m->v[STATE_VR[i]] = x[i];
-    m->dirty = 1;
-    return fmi3OK;
+    return (fmi3Status)meSetStates(m, "fmi3SetContinuousStates", x, nx);
 }
 
 fmi3Status fmi3GetContinuousStates(fmi3Instance instance, fmi3Float64 x[], size_t nx) {
-    size_t i;
     GET_INSTANCE("fmi3GetContinuousStates", AFTER_INIT)
-    if (nx != NX || !x) { logError(m, "fmi3GetContinuousStates: expected %d states, got %zu", NX, nx); return fmi3Error; }
-    for (i = 0; i < NX; i++) x[i] = m->v[STATE_VR[i]];
-    return fmi3OK;
+    return (fmi3Status)meGetStates(m, "fmi3GetContinuousStates", x, nx);
 }
 
 fmi3Status fmi3GetContinuousStateDerivatives(fmi3Instance instance, fmi3Float64 dx[], size_t nx) {
-    size_t i;
     GET_INSTANCE("fmi3GetContinuousStateDerivatives", AFTER_INIT)
-    if (nx != NX || !dx) {
-        logError(m, "fmi3GetContinuousStateDerivatives: expected %d states, got %zu", NX, nx);
-        return fmi3Error;
-    }
-    if (m->dirty) {
-        if (model_update(m) != OK) return fmi3Error;
-        m->dirty = 0;
-    }
-    for (i = 0; i < NX; i++) dx[i] = m->v[DER_VR[i]];
-    return fmi3OK;
+    return (fmi3Status)meGetDerivatives(m, "fmi3GetContinuousStateDerivatives", dx, nx);
 }
 
 fmi3Status fmi3GetNominalsOfContinuousStates(fmi3Instance instance, fmi3Float64 nominals[], size_t nx) {
-    size_t i;
     GET_INSTANCE("fmi3GetNominalsOfContinuousStates", AFTER_INIT)
-    if (nx != NX || !nominals) {
-        logError(m, "fmi3GetNominalsOfContinuousStates: expected %d states, got %zu", NX, nx);
-        return fmi3Error;
-    }
-    for (i = 0; i < NX; i++) nominals[i] = 1.0;
-    return fmi3OK;
+    return (fmi3Status)meNominals(m, "fmi3GetNominalsOfContinuousStates", nominals, nx);
 }
 
 fmi3Status fmi3GetEventIndicators(fmi3Instance instance, fmi3Float64 eventIndicators[], size_t n) {
@@ -478,3 +581,4 @@ fmi3Status fmi3GetNumberOfContinuousStates(fmi3Instance instance, size_t *n) {
     *n = NX;
     return fmi3OK;
 }
+#endif

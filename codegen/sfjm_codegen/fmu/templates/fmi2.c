@@ -1,10 +1,11 @@
-/* fmi2_cs.c: FMI 2.0 Co-Simulation glue shared by every sfjm CS FMU (written once).
+/* fmi2.c: FMI 2.0 glue shared by every sfjm FMI 2 FMU (written once): Co-Simulation
+ * (INTERFACE_CS 1 in config.h) or Model Exchange (INTERFACE_CS 0).
  *
- * The model advances in fixed steps of FIXED_SOLVER_STEP (config.h): fmi2DoStep accepts
- * communication steps that are positive integer multiples of it and runs model_step that
- * many times.  Time is never accumulated: an integer sample counter k (m->sample, exact in a
- * double up to 2^53) gives t_k = k * FIXED_SOLVER_STEP, the arithmetic of the Python reference
- * (sfjm_sym.simulation.sampled_loop.simulate_sampled); the start time must be a sample instant.
+ * Co-Simulation: the stepping of fmu_common.h (csDoStep): an integer sample counter k,
+ * t_k = k * FIXED_SOLVER_STEP (the arithmetic of the Python reference,
+ * sfjm_sym.simulation.sampled_loop.simulate_sampled); the start time must be a sample instant.
+ * Model Exchange: continuous states STATE_VR, derivatives DER_VR, time events from the model.
+ * FMU state get/set/serialize (fmu_common.h) in both.
  *
  * Every misuse (unknown value reference, wrong type, a call in the wrong state, a
  * variable that may not be set now, a bad step size) returns fmi2Error and logs a
@@ -12,7 +13,15 @@
  */
 #include "fmi2Functions.h"
 
-#define CS_RUNNING (StepComplete)
+#if INTERFACE_CS
+#define RUNNING (StepComplete)
+#define FMU_TYPE fmi2CoSimulation
+#define TYPE_NAME "Co-Simulation"
+#else
+#define RUNNING (EventMode | ContinuousTimeMode)
+#define FMU_TYPE fmi2ModelExchange
+#define TYPE_NAME "Model Exchange"
+#endif
 
 static void fmi2LogAdapter(ModelInstance *m, Status status, const char *category, const char *message) {
     const fmi2CallbackFunctions *cb = (const fmi2CallbackFunctions *)m->callbacks;
@@ -24,8 +33,6 @@ static void fmi2LogAdapter(ModelInstance *m, Status status, const char *category
     ModelInstance *m = (ModelInstance *)c;            \
     if (!m) return fmi2Error;                         \
     if (!allowedIn(m, f, (mask))) return fmi2Error;
-
-static double stepTolerance(double t) { return 1e-9 * (fabs(t) > 1.0 ? fabs(t) : 1.0); }
 
 /* ------------------------------------------------------------------ inquiry, logging */
 const char *fmi2GetTypesPlatform(void) { return fmi2TypesPlatform; }
@@ -55,8 +62,8 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
         logError(&tmp, "fmi2Instantiate: missing instance name");
         return NULL;
     }
-    if (fmuType != fmi2CoSimulation) {
-        logError(&tmp, "fmi2Instantiate: %s supports Co-Simulation only", MODEL_IDENTIFIER);
+    if (fmuType != FMU_TYPE) {
+        logError(&tmp, "fmi2Instantiate: %s supports " TYPE_NAME " only", MODEL_IDENTIFIER);
         return NULL;
     }
     if (!fmuGUID || strcmp(fmuGUID, INSTANTIATION_TOKEN) != 0) {
@@ -92,15 +99,13 @@ fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fm
         logError(m, "fmi2SetupExperiment: invalid start/stop time");
         return fmi2Error;
     }
-    m->sample = floor(startTime / FIXED_SOLVER_STEP + 0.5);
-    if (fabs(m->sample * FIXED_SOLVER_STEP - startTime) > stepTolerance(startTime)) {
-        logError(m, "fmi2SetupExperiment: start time %.17g is not a multiple of the fixed step %.17g s",
-                 startTime, FIXED_SOLVER_STEP);
-        m->sample = 0.0;
-        return fmi2Error;
-    }
-    m->startTime = m->sample * FIXED_SOLVER_STEP;
-    m->time = m->startTime;
+#if INTERFACE_CS
+    if (csStart(m, "fmi2SetupExperiment", startTime) != OK) return fmi2Error;
+#else
+    m->startTime = startTime;
+    m->time = startTime;
+    m->gateTime = startTime;
+#endif
     m->stopTimeDefined = stopTimeDefined ? 1 : 0;
     m->stopTime = stopTime;
     return fmi2OK;
@@ -116,24 +121,36 @@ fmi2Status fmi2EnterInitializationMode(fmi2Component c) {
 fmi2Status fmi2ExitInitializationMode(fmi2Component c) {
     GET_INSTANCE("fmi2ExitInitializationMode", InitializationMode)
     m->time = m->startTime;
+#if !INTERFACE_CS
+    m->gateTime = m->time;
+#endif
     if (model_initialize(m) != OK) return fmi2Error;   /* stays in InitializationMode */
     m->dirty = 1;
+#if INTERFACE_CS
     m->state = StepComplete;
+#else
+    m->nextEventTime = model_next_event(m, m->time);
+    m->nextEventTimeDefined = isfinite(m->nextEventTime) ? 1 : 0;
+    m->state = EventMode;
+#endif
     return fmi2OK;
 }
 
 fmi2Status fmi2Terminate(fmi2Component c) {
-    GET_INSTANCE("fmi2Terminate", StepComplete | ModelError)
+    GET_INSTANCE("fmi2Terminate", RUNNING | ModelError)
     m->state = Terminated;
     return fmi2OK;
 }
 
 fmi2Status fmi2Reset(fmi2Component c) {
-    GET_INSTANCE("fmi2Reset", Instantiated | InitializationMode | StepComplete | Terminated | ModelError)
+    GET_INSTANCE("fmi2Reset", Instantiated | InitializationMode | RUNNING | Terminated | ModelError)
     m->state = Instantiated;
     m->time = 0.0;
     m->sample = 0.0;
+    m->tau = 0.0;
     m->startTime = 0.0;
+    m->gateTime = 0.0;
+    m->nextEventTimeDefined = 0;
     setStartValues(m);
     return fmi2OK;
 }
@@ -209,24 +226,53 @@ static fmi2Status unsupported(fmi2Component c, const char *f) {
     return fmi2Error;
 }
 
-fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *s) { (void)s; return unsupported(c, "fmi2GetFMUstate"); }
-fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate s) { (void)s; return unsupported(c, "fmi2SetFMUstate"); }
-fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *s) { (void)s; return unsupported(c, "fmi2FreeFMUstate"); }
+fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *s) {
+    GET_INSTANCE("fmi2GetFMUstate", InitializationMode | RUNNING | Terminated)
+    return (fmi2Status)stateGet(m, "fmi2GetFMUstate", (void **)s);
+}
+fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate s) {
+    GET_INSTANCE("fmi2SetFMUstate", InitializationMode | RUNNING | Terminated | ModelError)
+    return (fmi2Status)stateSet(m, "fmi2SetFMUstate", s);
+}
+fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *s) {
+    ModelInstance *m = (ModelInstance *)c;
+    if (!m) return fmi2Error;
+    return (fmi2Status)stateFree(m, "fmi2FreeFMUstate", (void **)s);
+}
 fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate s, size_t *n) {
-    (void)s; (void)n; return unsupported(c, "fmi2SerializedFMUstateSize");
+    ModelInstance *m = (ModelInstance *)c;
+    if (!m) return fmi2Error;
+    if (!n || !snapshotValid(m, "fmi2SerializedFMUstateSize", (const Snapshot *)s)) return fmi2Error;
+    *n = sizeof(Snapshot);
+    return fmi2OK;
 }
 fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate s, fmi2Byte b[], size_t n) {
-    (void)s; (void)b; (void)n; return unsupported(c, "fmi2SerializeFMUstate");
+    ModelInstance *m = (ModelInstance *)c;
+    if (!m) return fmi2Error;
+    return (fmi2Status)stateSerialize(m, "fmi2SerializeFMUstate", s, (unsigned char *)b, n);
 }
 fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte b[], size_t n, fmi2FMUstate *s) {
-    (void)s; (void)b; (void)n; return unsupported(c, "fmi2DeSerializeFMUstate");
+    ModelInstance *m = (ModelInstance *)c;
+    if (!m) return fmi2Error;
+    return (fmi2Status)stateDeserialize(m, "fmi2DeSerializeFMUstate", (const unsigned char *)b, n, (void **)s);
 }
+#if INTERFACE_CS
 fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference u[], size_t nu,
                                         const fmi2ValueReference z[], size_t nz, const fmi2Real dv[],
                                         fmi2Real dz[]) {
     (void)u; (void)nu; (void)z; (void)nz; (void)dv; (void)dz;
     return unsupported(c, "fmi2GetDirectionalDerivative");
 }
+#else
+/* the unknowns vUnknown_ref (derivatives, outputs, states) along the knowns vKnown_ref (states, inputs) */
+fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference vUnknown_ref[], size_t nUnknown,
+                                        const fmi2ValueReference vKnown_ref[], size_t nKnown,
+                                        const fmi2Real dvKnown[], fmi2Real dvUnknown[]) {
+    GET_INSTANCE("fmi2GetDirectionalDerivative", InitializationMode | RUNNING)
+    return (fmi2Status)meDirectional(m, "fmi2GetDirectionalDerivative", vUnknown_ref, nUnknown, vKnown_ref, nKnown,
+                                     dvKnown, dvUnknown);
+}
+#endif
 fmi2Status fmi2SetRealInputDerivatives(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                                        const fmi2Integer order[], const fmi2Real value[]) {
     (void)vr; (void)nvr; (void)order; (void)value;
@@ -239,39 +285,16 @@ fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReferenc
 }
 fmi2Status fmi2CancelStep(fmi2Component c) { return unsupported(c, "fmi2CancelStep"); }
 
+#if INTERFACE_CS
 /* ------------------------------------------------------------------ stepping */
 fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint, fmi2Real communicationStepSize,
                       fmi2Boolean noSetFMUStatePriorToCurrentPoint) {
-    double nf;
-    long k, n;
-    int warned = 0;
-    GET_INSTANCE("fmi2DoStep", CS_RUNNING)
+    Status s;
+    GET_INSTANCE("fmi2DoStep", RUNNING)
     (void)noSetFMUStatePriorToCurrentPoint;
-    if (!(communicationStepSize > 0.0) || !isfinite(communicationStepSize)) {
-        logError(m, "fmi2DoStep: communication step size %g must be > 0", communicationStepSize);
-        return fmi2Error;
-    }
-    if (fabs(currentCommunicationPoint - m->time) > stepTolerance(m->time)) {
-        logError(m, "fmi2DoStep: currentCommunicationPoint %.17g differs from the FMU time %.17g",
-                 currentCommunicationPoint, m->time);
-        return fmi2Error;
-    }
-    nf = communicationStepSize / FIXED_SOLVER_STEP;
-    n = lround(nf);
-    if (n < 1 || fabs(nf - (double)n) > 1e-6) {
-        logError(m, "fmi2DoStep: communication step size %.17g is not a positive multiple of the fixed "
-                    "step %.17g s", communicationStepSize, FIXED_SOLVER_STEP);
-        return fmi2Error;
-    }
-    for (k = 0; k < n; k++) {
-        Status s = model_step(m);
-        if (s > Warning) { m->state = ModelError; return fmi2Error; }
-        if (s == Warning) warned = 1;
-        m->sample = m->sample + 1.0;
-        m->time = m->sample * FIXED_SOLVER_STEP;   /* t_k = k * dt, never t += dt */
-    }
-    m->dirty = 1;
-    return warned ? fmi2Warning : fmi2OK;
+    s = csDoStep(m, "fmi2DoStep", currentCommunicationPoint, communicationStepSize);
+    if (s == Fatal) { m->state = ModelError; return fmi2Error; }
+    return (fmi2Status)s;
 }
 
 /* ------------------------------------------------------------------ status */
@@ -305,3 +328,117 @@ fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind s, fmi2Stri
     logError(m, "fmi2GetStringStatus: status kind %d is not available", (int)s);
     return fmi2Discard;
 }
+
+/* Model Exchange functions: not in a Co-Simulation FMU */
+fmi2Status fmi2EnterEventMode(fmi2Component c) { return unsupported(c, "fmi2EnterEventMode"); }
+fmi2Status fmi2NewDiscreteStates(fmi2Component c, fmi2EventInfo *e) { (void)e; return unsupported(c, "fmi2NewDiscreteStates"); }
+fmi2Status fmi2EnterContinuousTimeMode(fmi2Component c) { return unsupported(c, "fmi2EnterContinuousTimeMode"); }
+fmi2Status fmi2CompletedIntegratorStep(fmi2Component c, fmi2Boolean n, fmi2Boolean *e, fmi2Boolean *t) {
+    (void)n; (void)e; (void)t; return unsupported(c, "fmi2CompletedIntegratorStep");
+}
+fmi2Status fmi2SetTime(fmi2Component c, fmi2Real t) { (void)t; return unsupported(c, "fmi2SetTime"); }
+fmi2Status fmi2SetContinuousStates(fmi2Component c, const fmi2Real x[], size_t n) {
+    (void)x; (void)n; return unsupported(c, "fmi2SetContinuousStates");
+}
+fmi2Status fmi2GetDerivatives(fmi2Component c, fmi2Real d[], size_t n) { (void)d; (void)n; return unsupported(c, "fmi2GetDerivatives"); }
+fmi2Status fmi2GetEventIndicators(fmi2Component c, fmi2Real e[], size_t n) {
+    (void)e; (void)n; return unsupported(c, "fmi2GetEventIndicators");
+}
+fmi2Status fmi2GetContinuousStates(fmi2Component c, fmi2Real x[], size_t n) {
+    (void)x; (void)n; return unsupported(c, "fmi2GetContinuousStates");
+}
+fmi2Status fmi2GetNominalsOfContinuousStates(fmi2Component c, fmi2Real x[], size_t n) {
+    (void)x; (void)n; return unsupported(c, "fmi2GetNominalsOfContinuousStates");
+}
+#else
+/* ------------------------------------------------------------------ model exchange */
+fmi2Status fmi2EnterEventMode(fmi2Component c) {
+    GET_INSTANCE("fmi2EnterEventMode", EventMode | ContinuousTimeMode)
+    m->state = EventMode;
+    return fmi2OK;
+}
+
+fmi2Status fmi2NewDiscreteStates(fmi2Component c, fmi2EventInfo *e) {
+    int changed;
+    GET_INSTANCE("fmi2NewDiscreteStates", EventMode)
+    if (!e) { logError(m, "fmi2NewDiscreteStates: NULL eventInfo"); return fmi2Error; }
+    changed = meEvent(m);
+    e->newDiscreteStatesNeeded = fmi2False;
+    e->terminateSimulation = fmi2False;
+    e->nominalsOfContinuousStatesChanged = fmi2False;
+    e->valuesOfContinuousStatesChanged = changed ? fmi2True : fmi2False;
+    e->nextEventTimeDefined = m->nextEventTimeDefined ? fmi2True : fmi2False;
+    e->nextEventTime = m->nextEventTimeDefined ? m->nextEventTime : 0.0;
+    return fmi2OK;
+}
+
+fmi2Status fmi2EnterContinuousTimeMode(fmi2Component c) {
+    GET_INSTANCE("fmi2EnterContinuousTimeMode", EventMode)
+    m->state = ContinuousTimeMode;
+    return fmi2OK;
+}
+
+fmi2Status fmi2CompletedIntegratorStep(fmi2Component c, fmi2Boolean noSetFMUStatePriorToCurrentPoint,
+                                       fmi2Boolean *enterEventMode, fmi2Boolean *terminateSimulation) {
+    GET_INSTANCE("fmi2CompletedIntegratorStep", ContinuousTimeMode)
+    (void)noSetFMUStatePriorToCurrentPoint;
+    if (enterEventMode) *enterEventMode = fmi2False;
+    if (terminateSimulation) *terminateSimulation = fmi2False;
+    return fmi2OK;
+}
+
+fmi2Status fmi2SetTime(fmi2Component c, fmi2Real time) {
+    GET_INSTANCE("fmi2SetTime", EventMode | ContinuousTimeMode)
+    if (!isfinite(time)) { logError(m, "fmi2SetTime: time is not finite"); return fmi2Error; }
+    m->time = time;   /* the segments stay those selected at the last event (see fmi3.c) */
+    m->dirty = 1;
+    return fmi2OK;
+}
+
+fmi2Status fmi2SetContinuousStates(fmi2Component c, const fmi2Real x[], size_t nx) {
+    GET_INSTANCE("fmi2SetContinuousStates", EventMode | ContinuousTimeMode)
+    return (fmi2Status)meSetStates(m, "fmi2SetContinuousStates", x, nx);
+}
+
+fmi2Status fmi2GetDerivatives(fmi2Component c, fmi2Real derivatives[], size_t nx) {
+    GET_INSTANCE("fmi2GetDerivatives", InitializationMode | RUNNING | Terminated)
+    return (fmi2Status)meGetDerivatives(m, "fmi2GetDerivatives", derivatives, nx);
+}
+
+fmi2Status fmi2GetEventIndicators(fmi2Component c, fmi2Real eventIndicators[], size_t ni) {
+    GET_INSTANCE("fmi2GetEventIndicators", InitializationMode | RUNNING | Terminated)
+    (void)eventIndicators;
+    if (ni != 0) { logError(m, "fmi2GetEventIndicators: %s has no event indicators, got n = %zu", MODEL_IDENTIFIER, ni); return fmi2Error; }
+    return fmi2OK;
+}
+
+fmi2Status fmi2GetContinuousStates(fmi2Component c, fmi2Real x[], size_t nx) {
+    GET_INSTANCE("fmi2GetContinuousStates", InitializationMode | RUNNING | Terminated)
+    return (fmi2Status)meGetStates(m, "fmi2GetContinuousStates", x, nx);
+}
+
+fmi2Status fmi2GetNominalsOfContinuousStates(fmi2Component c, fmi2Real x_nominal[], size_t nx) {
+    GET_INSTANCE("fmi2GetNominalsOfContinuousStates", InitializationMode | RUNNING | Terminated)
+    return (fmi2Status)meNominals(m, "fmi2GetNominalsOfContinuousStates", x_nominal, nx);
+}
+
+/* Co-Simulation functions: not in a Model Exchange FMU */
+fmi2Status fmi2DoStep(fmi2Component c, fmi2Real t, fmi2Real h, fmi2Boolean n) {
+    (void)t; (void)h; (void)n; return unsupported(c, "fmi2DoStep");
+}
+fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind s, fmi2Status *value) {
+    (void)s; (void)value; return unsupported(c, "fmi2GetStatus");
+}
+fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind s, fmi2Real *value) {
+    (void)s; (void)value; return unsupported(c, "fmi2GetRealStatus");
+}
+fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind s, fmi2Integer *value) {
+    (void)s; (void)value; return unsupported(c, "fmi2GetIntegerStatus");
+}
+fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind s, fmi2Boolean *value) {
+    (void)s; (void)value; return unsupported(c, "fmi2GetBooleanStatus");
+}
+fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind s, fmi2String *value) {
+    (void)s; (void)value; return unsupported(c, "fmi2GetStringStatus");
+}
+#endif

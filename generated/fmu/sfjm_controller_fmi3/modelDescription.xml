@@ -1,0 +1,100 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="sfjm_controller_fmi3" description="Implementable observer + sliding-mode controller (scheme implementable), sampled at 0.001 s, u clipped at u_max with anti-windup, guarded inputs; the scalar gains are tunable parameters, the observer gain L and the surface weights lambda are compiled in (design hash 7a775b9717199f12); sampled at t_k = k dt (integer sample counter k): any communication step; the sample k runs when a step leaves t_k (with the y, r inputs set at t_k), u and z are held between sample instants" author="sfjm-sym authors" version="0.2.0" license="MIT (generated code); FMI headers: 2-clause BSD (Modelica Association)" generationTool="sfjm-sym 0.2.0 sfjm_codegen.fmu (CasADi 3.8.2)" variableNamingConvention="structured" instantiationToken="{6c3a6c4c-31b5-441c-3b28-66de4ad8118e}">
+  <CoSimulation modelIdentifier="sfjm_controller_fmi3" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" fixedInternalStepSize="0.001" hasEventMode="false"/>
+  <UnitDefinitions>
+    <Unit name="1"><BaseUnit/></Unit>
+    <Unit name="V"><BaseUnit kg="1" m="2" s="-3" A="-1"/></Unit>
+    <Unit name="V/s"><BaseUnit kg="1" m="2" s="-4" A="-1"/></Unit>
+    <Unit name="rad"><BaseUnit rad="1"/><DisplayUnit name="deg" factor="57.29577951308232"/></Unit>
+    <Unit name="rad/s"><BaseUnit rad="1" s="-1"/><DisplayUnit name="deg/s" factor="57.29577951308232"/></Unit>
+    <Unit name="rad/s2"><BaseUnit rad="1" s="-2"/><DisplayUnit name="deg/s2" factor="57.29577951308232"/></Unit>
+    <Unit name="s"><BaseUnit s="1"/></Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Time events (scenario switches)"/>
+    <Category name="logStatusWarning" description="Warnings: rejected (implausible) inputs"/>
+    <Category name="logStatusError" description="Errors: bad value references, call order, invalid values"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="20.0" tolerance="1e-08" stepSize="0.001"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="0" causality="independent" variability="continuous" description="Simulation time" unit="s"/>
+    <Float64 name="y_theta_m" valueReference="1" description="measured motor angle; read at the sample instants" causality="input" variability="continuous" start="0.0" unit="rad" displayUnit="deg"/>
+    <Float64 name="y_theta_l" valueReference="2" description="measured link angle; read at the sample instants" causality="input" variability="continuous" start="0.0" unit="rad" displayUnit="deg"/>
+    <Float64 name="y_w_m" valueReference="3" description="measured motor speed; read at the sample instants" causality="input" variability="continuous" start="0.0" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="y_w_l" valueReference="4" description="measured link speed; read at the sample instants" causality="input" variability="continuous" start="0.0" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="theta_m_ref" valueReference="5" description="reference motor angle; r = [x_r; dx_r/dt], read at the sample instants" causality="input" variability="continuous" start="0.0" unit="rad" displayUnit="deg"/>
+    <Float64 name="theta_l_ref" valueReference="6" description="reference link angle; r = [x_r; dx_r/dt], read at the sample instants" causality="input" variability="continuous" start="0.0" unit="rad" displayUnit="deg"/>
+    <Float64 name="w_m_ref" valueReference="7" description="reference motor speed; r = [x_r; dx_r/dt], read at the sample instants" causality="input" variability="continuous" start="0.0" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="w_l_ref" valueReference="8" description="reference link speed; r = [x_r; dx_r/dt], read at the sample instants" causality="input" variability="continuous" start="0.0" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="theta_m_ref_dot" valueReference="9" description="rate of the reference motor angle; r = [x_r; dx_r/dt], read at the sample instants" causality="input" variability="continuous" start="0.0" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="theta_l_ref_dot" valueReference="10" description="rate of the reference link angle; r = [x_r; dx_r/dt], read at the sample instants" causality="input" variability="continuous" start="0.0" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="w_m_ref_dot" valueReference="11" description="rate of the reference motor speed; r = [x_r; dx_r/dt], read at the sample instants" causality="input" variability="continuous" start="0.0" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64 name="w_l_ref_dot" valueReference="12" description="rate of the reference link speed; r = [x_r; dx_r/dt], read at the sample instants" causality="input" variability="continuous" start="0.0" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64 name="u" valueReference="13" description="motor command; u_k = u(z_k, y_k, r_k) of (51) clipped to +-u_max, zero-order hold" causality="output" variability="continuous" unit="V"/>
+    <Float64 name="z_theta_m_hat" valueReference="14" description="observer estimate of the motor angle" causality="output" variability="continuous" unit="rad" displayUnit="deg"/>
+    <Float64 name="z_theta_l_hat" valueReference="15" description="observer estimate of the link angle" causality="output" variability="continuous" unit="rad" displayUnit="deg"/>
+    <Float64 name="z_w_m_hat" valueReference="16" description="observer estimate of the motor speed" causality="output" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="z_w_l_hat" valueReference="17" description="observer estimate of the link speed" causality="output" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="z_v_hat" valueReference="18" description="estimate of the virtual fault v = d_m + b u_f" causality="output" variability="continuous" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64 name="z_d_l_hat" valueReference="19" description="estimate of the link-side disturbance d_l" causality="output" variability="continuous" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64 name="z_u_s_hat" valueReference="20" description="estimate of the sensor fault u_s" causality="output" variability="continuous" unit="1"/>
+    <Float64 name="z_d_s_hat" valueReference="21" description="estimate of the output disturbance d_s" causality="output" variability="continuous" unit="1"/>
+    <Float64 name="z_int_s" valueReference="22" description="integral of the sliding variable s" causality="output" variability="continuous" unit="rad" displayUnit="deg"/>
+    <Float64 name="z_u_n" valueReference="23" description="u_n of (52)" causality="output" variability="continuous" unit="V"/>
+    <Float64 name="z_k_xi_hat" valueReference="24" description="adaptive gain k_xi of (53)" causality="output" variability="continuous" unit="V/s"/>
+    <Float64 name="z_phi" valueReference="25" description="sliding-surface offset phi = s(0) exp(-c t) (erratum E21)" causality="output" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="input_status" valueReference="26" description="input guard of the last evaluation: 0, or the sum of 2^i for every rejected y entry i and 2^(4+j) for every rejected r entry j (not finite or beyond its plausibility range): then the state is kept and u is the last good command (sfjm_controller_step's return code)" causality="output" variability="discrete" unit="1" min="0.0" max="4095.0"/>
+    <Boolean name="init_from_y" valueReference="27" description="true: z(0) = sfjm_ctrl_init(y(0), r(0)) (x_hat(0) = y(0), the paper's initialisation); false: z(0) = the *_start parameters" causality="parameter" variability="fixed" start="true"/>
+    <Float64 name="beta1" valueReference="28" description="controller gain beta_1 of (49), (51): weight of s in sigma (must be &gt; 0); a change applies from the next sample" causality="parameter" variability="tunable" start="0.5" min="0.0" nominal="0.5"/>
+    <Float64 name="beta2" valueReference="29" description="controller gain beta_2 of (49), (51): weight of ds/dt in sigma (must be &gt; 0); a change applies from the next sample" causality="parameter" variability="tunable" start="0.45" min="0.0" nominal="0.45"/>
+    <Float64 name="beta3" valueReference="30" description="controller gain beta_3 of (49), (51): weight of the integral of s in sigma (must be &gt; 0); a change applies from the next sample" causality="parameter" variability="tunable" start="0.5" min="0.0" nominal="0.5"/>
+    <Float64 name="k_a" valueReference="31" description="controller gain k_a of (52): linear gain of u_n (must be &gt;= 0); a change applies from the next sample" causality="parameter" variability="tunable" start="8.0" min="0.0" nominal="8.0"/>
+    <Float64 name="eta" valueReference="32" description="controller gain eta of (52): switching gain offset of u_n (must be &gt;= 0); a change applies from the next sample" causality="parameter" variability="tunable" start="1.8" min="0.0" nominal="1.8"/>
+    <Float64 name="gamma" valueReference="33" description="controller gain gamma of (53): adaptation rate of k_xi (must be &gt;= 0); a change applies from the next sample" causality="parameter" variability="tunable" start="1.0" min="0.0" nominal="1.0"/>
+    <Float64 name="rho" valueReference="34" description="controller gain rho of (57): deadzone of the adaptation (must be &gt;= 0); a change applies from the next sample" causality="parameter" variability="tunable" start="0.05" min="0.0" nominal="0.05"/>
+    <Float64 name="eps" valueReference="35" description="controller gain boundary layer of the switching function tanh(sigma/eps) of (52) (Remark 15) (must be &gt; 0); a change applies from the next sample" causality="parameter" variability="tunable" start="0.1" min="0.0" nominal="0.1"/>
+    <Float64 name="u_max" valueReference="36" description="controller gain actuator limit: u is clipped to [-u_max, u_max] with anti-windup (must be &gt; 0); a change applies from the next sample" causality="parameter" variability="tunable" start="12.0" unit="V" min="0.0" nominal="12.0"/>
+    <Float64 name="z_theta_m_hat_start" valueReference="37" description="start value of z_theta_m_hat, the observer estimate of the motor angle, if init_from_y = false" causality="parameter" variability="fixed" start="0.0" unit="rad" displayUnit="deg"/>
+    <Float64 name="z_theta_l_hat_start" valueReference="38" description="start value of z_theta_l_hat, the observer estimate of the link angle, if init_from_y = false" causality="parameter" variability="fixed" start="0.0" unit="rad" displayUnit="deg"/>
+    <Float64 name="z_w_m_hat_start" valueReference="39" description="start value of z_w_m_hat, the observer estimate of the motor speed, if init_from_y = false" causality="parameter" variability="fixed" start="0.0" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="z_w_l_hat_start" valueReference="40" description="start value of z_w_l_hat, the observer estimate of the link speed, if init_from_y = false" causality="parameter" variability="fixed" start="0.0" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="z_v_hat_start" valueReference="41" description="start value of z_v_hat, the estimate of the virtual fault v = d_m + b u_f, if init_from_y = false" causality="parameter" variability="fixed" start="0.0" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64 name="z_d_l_hat_start" valueReference="42" description="start value of z_d_l_hat, the estimate of the link-side disturbance d_l, if init_from_y = false" causality="parameter" variability="fixed" start="0.0" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64 name="z_u_s_hat_start" valueReference="43" description="start value of z_u_s_hat, the estimate of the sensor fault u_s, if init_from_y = false" causality="parameter" variability="fixed" start="0.0" unit="1"/>
+    <Float64 name="z_d_s_hat_start" valueReference="44" description="start value of z_d_s_hat, the estimate of the output disturbance d_s, if init_from_y = false" causality="parameter" variability="fixed" start="0.0" unit="1"/>
+    <Float64 name="z_int_s_start" valueReference="45" description="start value of z_int_s, the integral of the sliding variable s, if init_from_y = false" causality="parameter" variability="fixed" start="0.0" unit="rad" displayUnit="deg"/>
+    <Float64 name="z_u_n_start" valueReference="46" description="start value of z_u_n, the u_n of (52), if init_from_y = false" causality="parameter" variability="fixed" start="0.0" unit="V"/>
+    <Float64 name="z_k_xi_hat_start" valueReference="47" description="start value of z_k_xi_hat, the adaptive gain k_xi of (53), if init_from_y = false" causality="parameter" variability="fixed" start="0.0" unit="V/s"/>
+    <Float64 name="z_phi_start" valueReference="48" description="start value of z_phi, the sliding-surface offset phi = s(0) exp(-c t) (erratum E21), if init_from_y = false" causality="parameter" variability="fixed" start="0.0" unit="rad/s" displayUnit="deg/s"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="13" dependencies="5 6 7 8 9 10 11 12" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="14" dependencies=""/>
+    <Output valueReference="15" dependencies=""/>
+    <Output valueReference="16" dependencies=""/>
+    <Output valueReference="17" dependencies=""/>
+    <Output valueReference="18" dependencies=""/>
+    <Output valueReference="19" dependencies=""/>
+    <Output valueReference="20" dependencies=""/>
+    <Output valueReference="21" dependencies=""/>
+    <Output valueReference="22" dependencies=""/>
+    <Output valueReference="23" dependencies=""/>
+    <Output valueReference="24" dependencies=""/>
+    <Output valueReference="25" dependencies=""/>
+    <Output valueReference="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="13"/>
+    <InitialUnknown valueReference="14"/>
+    <InitialUnknown valueReference="15"/>
+    <InitialUnknown valueReference="16"/>
+    <InitialUnknown valueReference="17"/>
+    <InitialUnknown valueReference="18"/>
+    <InitialUnknown valueReference="19"/>
+    <InitialUnknown valueReference="20"/>
+    <InitialUnknown valueReference="21"/>
+    <InitialUnknown valueReference="22"/>
+    <InitialUnknown valueReference="23"/>
+    <InitialUnknown valueReference="24"/>
+    <InitialUnknown valueReference="25"/>
+    <InitialUnknown valueReference="26"/>
+  </ModelStructure>
+</fmiModelDescription>
