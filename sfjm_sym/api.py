@@ -36,6 +36,7 @@ __all__ = [
     "Gains",
     "SimulationResult",
     "build_fmus",
+    "campaign",
     "check_codegen",
     "codegen",
     "design",
@@ -309,6 +310,7 @@ def simulate(
     t_end: float | None = None,
     dt: float = 1e-3,
     compiled: bool = False,
+    plant: ParamsLike | None = None,
 ) -> SimulationResult:
     """Simulate ``scenario`` in closed loop with ``scheme`` on ``params``.
 
@@ -335,6 +337,10 @@ def simulate(
         Step, s.
     compiled : bool
         Generate and compile the whole run as C (faster for long runs; same result to rounding).
+    plant : Params, str, Path or None
+        A plant other than ``params`` (e.g. a sampled plant of a campaign, ``DIR/worst/*-plant.toml``):
+        the controller and the references stay designed for ``params``.  Only for scenarios that run
+        the sampled loop (a ``[measurement]`` or ``[actuator]`` table).
 
     Returns
     -------
@@ -363,8 +369,119 @@ def simulate(
         kw["gains"] = _gains_arg(gains)
     if tuning is not None:
         kw["tuning"] = resolve_tuning(p, tuning)
-    traj = run_scheme(sc, scheme, p, compiled=compiled, dt=dt, t_end=t_end, **kw)
+    if plant is None:
+        traj = run_scheme(sc, scheme, p, compiled=compiled, dt=dt, t_end=t_end, **kw)
+    else:
+        traj = _simulate_other_plant(sc, scheme, p, load_params(plant), dt, t_end, compiled, kw)
     return SimulationResult(traj.t, traj.data, traj.scheme, traj.scenario, traj.params, metrics(traj))
+
+
+def _simulate_other_plant(
+    sc: Scenario, scheme: str, p: Params, plant: Params, dt: float, t_end: float | None, compiled: bool, kw: Any
+) -> Any:
+    """The sampled loop of ``scheme`` designed for ``p`` (as run_scheme builds it) on the plant ``plant``."""
+    from sfjm_sym.simulation.sampled_loop import simulate_sampled
+    from sfjm_sym.simulation.schemes import make_scheme
+
+    if sc.measurement.ideal and not sc.actuator.limited:
+        raise SfjmError(
+            f"plant={plant.name!r}: a plant other than the design parameters needs the sampled loop; the scenario "
+            f"{sc.name!r} has an ideal sensor and no actuator limit (add a [measurement] or [actuator] table)"
+        )
+    limit = sc.actuator.u_max if sc.actuator.limited else None
+    scm = make_scheme(scheme, p, u_max=limit, noise=sc.measurement.sigma, **kw)
+    return simulate_sampled(sc, p, scm, dt, t_end, compiled=compiled, plant=plant)
+
+
+# ------------------------------------------------------------------------------------------ campaigns
+@names_extra
+def campaign(
+    spec: str | Path | Mapping[str, Any],
+    *,
+    runs: int | None = None,
+    out: str | Path = "campaign",
+    workers: int | None = None,
+    scheduler: str | None = None,
+    resume: bool = False,
+    batch_size: int | None = None,
+    sobol: bool = False,
+    progress: bool = True,
+    worst: int = 3,
+) -> dict[str, Any]:
+    """Run a robustness campaign on Dask and write its table, results and worst runs under ``out``.
+
+    Parameters
+    ----------
+    spec : str, Path or mapping
+        A built-in campaign (``robustness-classic``, ``robustness-printed``), a TOML spec file or its data
+        (docs/campaign.md).
+    runs : int, optional
+        Instead of the spec's run count.
+    out : str or Path
+        Output folder (new or empty; with ``resume``, an interrupted campaign's).
+    workers : int, optional
+        Worker processes of the embedded Dask cluster (default: one per core).
+    scheduler : str, optional
+        Address of an existing Dask scheduler (``tcp://HOST:8786``) instead of the embedded cluster.
+    resume : bool
+        Keep the complete batches of ``out`` and run the others.
+    batch_size : int, optional
+        Runs per task (default: the spec's, else :func:`sfjm_sym.campaign.engine.batch_size_for`).
+    sobol : bool
+        Also estimate Sobol' indices (needs the ``sensitivity`` extra).
+    progress : bool
+        Show a progress bar on stderr.
+    worst : int
+        Worst runs per scheme exported under ``out/worst``.
+
+    Returns
+    -------
+    dict
+        The summary of :func:`sfjm_sym.campaign.results.write_results` (per scheme the pass probability
+        with its 95 % Wilson interval, the worst runs, the sensitivities), plus ``engine`` (batches,
+        workers, wall time, runs/s), ``out``, ``table`` (the Parquet file) and ``replay`` (the worst runs'
+        files and ``sfjm simulate`` commands).
+
+    Raises
+    ------
+    CampaignSpecError
+        A malformed spec.
+    CampaignError
+        A non-empty ``out`` without ``resume``, a resume of another campaign, an unreachable scheduler.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from sfjm_sym.campaign.spec import load_spec
+    >>> spec = load_spec("robustness-classic").data
+    >>> spec = {**spec, "schemes": ["lqr"], "base": {**spec["base"], "t_end": 0.5}}
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     s = campaign(spec, runs=8, out=Path(d) / "c", workers=1, progress=False, worst=1)
+    >>> s["runs"], 0.0 <= s["schemes"]["lqr"]["pass_probability"] <= 1.0
+    (8, True)
+    """
+    from sfjm_sym.campaign.engine import read_table, run_campaign
+    from sfjm_sym.campaign.replay import export_worst
+    from sfjm_sym.campaign.results import write_results
+    from sfjm_sym.campaign.spec import load_spec
+
+    s = load_spec(spec).with_runs(runs)
+    out = Path(out)
+    info = run_campaign(
+        s, out, workers=workers, scheduler=scheduler, resume=resume, batch_size=batch_size, progress=progress
+    )
+    table = read_table(out)
+    summary = write_results(
+        out,
+        table,
+        spec_name=s.name,
+        main_metric=s.main_metric,
+        criteria=s.criteria_rules(),
+        schemes=list(s.schemes),
+        sobol=sobol,
+    )
+    entries = export_worst(s, table, out, k=worst)
+    return {**summary, "engine": info, "out": str(out), "table": str(out / "runs.parquet"), "replay": entries}
 
 
 # ----------------------------------------------------------------------------------- structure checks

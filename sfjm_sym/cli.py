@@ -250,7 +250,15 @@ def cmd_simulate(ns: argparse.Namespace) -> int:
 
     params = load_params(ns.params)
     t0 = time.perf_counter()
-    res = simulate(ns.scenario, params, ns.scheme, gains=ns.gains, tuning=ns.tuning, compiled=not ns.no_compile)
+    res = simulate(
+        ns.scenario,
+        params,
+        ns.scheme,
+        gains=ns.gains,
+        tuning=ns.tuning,
+        compiled=not ns.no_compile,
+        plant=None if ns.plant_params is None else load_params(ns.plant_params),
+    )
     wall = time.perf_counter() - t0
     written = _write_run(res, Path(ns.out), figures=True) if ns.out else {}
     if ns.json:
@@ -267,6 +275,53 @@ def cmd_simulate(ns: argparse.Namespace) -> int:
         _out(f"wrote {written['csv']} (signals), {written['json']} (metrics) and figures into {ns.out}")
     else:
         _out("(no files written; give --out DIR for the CSV, metrics JSON and figures)")
+    return 0
+
+
+# ----------------------------------------------------------------------------------------- campaign
+def _print_campaign(s: dict[str, Any]) -> None:
+    eng = s["engine"]
+    _out(
+        f"campaign {s['campaign']}: {s['runs']} runs x {len(s['schemes'])} schemes on {eng['workers']} worker(s), "
+        f"{eng['wall_s']:.1f} s ({eng['runs_per_s']:.1f} runs/s); wrote {s['out']} (runs.parquet, summary.json, "
+        "report.md, figures/, worst/)"
+    )
+    for name, r in s["schemes"].items():
+        lo, hi = r["wilson"]
+        line = f"  {name:<14} pass {r['passed']}/{r['n']} = {r['pass_probability']:.3f} (95 % Wilson [{lo:.3f}, {hi:.3f}])"
+        breaking = r.get("breaking_faults") or []
+        if breaking:
+            line += "; breaks it: " + ", ".join(str(b.get("fault", b)) if isinstance(b, dict) else str(b) for b in breaking[:4])
+        _out(line)
+    if s["replay"]:
+        _out(f"replay a worst run (all in {Path(s['out']) / 'worst' / 'index.json'}):")
+        _out(f"  {s['replay'][0]['command']}")
+
+
+def cmd_campaign(ns: argparse.Namespace) -> int:
+    """``sfjm campaign``: a robustness campaign on Dask (:func:`sfjm_sym.api.campaign`)."""
+    from sfjm_sym.api import campaign
+
+    out = ns.out
+    if out is None:
+        from sfjm_sym.campaign.spec import load_spec
+
+        out = str(Path("out") / "campaign" / _file_part(load_spec(ns.spec).name))
+    s = campaign(
+        ns.spec,
+        runs=ns.runs,
+        out=out,
+        workers=ns.workers,
+        scheduler=ns.scheduler,
+        resume=ns.resume,
+        batch_size=ns.batch_size,
+        sobol=ns.sobol,
+        progress=True,
+    )
+    if ns.json:
+        _out(json.dumps(to_jsonable(s), indent=2, default=str))
+    else:
+        _print_campaign(s)
     return 0
 
 
@@ -446,8 +501,27 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--tuning", default=None, help=_TUNING_HELP)
     p.add_argument("--out", default=None, help="write CSV, metrics JSON and figures here")
     p.add_argument("--no-compile", action="store_true", help="evaluate in CasADi's VM instead of compiled C")
+    p.add_argument(
+        "--plant-params",
+        default=None,
+        help="simulate this plant (a .toml/.json parameter file or preset) with the controller designed for "
+        "--params (e.g. a campaign's DIR/worst/*-plant.toml; sampled-loop scenarios only)",
+    )
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_simulate)
+
+    p = command("campaign", "robustness campaign: many faulty, noisy, off-nominal runs on Dask (docs/campaign.md)")
+    p.add_argument("spec", help="built-in campaign (robustness-classic, robustness-printed) or a .toml spec file")
+    p.add_argument("--runs", type=int, default=None, help="number of runs (default: the spec's)")
+    p.add_argument("--out", default=None, help="output folder (default: out/campaign/NAME)")
+    grp = p.add_mutually_exclusive_group()
+    grp.add_argument("--workers", type=int, default=None, help="worker processes of the embedded cluster (default: cores)")
+    grp.add_argument("--scheduler", default=None, metavar="ADDRESS", help="an existing Dask scheduler, tcp://HOST:8786")
+    p.add_argument("--resume", action="store_true", help="keep the complete batches in --out and run the rest")
+    p.add_argument("--batch-size", type=int, default=None, help="runs per Dask task (default: docs/campaign.md's rule)")
+    p.add_argument("--sobol", action="store_true", help="also Sobol' indices of the main metric (SALib)")
+    p.add_argument("--json", action="store_true", help="print the summary as JSON")
+    p.set_defaults(func=cmd_campaign)
 
     p = command("scenarios", "list the built-in scenarios (TOML data files)")
     p.add_argument("--json", action="store_true", help="print JSON")

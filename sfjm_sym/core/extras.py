@@ -21,6 +21,10 @@ EXTRAS: dict[str, str] = {
     "matplotlib": "plot",
     "fmpy": "fmu",
     "fmu_manipulation_toolbox": "fmu",
+    "dask": "campaign",
+    "distributed": "campaign",
+    "pyarrow": "campaign",
+    "SALib": "sensitivity",
 }
 
 F = TypeVar("F", bound=Callable[..., Any])
