@@ -229,6 +229,9 @@ def _ssd(fmus: Mapping[str, _Fmu], units: Mapping, name: str, stop_time: float |
     ET.SubElement(binds, _q("ssd", "ParameterBinding"), source=SSV_PATH)
     elements = ET.SubElement(system, _q("ssd", "Elements"))
     used = set()
+    # only connected inputs are connectors: the others keep their FMUs' defaults (and FMPy 0.3's SSP reader
+    # wires an input connector without a connection to the source of the connection read before it)
+    fed = {(b, cb) for _, _, b, cb in connections()}
     for role in COMPONENTS:
         f = fmus[role]
         comp = ET.SubElement(
@@ -239,7 +242,7 @@ def _ssd(fmus: Mapping[str, _Fmu], units: Mapping, name: str, stop_time: float |
             source=f"resources/{f.path.name}",
         )
         conns = ET.SubElement(comp, _q("ssd", "Connectors"))
-        for v in f.variables.values():
+        for v in (v for v in f.variables.values() if v.causality != "input" or (role, v.name) in fed):
             c = ET.SubElement(conns, _q("ssd", "Connector"), name=v.name, kind=v.causality)
             ET.SubElement(c, _q("ssc", v.type), {"unit": v.unit} if v.unit else {})
             used |= {v.unit} if v.unit else set()
