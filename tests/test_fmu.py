@@ -309,9 +309,23 @@ def test_fmi3_bad_value_reference_and_call_order(built):
 
 
 # ------------------------------------------------------------------ numerics
-def test_cosimulation_plant_and_controller_reproduce_sampled_closed_loop(built, es, reference):
-    """Python master, plant CS + controller CS at 1 ms, Case 2, 20 s: ≤ 1e-12 of sampled_closed_loop (measured 0)."""
-    X, U = _cosim(built, es, T_END)
+@pytest.fixture(scope="session")
+def library_convention(built, tmp_path_factory) -> dict[str, Path]:
+    """``built`` with the plant CS FMU rebuilt with exact_switches = false by default: the RK4 stages select their
+    signal segments at their own times, the convention of the Python sampled loop and the C SIL."""
+    from sfjm_codegen.fmu.emit import build_fmu, emit_fmu
+    from sfjm_codegen.fmu.models import all_specs
+
+    spec = next(s for s in all_specs() if s.identifier == "sfjm_plant")
+    spec.var("exact_switches").start = False
+    root = tmp_path_factory.mktemp("fmu_library")
+    return {**built, "sfjm_plant": build_fmu(emit_fmu(spec, root / "src"), root / "fmu")}
+
+
+def test_cosimulation_plant_and_controller_reproduce_sampled_closed_loop(library_convention, es, reference):
+    """Python master, plant CS (exact_switches = false) + controller CS at 1 ms, Case 2, 20 s: ≤ 1e-12 of
+    sampled_closed_loop (measured 0)."""
+    X, U = _cosim(library_convention, es, T_END)
     dx, du = np.max(np.abs(X - reference.x)), np.max(np.abs(U - reference.u))
     print(f"co-simulation vs sampled_closed_loop: max|dx| = {dx:.3e}, max|du| = {du:.3e}")
     assert dx <= 1e-12 and du <= 1e-12  # measured 0

@@ -282,6 +282,21 @@ def _scenario_flag() -> Var:
     )
 
 
+def _exact_flag(default: bool) -> Var:
+    return Var(
+        "exact_switches",
+        "parameter",
+        "fixed",
+        "true: every RK4 stage of a step takes the signal segments active at the step's start, so a switch on "
+        "the sample grid acts exactly at its time (as the ME plant); false: each stage selects the segment at "
+        "its own time, the convention of the Python sampled loop and the embedded C SIL (sfjm_sil_sample: the "
+        "last stage of the sample that ends at a switch already sees the new segment, an O(dt) error there)",
+        None,
+        default,
+        type="Boolean",
+    )
+
+
 def _deps(expr: cs.SX, inputs: dict[str, cs.SX]) -> list[str]:
     """Names of the scalar inputs ``expr`` (scalar SX) structurally depends on."""
     return [n for n, s in inputs.items() if cs.depends_on(expr, s)]
@@ -427,14 +442,19 @@ def plant_cs(es: EmbeddedSet, sc: _Scenario, identifier: str = "sfjm_plant", kin
     dt = es.dt
     k, tau, h = cs.SX.sym("k"), cs.SX.sym("tau"), cs.SX.sym("h")  # t = k*dt + tau (k: the integer sample counter)
     x, u = cs.SX.sym("x", NX), cs.SX.sym("u")
+    exact = cs.SX.sym("exact")  # the stages select their segments at the step's start (exact_switches)
     t, t_half, t1 = k * dt, k * dt + dt / 2, (k + 1) * dt
-    x_next = plant_rk4_expr(dt, x, u, sc.w(t), sc.w(t_half), sc.w(t1), sc.p)
+    x_next = plant_rk4_expr(
+        dt, x, u, sc.w(t), sc.w(t_half, cs.if_else(exact, t, t_half)), sc.w(t1, cs.if_else(exact, t, t1)), sc.p
+    )
     model = default_model()
     t0 = k * dt + tau
-    x_sub = rk4_step(lambda s_, xx: model.rhs_expr(xx, u, sc.w(t0 + s_), sc.p), 0.0, x, h)  # type: ignore[arg-type]
+    x_sub = rk4_step(  # type: ignore[arg-type]
+        lambda s_, xx: model.rhs_expr(xx, u, sc.w(t0 + s_, cs.if_else(exact, t0, t0 + s_)), sc.p), 0.0, x, h
+    )
     y = model.output_expr(x, sc.w(t0))
-    blocks = [sc.w_in, sc.T, sc.on, sc.p, sc.A]
-    bnames = ["w_in", "T", "on", "p", "A"]
+    blocks = [sc.w_in, sc.T, sc.on, exact, sc.p, sc.A]
+    bnames = ["w_in", "T", "on", "exact", "p", "A"]
     step = cs.Function("sfjm_fmu_plant_step", [k, x, u, *blocks], [x_next], ["k", "x", "u", *bnames], ["x_next"])
     sub = cs.Function(
         "sfjm_fmu_plant_substep", [k, tau, h, x, u, *blocks], [x_sub], ["k", "tau", "h", "x", "u", *bnames], ["x_next"]
@@ -445,7 +465,7 @@ def plant_cs(es: EmbeddedSet, sc: _Scenario, identifier: str = "sfjm_plant", kin
         + _outputs_y()
         + [_u("input", "held over the communication step")]
         + _exo_inputs("added to the built-in Case 2 value if scenario = true; held over the step")
-        + [_scenario_flag()]
+        + [_scenario_flag(), _exact_flag(True)]
         + _plant_params(es, "tunable: a change applies from the next step")
         + _switch_params(sc.table)
         + _amp_params(sc.amps)
@@ -453,9 +473,10 @@ def plant_cs(es: EmbeddedSet, sc: _Scenario, identifier: str = "sfjm_plant", kin
     inputs = {_U: u, **_scalars(W.fmu_names, sc.w_in)}
     deps: dict[str, list[str] | None] = {n: [] for n in X.fmu_names}
     deps.update({n: _deps(y[i], inputs) for i, n in enumerate(Y.fmu_names)})
-    init_knowns = {**_scalars(X.fmu_names, x), **inputs, **sc.knowns()}
+    init_knowns = {**_scalars(X.fmu_names, x), **inputs, **sc.knowns(), "exact_switches": exact}
     ideps: dict[str, list[str] | None] = {n: _deps(y[i], init_knowns) for i, n in enumerate(Y.fmu_names)}
     blk = [f"&m->v[{_VR_W}]", f"&m->v[{_first(sc.table.params[0].name)}]", "&m->v[VR_scenario]"]
+    blk.append("&m->v[VR_exact_switches]")
     blk += [f"&m->v[{_VR_P}]", _amp_ptr(sc)]
     state_u = [f"&m->v[{_VR_X}]", f"&m->v[{_VR_U}]"]
     model_c = (
@@ -734,10 +755,11 @@ def closed_loop_cs(
     t = k * dt  # k: the integer sample counter (as simulate_sampled)
     refs = es.scenario.reference_expr(t, es.params, order=1)
     r = cs.vertcat(refs[0], refs[1])
-    w = lambda tt: sc.w(tt, switchable=False)  # noqa: E731
+    exact = cs.SX.sym("exact")
+    w = lambda tt: sc.w(tt, cs.if_else(exact, t, tt), switchable=False)  # noqa: E731
     ctrl, plant = _ctrl_call(ctrl_f, g), _plant_call(dt, sc.p)
     x_next, z_next, u, y = closed_loop_sample(ctrl, plant, dt, k, x, z, w, r)  # as sampled_closed_loop
-    blocks, bnames = [sc.w_in, sc.T, sc.p, sc.A, g], ["w_in", "T", "p", "A", "g"]
+    blocks, bnames = [sc.w_in, sc.T, exact, sc.p, sc.A, g], ["w_in", "T", "exact", "p", "A", "g"]
     step = cs.Function(
         "sfjm_fmu_cl_step", [k, x, z, *blocks], [x_next, z_next], ["k", "x", "z", *bnames], ["x_next", "z_next"]
     )
@@ -771,6 +793,7 @@ def closed_loop_cs(
             0.0,
             names=w_in_names,
         )
+        + [_exact_flag(False)]
         + _plant_params(es, "of the plant (the controller keeps its design model); a change applies from the next step")
         + _switch_params(sc.table)
         + _amp_params(sc.amps)
@@ -784,7 +807,8 @@ def closed_loop_cs(
     wt = w(t)
     for i, n in enumerate(W.fmu_names):
         deps[n] = _deps(wt[i], inputs)
-    blk = [f"&m->v[{_VR_W_IN}]", f"&m->v[{vr_macro(sc.table.params[0].name)}]", f"&m->v[{_VR_P}]", _amp_ptr(sc)]
+    blk = [f"&m->v[{_VR_W_IN}]", f"&m->v[{vr_macro(sc.table.params[0].name)}]", "&m->v[VR_exact_switches]"]
+    blk += [f"&m->v[{_VR_P}]", _amp_ptr(sc)]
     blk.append(f"&m->v[{vr_macro(gains[0])}]")
     model_c = (
         _check_switches_c(sc.table, sc.table.params[0].name)

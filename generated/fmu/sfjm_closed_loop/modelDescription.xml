@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="sfjm_closed_loop" description="SFJM plant + implementable observer/sliding-mode controller, Case 2 built in (scenario case2-realistic; switch times, amplitudes, plant parameters and gains are parameters, own faults are inputs), sampled at 0.001 s; communication steps must be whole multiples of dt = 0.001 s from a sample instant" author="sfjm-sym authors" version="0.2.0" license="MIT (generated code); FMI headers: 2-clause BSD (Modelica Association)" generationTool="sfjm-sym 0.2.0 sfjm_codegen.fmu (CasADi 3.8.2)" variableNamingConvention="structured" guid="{408ad78a-249b-a8c9-3c51-526a632b97d7}" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="sfjm_closed_loop" description="SFJM plant + implementable observer/sliding-mode controller, Case 2 built in (scenario case2-realistic; switch times, amplitudes, plant parameters and gains are parameters, own faults are inputs), sampled at 0.001 s; communication steps must be whole multiples of dt = 0.001 s from a sample instant" author="sfjm-sym authors" version="0.2.0" license="MIT (generated code); FMI headers: 2-clause BSD (Modelica Association)" generationTool="sfjm-sym 0.2.0 sfjm_codegen.fmu (CasADi 3.8.2)" variableNamingConvention="structured" guid="{b7ec7dcb-e8f5-79ac-ffb5-1d489cd7cb80}" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="sfjm_closed_loop" canHandleVariableCommunicationStepSize="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false">
     <SourceFiles>
       <File name="sfjm_closed_loop.c"/>
@@ -191,179 +191,183 @@
       <Real start="0.0" unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="a31" valueReference="42" description="k/J_m; plant parameter, preset classic; of the plant (the controller keeps its design model); a change applies from the next step" causality="parameter" variability="tunable">
-      <Real start="48.6" unit="1/s2" min="0.0" nominal="48.6"/>
+    <ScalarVariable name="exact_switches" valueReference="42" description="true: every RK4 stage of a step takes the signal segments active at the step's start, so a switch on the sample grid acts exactly at its time (as the ME plant); false: each stage selects the segment at its own time, the convention of the Python sampled loop and the embedded C SIL (sfjm_sil_sample: the last stage of the sample that ends at a switch already sees the new segment, an O(dt) error there)" causality="parameter" variability="fixed">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="a33" valueReference="43" description="G/J_m (motor viscous friction); plant parameter, preset classic; of the plant (the controller keeps its design model); a change applies from the next step" causality="parameter" variability="tunable">
-      <Real start="1.25" unit="1/s" min="0.0" nominal="1.25"/>
+    <ScalarVariable name="a31" valueReference="43" description="k/J_m; plant parameter, preset classic; of the plant (the controller keeps its design model); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="48.6" unit="1/s2" min="0.0" nominal="48.6"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="b" valueReference="44" description="k_tau/J_m (input gain); plant parameter, preset classic; of the plant (the controller keeps its design model); a change applies from the next step" causality="parameter" variability="tunable">
-      <Real start="21.6" unit="rad/(V.s2)" min="0.0" nominal="21.6"/>
+    <ScalarVariable name="a33" valueReference="44" description="G/J_m (motor viscous friction); plant parameter, preset classic; of the plant (the controller keeps its design model); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="1.25" unit="1/s" min="0.0" nominal="1.25"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="a41" valueReference="45" description="k/J_l; plant parameter, preset classic; of the plant (the controller keeps its design model); a change applies from the next step" causality="parameter" variability="tunable">
-      <Real start="19.5" unit="1/s2" min="0.0" nominal="19.5"/>
+    <ScalarVariable name="b" valueReference="45" description="k_tau/J_m (input gain); plant parameter, preset classic; of the plant (the controller keeps its design model); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="21.6" unit="rad/(V.s2)" min="0.0" nominal="21.6"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="c_g" valueReference="46" description="m g q/J_l (gravity coefficient); plant parameter, preset classic; of the plant (the controller keeps its design model); a change applies from the next step" causality="parameter" variability="tunable">
-      <Real start="3.33" unit="1/s2" min="0.0" nominal="3.33"/>
+    <ScalarVariable name="a41" valueReference="46" description="k/J_l; plant parameter, preset classic; of the plant (the controller keeps its design model); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="19.5" unit="1/s2" min="0.0" nominal="19.5"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="k" valueReference="47" description="joint stiffness (reference of Delta k); plant parameter, preset classic; of the plant (the controller keeps its design model); a change applies from the next step" causality="parameter" variability="tunable">
-      <Real start="0.18" unit="N.m/rad" min="0.0" nominal="0.18"/>
+    <ScalarVariable name="c_g" valueReference="47" description="m g q/J_l (gravity coefficient); plant parameter, preset classic; of the plant (the controller keeps its design model); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="3.33" unit="1/s2" min="0.0" nominal="3.33"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="J_m" valueReference="48" description="motor inertia (reference of Delta J_m); plant parameter, preset classic; of the plant (the controller keeps its design model); a change applies from the next step" causality="parameter" variability="tunable">
-      <Real start="0.0037" unit="kg.m2" min="0.0" nominal="0.0037"/>
+    <ScalarVariable name="k" valueReference="48" description="joint stiffness (reference of Delta k); plant parameter, preset classic; of the plant (the controller keeps its design model); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="0.18" unit="N.m/rad" min="0.0" nominal="0.18"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="J_l" valueReference="49" description="link inertia (reference of Delta J_l); plant parameter, preset classic; of the plant (the controller keeps its design model); a change applies from the next step" causality="parameter" variability="tunable">
-      <Real start="0.0093" unit="kg.m2" min="0.0" nominal="0.0093"/>
+    <ScalarVariable name="J_m" valueReference="49" description="motor inertia (reference of Delta J_m); plant parameter, preset classic; of the plant (the controller keeps its design model); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="0.0037" unit="kg.m2" min="0.0" nominal="0.0037"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="switch_u_f_1" valueReference="50" description="switch time 1 of the actuator fault u_f (s), Case 2 value 2.0" causality="parameter" variability="fixed">
-      <Real start="2.0" unit="s" min="0.0"/>
+    <ScalarVariable name="J_l" valueReference="50" description="link inertia (reference of Delta J_l); plant parameter, preset classic; of the plant (the controller keeps its design model); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="0.0093" unit="kg.m2" min="0.0" nominal="0.0093"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="switch_u_f_2" valueReference="51" description="switch time 2 of the actuator fault u_f (s), Case 2 value 3.0" causality="parameter" variability="fixed">
-      <Real start="3.0" unit="s" min="0.0"/>
+    <ScalarVariable name="switch_u_f_1" valueReference="51" description="switch time 1 of the actuator fault u_f (s), Case 2 value 2.0" causality="parameter" variability="fixed">
+      <Real start="2.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="switch_u_f_3" valueReference="52" description="switch time 3 of the actuator fault u_f (s), Case 2 value 14.0" causality="parameter" variability="fixed">
-      <Real start="14.0" unit="s" min="0.0"/>
+    <ScalarVariable name="switch_u_f_2" valueReference="52" description="switch time 2 of the actuator fault u_f (s), Case 2 value 3.0" causality="parameter" variability="fixed">
+      <Real start="3.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="switch_d_m_1" valueReference="53" description="switch time 1 of the motor-side disturbance d_m (s), Case 2 value 8.0" causality="parameter" variability="fixed">
-      <Real start="8.0" unit="s" min="0.0"/>
-    </ScalarVariable>
-    <!-- index 54 -->
-    <ScalarVariable name="switch_d_m_2" valueReference="54" description="switch time 2 of the motor-side disturbance d_m (s), Case 2 value 10.0" causality="parameter" variability="fixed">
-      <Real start="10.0" unit="s" min="0.0"/>
-    </ScalarVariable>
-    <!-- index 55 -->
-    <ScalarVariable name="switch_d_l_1" valueReference="55" description="switch time 1 of the link-side disturbance d_l (s), Case 2 value 8.0" causality="parameter" variability="fixed">
-      <Real start="8.0" unit="s" min="0.0"/>
-    </ScalarVariable>
-    <!-- index 56 -->
-    <ScalarVariable name="switch_d_l_2" valueReference="56" description="switch time 2 of the link-side disturbance d_l (s), Case 2 value 13.0" causality="parameter" variability="fixed">
-      <Real start="13.0" unit="s" min="0.0"/>
-    </ScalarVariable>
-    <!-- index 57 -->
-    <ScalarVariable name="switch_d_l_3" valueReference="57" description="switch time 3 of the link-side disturbance d_l (s), Case 2 value 15.0" causality="parameter" variability="fixed">
-      <Real start="15.0" unit="s" min="0.0"/>
-    </ScalarVariable>
-    <!-- index 58 -->
-    <ScalarVariable name="switch_u_s_1" valueReference="58" description="switch time 1 of the sensor fault u_s (s), Case 2 value 4.0" causality="parameter" variability="fixed">
-      <Real start="4.0" unit="s" min="0.0"/>
-    </ScalarVariable>
-    <!-- index 59 -->
-    <ScalarVariable name="switch_u_s_2" valueReference="59" description="switch time 2 of the sensor fault u_s (s), Case 2 value 10.0" causality="parameter" variability="fixed">
-      <Real start="10.0" unit="s" min="0.0"/>
-    </ScalarVariable>
-    <!-- index 60 -->
-    <ScalarVariable name="switch_d_s_1" valueReference="60" description="switch time 1 of the output disturbance d_s (s), Case 2 value 9.0" causality="parameter" variability="fixed">
-      <Real start="9.0" unit="s" min="0.0"/>
-    </ScalarVariable>
-    <!-- index 61 -->
-    <ScalarVariable name="switch_d_s_2" valueReference="61" description="switch time 2 of the output disturbance d_s (s), Case 2 value 14.0" causality="parameter" variability="fixed">
+    <ScalarVariable name="switch_u_f_3" valueReference="53" description="switch time 3 of the actuator fault u_f (s), Case 2 value 14.0" causality="parameter" variability="fixed">
       <Real start="14.0" unit="s" min="0.0"/>
     </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="switch_d_m_1" valueReference="54" description="switch time 1 of the motor-side disturbance d_m (s), Case 2 value 8.0" causality="parameter" variability="fixed">
+      <Real start="8.0" unit="s" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="switch_d_m_2" valueReference="55" description="switch time 2 of the motor-side disturbance d_m (s), Case 2 value 10.0" causality="parameter" variability="fixed">
+      <Real start="10.0" unit="s" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="switch_d_l_1" valueReference="56" description="switch time 1 of the link-side disturbance d_l (s), Case 2 value 8.0" causality="parameter" variability="fixed">
+      <Real start="8.0" unit="s" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="switch_d_l_2" valueReference="57" description="switch time 2 of the link-side disturbance d_l (s), Case 2 value 13.0" causality="parameter" variability="fixed">
+      <Real start="13.0" unit="s" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="switch_d_l_3" valueReference="58" description="switch time 3 of the link-side disturbance d_l (s), Case 2 value 15.0" causality="parameter" variability="fixed">
+      <Real start="15.0" unit="s" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="switch_u_s_1" valueReference="59" description="switch time 1 of the sensor fault u_s (s), Case 2 value 4.0" causality="parameter" variability="fixed">
+      <Real start="4.0" unit="s" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="switch_u_s_2" valueReference="60" description="switch time 2 of the sensor fault u_s (s), Case 2 value 10.0" causality="parameter" variability="fixed">
+      <Real start="10.0" unit="s" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="switch_d_s_1" valueReference="61" description="switch time 1 of the output disturbance d_s (s), Case 2 value 9.0" causality="parameter" variability="fixed">
+      <Real start="9.0" unit="s" min="0.0"/>
+    </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="u_f_2_sin" valueReference="62" description="amplitude of the sin term Sin(amplitude=0.6, omega=3.141592653589793, phase=0.0) of the actuator fault u_f on its segment 2 [2.0, 3.0) s (Case 2 value 0.6); a change applies from the next step" causality="parameter" variability="tunable">
-      <Real start="0.6" unit="V"/>
+    <ScalarVariable name="switch_d_s_2" valueReference="62" description="switch time 2 of the output disturbance d_s (s), Case 2 value 14.0" causality="parameter" variability="fixed">
+      <Real start="14.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="u_f_4_sin" valueReference="63" description="amplitude of the sin term Sin(amplitude=0.6, omega=3.141592653589793, phase=0.0) of the actuator fault u_f on its segment 4 [14.0, inf) s (Case 2 value 0.6); a change applies from the next step" causality="parameter" variability="tunable">
+    <ScalarVariable name="u_f_2_sin" valueReference="63" description="amplitude of the sin term Sin(amplitude=0.6, omega=3.141592653589793, phase=0.0) of the actuator fault u_f on its segment 2 [2.0, 3.0) s (Case 2 value 0.6); a change applies from the next step" causality="parameter" variability="tunable">
       <Real start="0.6" unit="V"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="d_m_1_sin1" valueReference="64" description="amplitude of the sin term Sin(amplitude=2.0, omega=3.0, phase=0.0) of the motor-side disturbance d_m on its segment 1 [0.0, 8.0) s (Case 2 value 2.0); a change applies from the next step" causality="parameter" variability="tunable">
-      <Real start="2.0" unit="rad/s2" displayUnit="deg/s2"/>
+    <ScalarVariable name="u_f_4_sin" valueReference="64" description="amplitude of the sin term Sin(amplitude=0.6, omega=3.141592653589793, phase=0.0) of the actuator fault u_f on its segment 4 [14.0, inf) s (Case 2 value 0.6); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="0.6" unit="V"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="d_m_1_exp2" valueReference="65" description="amplitude of the exp term Exp(amplitude=1.0, rate=0.1, t_ref=0.0) of the motor-side disturbance d_m on its segment 1 [0.0, 8.0) s (Case 2 value 1.0); a change applies from the next step" causality="parameter" variability="tunable">
-      <Real start="1.0" unit="rad/s2" displayUnit="deg/s2"/>
+    <ScalarVariable name="d_m_1_sin1" valueReference="65" description="amplitude of the sin term Sin(amplitude=2.0, omega=3.0, phase=0.0) of the motor-side disturbance d_m on its segment 1 [0.0, 8.0) s (Case 2 value 2.0); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="2.0" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="d_m_2_exp" valueReference="66" description="amplitude of the exp term Exp(amplitude=1.0, rate=0.1, t_ref=0.0) of the motor-side disturbance d_m on its segment 2 [8.0, 10.0) s (Case 2 value 1.0); a change applies from the next step" causality="parameter" variability="tunable">
+    <ScalarVariable name="d_m_1_exp2" valueReference="66" description="amplitude of the exp term Exp(amplitude=1.0, rate=0.1, t_ref=0.0) of the motor-side disturbance d_m on its segment 1 [0.0, 8.0) s (Case 2 value 1.0); a change applies from the next step" causality="parameter" variability="tunable">
       <Real start="1.0" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="d_m_3_constant" valueReference="67" description="value of the constant term Constant(value=2.0) of the motor-side disturbance d_m on its segment 3 [10.0, inf) s (Case 2 value 2.0); a change applies from the next step" causality="parameter" variability="tunable">
-      <Real start="2.0" unit="rad/s2" displayUnit="deg/s2"/>
+    <ScalarVariable name="d_m_2_exp" valueReference="67" description="amplitude of the exp term Exp(amplitude=1.0, rate=0.1, t_ref=0.0) of the motor-side disturbance d_m on its segment 2 [8.0, 10.0) s (Case 2 value 1.0); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="1.0" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="d_l_1_sin" valueReference="68" description="amplitude of the sin term Sin(amplitude=5.0, omega=2.0, phase=0.0) of the link-side disturbance d_l on its segment 1 [0.0, 8.0) s (Case 2 value 5.0); a change applies from the next step" causality="parameter" variability="tunable">
-      <Real start="5.0" unit="rad/s2" displayUnit="deg/s2"/>
+    <ScalarVariable name="d_m_3_constant" valueReference="68" description="value of the constant term Constant(value=2.0) of the motor-side disturbance d_m on its segment 3 [10.0, inf) s (Case 2 value 2.0); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="2.0" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="d_l_2_sin" valueReference="69" description="amplitude of the sin term Sin(amplitude=0.6, omega=1.0, phase=0.0) of the link-side disturbance d_l on its segment 2 [8.0, 13.0) s (Case 2 value 0.6); a change applies from the next step" causality="parameter" variability="tunable">
-      <Real start="0.6" unit="rad/s2" displayUnit="deg/s2"/>
+    <ScalarVariable name="d_l_1_sin" valueReference="69" description="amplitude of the sin term Sin(amplitude=5.0, omega=2.0, phase=0.0) of the link-side disturbance d_l on its segment 1 [0.0, 8.0) s (Case 2 value 5.0); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="5.0" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="d_l_3_polynomial_scale" valueReference="70" description="scale factor of the polynomial term Polynomial(coeffs=(0.0, 0.002), t_ref=0.0, scale=1.0) of the link-side disturbance d_l on its segment 3 [13.0, 15.0) s (Case 2 value 1.0); a change applies from the next step" causality="parameter" variability="tunable">
-      <Real start="1.0" unit="1"/>
+    <ScalarVariable name="d_l_2_sin" valueReference="70" description="amplitude of the sin term Sin(amplitude=0.6, omega=1.0, phase=0.0) of the link-side disturbance d_l on its segment 2 [8.0, 13.0) s (Case 2 value 0.6); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="0.6" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="u_s_2_cos" valueReference="71" description="amplitude of the cos term Cos(amplitude=2.0, omega=3.0, phase=0.0) of the sensor fault u_s on its segment 2 [4.0, 10.0) s (Case 2 value 2.0); a change applies from the next step" causality="parameter" variability="tunable">
-      <Real start="2.0" unit="1"/>
+    <ScalarVariable name="d_l_3_polynomial_scale" valueReference="71" description="scale factor of the polynomial term Polynomial(coeffs=(0.0, 0.002), t_ref=0.0, scale=1.0) of the link-side disturbance d_l on its segment 3 [13.0, 15.0) s (Case 2 value 1.0); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="1.0" unit="1"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="u_s_3_constant" valueReference="72" description="value of the constant term Constant(value=1.0) of the sensor fault u_s on its segment 3 [10.0, inf) s (Case 2 value 1.0); a change applies from the next step" causality="parameter" variability="tunable">
-      <Real start="1.0" unit="1"/>
+    <ScalarVariable name="u_s_2_cos" valueReference="72" description="amplitude of the cos term Cos(amplitude=2.0, omega=3.0, phase=0.0) of the sensor fault u_s on its segment 2 [4.0, 10.0) s (Case 2 value 2.0); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="2.0" unit="1"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="d_s_1_sin" valueReference="73" description="amplitude of the sin term Sin(amplitude=3.0, omega=3.141592653589793, phase=0.0) of the output disturbance d_s on its segment 1 [0.0, 9.0) s (Case 2 value 3.0); a change applies from the next step" causality="parameter" variability="tunable">
-      <Real start="3.0" unit="1"/>
-    </ScalarVariable>
-    <!-- index 74 -->
-    <ScalarVariable name="d_s_2_polynomial_scale" valueReference="74" description="scale factor of the polynomial term Polynomial(coeffs=(0.0, 1.0), t_ref=0.0, scale=1.0) of the output disturbance d_s on its segment 2 [9.0, 14.0) s (Case 2 value 1.0); a change applies from the next step" causality="parameter" variability="tunable">
+    <ScalarVariable name="u_s_3_constant" valueReference="73" description="value of the constant term Constant(value=1.0) of the sensor fault u_s on its segment 3 [10.0, inf) s (Case 2 value 1.0); a change applies from the next step" causality="parameter" variability="tunable">
       <Real start="1.0" unit="1"/>
     </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="d_s_1_sin" valueReference="74" description="amplitude of the sin term Sin(amplitude=3.0, omega=3.141592653589793, phase=0.0) of the output disturbance d_s on its segment 1 [0.0, 9.0) s (Case 2 value 3.0); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="3.0" unit="1"/>
+    </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="d_s_3_constant" valueReference="75" description="value of the constant term Constant(value=1.0) of the output disturbance d_s on its segment 3 [14.0, inf) s (Case 2 value 1.0); a change applies from the next step" causality="parameter" variability="tunable">
+    <ScalarVariable name="d_s_2_polynomial_scale" valueReference="75" description="scale factor of the polynomial term Polynomial(coeffs=(0.0, 1.0), t_ref=0.0, scale=1.0) of the output disturbance d_s on its segment 2 [9.0, 14.0) s (Case 2 value 1.0); a change applies from the next step" causality="parameter" variability="tunable">
       <Real start="1.0" unit="1"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="dk_1_exp" valueReference="76" description="amplitude of the exp term Exp(amplitude=0.25, rate=-1.0, t_ref=0.0) of the stiffness uncertainty Delta k dk on its segment 1 [0.0, inf) s (Case 2 value 0.25); a change applies from the next step" causality="parameter" variability="tunable">
-      <Real start="0.25" unit="N.m/rad"/>
+    <ScalarVariable name="d_s_3_constant" valueReference="76" description="value of the constant term Constant(value=1.0) of the output disturbance d_s on its segment 3 [14.0, inf) s (Case 2 value 1.0); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="1.0" unit="1"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="beta1" valueReference="77" description="controller gain beta_1 of (49), (51): weight of s in sigma (must be &gt; 0); a change applies from the next sample" causality="parameter" variability="tunable">
-      <Real start="0.5" min="0.0" nominal="0.5"/>
+    <ScalarVariable name="dk_1_exp" valueReference="77" description="amplitude of the exp term Exp(amplitude=0.25, rate=-1.0, t_ref=0.0) of the stiffness uncertainty Delta k dk on its segment 1 [0.0, inf) s (Case 2 value 0.25); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="0.25" unit="N.m/rad"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="beta2" valueReference="78" description="controller gain beta_2 of (49), (51): weight of ds/dt in sigma (must be &gt; 0); a change applies from the next sample" causality="parameter" variability="tunable">
-      <Real start="0.45" min="0.0" nominal="0.45"/>
-    </ScalarVariable>
-    <!-- index 79 -->
-    <ScalarVariable name="beta3" valueReference="79" description="controller gain beta_3 of (49), (51): weight of the integral of s in sigma (must be &gt; 0); a change applies from the next sample" causality="parameter" variability="tunable">
+    <ScalarVariable name="beta1" valueReference="78" description="controller gain beta_1 of (49), (51): weight of s in sigma (must be &gt; 0); a change applies from the next sample" causality="parameter" variability="tunable">
       <Real start="0.5" min="0.0" nominal="0.5"/>
     </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="beta2" valueReference="79" description="controller gain beta_2 of (49), (51): weight of ds/dt in sigma (must be &gt; 0); a change applies from the next sample" causality="parameter" variability="tunable">
+      <Real start="0.45" min="0.0" nominal="0.45"/>
+    </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="k_a" valueReference="80" description="controller gain k_a of (52): linear gain of u_n (must be &gt;= 0); a change applies from the next sample" causality="parameter" variability="tunable">
-      <Real start="8.0" min="0.0" nominal="8.0"/>
+    <ScalarVariable name="beta3" valueReference="80" description="controller gain beta_3 of (49), (51): weight of the integral of s in sigma (must be &gt; 0); a change applies from the next sample" causality="parameter" variability="tunable">
+      <Real start="0.5" min="0.0" nominal="0.5"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="eta" valueReference="81" description="controller gain eta of (52): switching gain offset of u_n (must be &gt;= 0); a change applies from the next sample" causality="parameter" variability="tunable">
-      <Real start="1.8" min="0.0" nominal="1.8"/>
+    <ScalarVariable name="k_a" valueReference="81" description="controller gain k_a of (52): linear gain of u_n (must be &gt;= 0); a change applies from the next sample" causality="parameter" variability="tunable">
+      <Real start="8.0" min="0.0" nominal="8.0"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="gamma" valueReference="82" description="controller gain gamma of (53): adaptation rate of k_xi (must be &gt;= 0); a change applies from the next sample" causality="parameter" variability="tunable">
-      <Real start="1.0" min="0.0" nominal="1.0"/>
+    <ScalarVariable name="eta" valueReference="82" description="controller gain eta of (52): switching gain offset of u_n (must be &gt;= 0); a change applies from the next sample" causality="parameter" variability="tunable">
+      <Real start="1.8" min="0.0" nominal="1.8"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="rho" valueReference="83" description="controller gain rho of (57): deadzone of the adaptation (must be &gt;= 0); a change applies from the next sample" causality="parameter" variability="tunable">
-      <Real start="0.05" min="0.0" nominal="0.05"/>
+    <ScalarVariable name="gamma" valueReference="83" description="controller gain gamma of (53): adaptation rate of k_xi (must be &gt;= 0); a change applies from the next sample" causality="parameter" variability="tunable">
+      <Real start="1.0" min="0.0" nominal="1.0"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="eps" valueReference="84" description="controller gain boundary layer of the switching function tanh(sigma/eps) of (52) (Remark 15) (must be &gt; 0); a change applies from the next sample" causality="parameter" variability="tunable">
-      <Real start="0.1" min="0.0" nominal="0.1"/>
+    <ScalarVariable name="rho" valueReference="84" description="controller gain rho of (57): deadzone of the adaptation (must be &gt;= 0); a change applies from the next sample" causality="parameter" variability="tunable">
+      <Real start="0.05" min="0.0" nominal="0.05"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="u_max" valueReference="85" description="controller gain actuator limit: u is clipped to [-u_max, u_max] with anti-windup (must be &gt; 0); a change applies from the next sample" causality="parameter" variability="tunable">
+    <ScalarVariable name="eps" valueReference="85" description="controller gain boundary layer of the switching function tanh(sigma/eps) of (52) (Remark 15) (must be &gt; 0); a change applies from the next sample" causality="parameter" variability="tunable">
+      <Real start="0.1" min="0.0" nominal="0.1"/>
+    </ScalarVariable>
+    <!-- index 86 -->
+    <ScalarVariable name="u_max" valueReference="86" description="controller gain actuator limit: u is clipped to [-u_max, u_max] with anti-windup (must be &gt; 0); a change applies from the next sample" causality="parameter" variability="tunable">
       <Real start="12.0" unit="V" min="0.0" nominal="12.0"/>
     </ScalarVariable>
   </ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="sfjm_plant" description="SFJM plant eq (2)/(3), preset classic: fixed RK4 step of 0.001 s with the exogenous signals sampled at t, t+dt/2, t+dt inside the FMU (built-in Case 2, switch times, amplitudes and plant parameters settable) plus held w inputs; any communication step: whole samples of dt are RK4 steps from t_k = k dt (integer sample counter k, the signals at t_k, t_k + dt/2, t_k + dt), a remainder is one RK4 step of its length; u and the w inputs are held over the step" author="sfjm-sym authors" version="0.2.0" license="MIT (generated code); FMI headers: 2-clause BSD (Modelica Association)" generationTool="sfjm-sym 0.2.0 sfjm_codegen.fmu (CasADi 3.8.2)" variableNamingConvention="structured" guid="{3838e584-e213-707c-aa6c-011f3780a512}" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="sfjm_plant" description="SFJM plant eq (2)/(3), preset classic: fixed RK4 step of 0.001 s with the exogenous signals sampled at t, t+dt/2, t+dt inside the FMU (built-in Case 2, switch times, amplitudes and plant parameters settable) plus held w inputs; any communication step: whole samples of dt are RK4 steps from t_k = k dt (integer sample counter k, the signals at t_k, t_k + dt/2, t_k + dt), a remainder is one RK4 step of its length; u and the w inputs are held over the step" author="sfjm-sym authors" version="0.2.0" license="MIT (generated code); FMI headers: 2-clause BSD (Modelica Association)" generationTool="sfjm-sym 0.2.0 sfjm_codegen.fmu (CasADi 3.8.2)" variableNamingConvention="structured" guid="{ba6eeba1-c3f7-c738-4d09-2edabc5fab4f}" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="sfjm_plant" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false">
     <SourceFiles>
       <File name="sfjm_plant.c"/>
@@ -98,143 +98,147 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="a31" valueReference="19" description="k/J_m; plant parameter, preset classic; tunable: a change applies from the next step" causality="parameter" variability="tunable">
-      <Real start="48.6" unit="1/s2" min="0.0" nominal="48.6"/>
+    <ScalarVariable name="exact_switches" valueReference="19" description="true: every RK4 stage of a step takes the signal segments active at the step's start, so a switch on the sample grid acts exactly at its time (as the ME plant); false: each stage selects the segment at its own time, the convention of the Python sampled loop and the embedded C SIL (sfjm_sil_sample: the last stage of the sample that ends at a switch already sees the new segment, an O(dt) error there)" causality="parameter" variability="fixed">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="a33" valueReference="20" description="G/J_m (motor viscous friction); plant parameter, preset classic; tunable: a change applies from the next step" causality="parameter" variability="tunable">
-      <Real start="1.25" unit="1/s" min="0.0" nominal="1.25"/>
+    <ScalarVariable name="a31" valueReference="20" description="k/J_m; plant parameter, preset classic; tunable: a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="48.6" unit="1/s2" min="0.0" nominal="48.6"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="b" valueReference="21" description="k_tau/J_m (input gain); plant parameter, preset classic; tunable: a change applies from the next step" causality="parameter" variability="tunable">
-      <Real start="21.6" unit="rad/(V.s2)" min="0.0" nominal="21.6"/>
+    <ScalarVariable name="a33" valueReference="21" description="G/J_m (motor viscous friction); plant parameter, preset classic; tunable: a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="1.25" unit="1/s" min="0.0" nominal="1.25"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="a41" valueReference="22" description="k/J_l; plant parameter, preset classic; tunable: a change applies from the next step" causality="parameter" variability="tunable">
-      <Real start="19.5" unit="1/s2" min="0.0" nominal="19.5"/>
+    <ScalarVariable name="b" valueReference="22" description="k_tau/J_m (input gain); plant parameter, preset classic; tunable: a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="21.6" unit="rad/(V.s2)" min="0.0" nominal="21.6"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="c_g" valueReference="23" description="m g q/J_l (gravity coefficient); plant parameter, preset classic; tunable: a change applies from the next step" causality="parameter" variability="tunable">
-      <Real start="3.33" unit="1/s2" min="0.0" nominal="3.33"/>
+    <ScalarVariable name="a41" valueReference="23" description="k/J_l; plant parameter, preset classic; tunable: a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="19.5" unit="1/s2" min="0.0" nominal="19.5"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="k" valueReference="24" description="joint stiffness (reference of Delta k); plant parameter, preset classic; tunable: a change applies from the next step" causality="parameter" variability="tunable">
-      <Real start="0.18" unit="N.m/rad" min="0.0" nominal="0.18"/>
+    <ScalarVariable name="c_g" valueReference="24" description="m g q/J_l (gravity coefficient); plant parameter, preset classic; tunable: a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="3.33" unit="1/s2" min="0.0" nominal="3.33"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="J_m" valueReference="25" description="motor inertia (reference of Delta J_m); plant parameter, preset classic; tunable: a change applies from the next step" causality="parameter" variability="tunable">
-      <Real start="0.0037" unit="kg.m2" min="0.0" nominal="0.0037"/>
+    <ScalarVariable name="k" valueReference="25" description="joint stiffness (reference of Delta k); plant parameter, preset classic; tunable: a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="0.18" unit="N.m/rad" min="0.0" nominal="0.18"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="J_l" valueReference="26" description="link inertia (reference of Delta J_l); plant parameter, preset classic; tunable: a change applies from the next step" causality="parameter" variability="tunable">
-      <Real start="0.0093" unit="kg.m2" min="0.0" nominal="0.0093"/>
+    <ScalarVariable name="J_m" valueReference="26" description="motor inertia (reference of Delta J_m); plant parameter, preset classic; tunable: a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="0.0037" unit="kg.m2" min="0.0" nominal="0.0037"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="switch_u_f_1" valueReference="27" description="switch time 1 of the actuator fault u_f (s), Case 2 value 2.0" causality="parameter" variability="fixed">
-      <Real start="2.0" unit="s" min="0.0"/>
+    <ScalarVariable name="J_l" valueReference="27" description="link inertia (reference of Delta J_l); plant parameter, preset classic; tunable: a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="0.0093" unit="kg.m2" min="0.0" nominal="0.0093"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="switch_u_f_2" valueReference="28" description="switch time 2 of the actuator fault u_f (s), Case 2 value 3.0" causality="parameter" variability="fixed">
-      <Real start="3.0" unit="s" min="0.0"/>
+    <ScalarVariable name="switch_u_f_1" valueReference="28" description="switch time 1 of the actuator fault u_f (s), Case 2 value 2.0" causality="parameter" variability="fixed">
+      <Real start="2.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="switch_u_f_3" valueReference="29" description="switch time 3 of the actuator fault u_f (s), Case 2 value 14.0" causality="parameter" variability="fixed">
-      <Real start="14.0" unit="s" min="0.0"/>
+    <ScalarVariable name="switch_u_f_2" valueReference="29" description="switch time 2 of the actuator fault u_f (s), Case 2 value 3.0" causality="parameter" variability="fixed">
+      <Real start="3.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="switch_d_m_1" valueReference="30" description="switch time 1 of the motor-side disturbance d_m (s), Case 2 value 8.0" causality="parameter" variability="fixed">
-      <Real start="8.0" unit="s" min="0.0"/>
-    </ScalarVariable>
-    <!-- index 31 -->
-    <ScalarVariable name="switch_d_m_2" valueReference="31" description="switch time 2 of the motor-side disturbance d_m (s), Case 2 value 10.0" causality="parameter" variability="fixed">
-      <Real start="10.0" unit="s" min="0.0"/>
-    </ScalarVariable>
-    <!-- index 32 -->
-    <ScalarVariable name="switch_d_l_1" valueReference="32" description="switch time 1 of the link-side disturbance d_l (s), Case 2 value 8.0" causality="parameter" variability="fixed">
-      <Real start="8.0" unit="s" min="0.0"/>
-    </ScalarVariable>
-    <!-- index 33 -->
-    <ScalarVariable name="switch_d_l_2" valueReference="33" description="switch time 2 of the link-side disturbance d_l (s), Case 2 value 13.0" causality="parameter" variability="fixed">
-      <Real start="13.0" unit="s" min="0.0"/>
-    </ScalarVariable>
-    <!-- index 34 -->
-    <ScalarVariable name="switch_d_l_3" valueReference="34" description="switch time 3 of the link-side disturbance d_l (s), Case 2 value 15.0" causality="parameter" variability="fixed">
-      <Real start="15.0" unit="s" min="0.0"/>
-    </ScalarVariable>
-    <!-- index 35 -->
-    <ScalarVariable name="switch_u_s_1" valueReference="35" description="switch time 1 of the sensor fault u_s (s), Case 2 value 4.0" causality="parameter" variability="fixed">
-      <Real start="4.0" unit="s" min="0.0"/>
-    </ScalarVariable>
-    <!-- index 36 -->
-    <ScalarVariable name="switch_u_s_2" valueReference="36" description="switch time 2 of the sensor fault u_s (s), Case 2 value 10.0" causality="parameter" variability="fixed">
-      <Real start="10.0" unit="s" min="0.0"/>
-    </ScalarVariable>
-    <!-- index 37 -->
-    <ScalarVariable name="switch_d_s_1" valueReference="37" description="switch time 1 of the output disturbance d_s (s), Case 2 value 9.0" causality="parameter" variability="fixed">
-      <Real start="9.0" unit="s" min="0.0"/>
-    </ScalarVariable>
-    <!-- index 38 -->
-    <ScalarVariable name="switch_d_s_2" valueReference="38" description="switch time 2 of the output disturbance d_s (s), Case 2 value 14.0" causality="parameter" variability="fixed">
+    <ScalarVariable name="switch_u_f_3" valueReference="30" description="switch time 3 of the actuator fault u_f (s), Case 2 value 14.0" causality="parameter" variability="fixed">
       <Real start="14.0" unit="s" min="0.0"/>
     </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="switch_d_m_1" valueReference="31" description="switch time 1 of the motor-side disturbance d_m (s), Case 2 value 8.0" causality="parameter" variability="fixed">
+      <Real start="8.0" unit="s" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="switch_d_m_2" valueReference="32" description="switch time 2 of the motor-side disturbance d_m (s), Case 2 value 10.0" causality="parameter" variability="fixed">
+      <Real start="10.0" unit="s" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="switch_d_l_1" valueReference="33" description="switch time 1 of the link-side disturbance d_l (s), Case 2 value 8.0" causality="parameter" variability="fixed">
+      <Real start="8.0" unit="s" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="switch_d_l_2" valueReference="34" description="switch time 2 of the link-side disturbance d_l (s), Case 2 value 13.0" causality="parameter" variability="fixed">
+      <Real start="13.0" unit="s" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="switch_d_l_3" valueReference="35" description="switch time 3 of the link-side disturbance d_l (s), Case 2 value 15.0" causality="parameter" variability="fixed">
+      <Real start="15.0" unit="s" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="switch_u_s_1" valueReference="36" description="switch time 1 of the sensor fault u_s (s), Case 2 value 4.0" causality="parameter" variability="fixed">
+      <Real start="4.0" unit="s" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="switch_u_s_2" valueReference="37" description="switch time 2 of the sensor fault u_s (s), Case 2 value 10.0" causality="parameter" variability="fixed">
+      <Real start="10.0" unit="s" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="switch_d_s_1" valueReference="38" description="switch time 1 of the output disturbance d_s (s), Case 2 value 9.0" causality="parameter" variability="fixed">
+      <Real start="9.0" unit="s" min="0.0"/>
+    </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="u_f_2_sin" valueReference="39" description="amplitude of the sin term Sin(amplitude=0.6, omega=3.141592653589793, phase=0.0) of the actuator fault u_f on its segment 2 [2.0, 3.0) s (Case 2 value 0.6); a change applies from the next step" causality="parameter" variability="tunable">
-      <Real start="0.6" unit="V"/>
+    <ScalarVariable name="switch_d_s_2" valueReference="39" description="switch time 2 of the output disturbance d_s (s), Case 2 value 14.0" causality="parameter" variability="fixed">
+      <Real start="14.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="u_f_4_sin" valueReference="40" description="amplitude of the sin term Sin(amplitude=0.6, omega=3.141592653589793, phase=0.0) of the actuator fault u_f on its segment 4 [14.0, inf) s (Case 2 value 0.6); a change applies from the next step" causality="parameter" variability="tunable">
+    <ScalarVariable name="u_f_2_sin" valueReference="40" description="amplitude of the sin term Sin(amplitude=0.6, omega=3.141592653589793, phase=0.0) of the actuator fault u_f on its segment 2 [2.0, 3.0) s (Case 2 value 0.6); a change applies from the next step" causality="parameter" variability="tunable">
       <Real start="0.6" unit="V"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="d_m_1_sin1" valueReference="41" description="amplitude of the sin term Sin(amplitude=2.0, omega=3.0, phase=0.0) of the motor-side disturbance d_m on its segment 1 [0.0, 8.0) s (Case 2 value 2.0); a change applies from the next step" causality="parameter" variability="tunable">
-      <Real start="2.0" unit="rad/s2" displayUnit="deg/s2"/>
+    <ScalarVariable name="u_f_4_sin" valueReference="41" description="amplitude of the sin term Sin(amplitude=0.6, omega=3.141592653589793, phase=0.0) of the actuator fault u_f on its segment 4 [14.0, inf) s (Case 2 value 0.6); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="0.6" unit="V"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="d_m_1_exp2" valueReference="42" description="amplitude of the exp term Exp(amplitude=1.0, rate=0.1, t_ref=0.0) of the motor-side disturbance d_m on its segment 1 [0.0, 8.0) s (Case 2 value 1.0); a change applies from the next step" causality="parameter" variability="tunable">
-      <Real start="1.0" unit="rad/s2" displayUnit="deg/s2"/>
+    <ScalarVariable name="d_m_1_sin1" valueReference="42" description="amplitude of the sin term Sin(amplitude=2.0, omega=3.0, phase=0.0) of the motor-side disturbance d_m on its segment 1 [0.0, 8.0) s (Case 2 value 2.0); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="2.0" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="d_m_2_exp" valueReference="43" description="amplitude of the exp term Exp(amplitude=1.0, rate=0.1, t_ref=0.0) of the motor-side disturbance d_m on its segment 2 [8.0, 10.0) s (Case 2 value 1.0); a change applies from the next step" causality="parameter" variability="tunable">
+    <ScalarVariable name="d_m_1_exp2" valueReference="43" description="amplitude of the exp term Exp(amplitude=1.0, rate=0.1, t_ref=0.0) of the motor-side disturbance d_m on its segment 1 [0.0, 8.0) s (Case 2 value 1.0); a change applies from the next step" causality="parameter" variability="tunable">
       <Real start="1.0" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="d_m_3_constant" valueReference="44" description="value of the constant term Constant(value=2.0) of the motor-side disturbance d_m on its segment 3 [10.0, inf) s (Case 2 value 2.0); a change applies from the next step" causality="parameter" variability="tunable">
-      <Real start="2.0" unit="rad/s2" displayUnit="deg/s2"/>
+    <ScalarVariable name="d_m_2_exp" valueReference="44" description="amplitude of the exp term Exp(amplitude=1.0, rate=0.1, t_ref=0.0) of the motor-side disturbance d_m on its segment 2 [8.0, 10.0) s (Case 2 value 1.0); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="1.0" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="d_l_1_sin" valueReference="45" description="amplitude of the sin term Sin(amplitude=5.0, omega=2.0, phase=0.0) of the link-side disturbance d_l on its segment 1 [0.0, 8.0) s (Case 2 value 5.0); a change applies from the next step" causality="parameter" variability="tunable">
-      <Real start="5.0" unit="rad/s2" displayUnit="deg/s2"/>
+    <ScalarVariable name="d_m_3_constant" valueReference="45" description="value of the constant term Constant(value=2.0) of the motor-side disturbance d_m on its segment 3 [10.0, inf) s (Case 2 value 2.0); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="2.0" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="d_l_2_sin" valueReference="46" description="amplitude of the sin term Sin(amplitude=0.6, omega=1.0, phase=0.0) of the link-side disturbance d_l on its segment 2 [8.0, 13.0) s (Case 2 value 0.6); a change applies from the next step" causality="parameter" variability="tunable">
-      <Real start="0.6" unit="rad/s2" displayUnit="deg/s2"/>
+    <ScalarVariable name="d_l_1_sin" valueReference="46" description="amplitude of the sin term Sin(amplitude=5.0, omega=2.0, phase=0.0) of the link-side disturbance d_l on its segment 1 [0.0, 8.0) s (Case 2 value 5.0); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="5.0" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="d_l_3_polynomial_scale" valueReference="47" description="scale factor of the polynomial term Polynomial(coeffs=(0.0, 0.002), t_ref=0.0, scale=1.0) of the link-side disturbance d_l on its segment 3 [13.0, 15.0) s (Case 2 value 1.0); a change applies from the next step" causality="parameter" variability="tunable">
-      <Real start="1.0" unit="1"/>
+    <ScalarVariable name="d_l_2_sin" valueReference="47" description="amplitude of the sin term Sin(amplitude=0.6, omega=1.0, phase=0.0) of the link-side disturbance d_l on its segment 2 [8.0, 13.0) s (Case 2 value 0.6); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="0.6" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="u_s_2_cos" valueReference="48" description="amplitude of the cos term Cos(amplitude=2.0, omega=3.0, phase=0.0) of the sensor fault u_s on its segment 2 [4.0, 10.0) s (Case 2 value 2.0); a change applies from the next step" causality="parameter" variability="tunable">
-      <Real start="2.0" unit="1"/>
+    <ScalarVariable name="d_l_3_polynomial_scale" valueReference="48" description="scale factor of the polynomial term Polynomial(coeffs=(0.0, 0.002), t_ref=0.0, scale=1.0) of the link-side disturbance d_l on its segment 3 [13.0, 15.0) s (Case 2 value 1.0); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="1.0" unit="1"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="u_s_3_constant" valueReference="49" description="value of the constant term Constant(value=1.0) of the sensor fault u_s on its segment 3 [10.0, inf) s (Case 2 value 1.0); a change applies from the next step" causality="parameter" variability="tunable">
-      <Real start="1.0" unit="1"/>
+    <ScalarVariable name="u_s_2_cos" valueReference="49" description="amplitude of the cos term Cos(amplitude=2.0, omega=3.0, phase=0.0) of the sensor fault u_s on its segment 2 [4.0, 10.0) s (Case 2 value 2.0); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="2.0" unit="1"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="d_s_1_sin" valueReference="50" description="amplitude of the sin term Sin(amplitude=3.0, omega=3.141592653589793, phase=0.0) of the output disturbance d_s on its segment 1 [0.0, 9.0) s (Case 2 value 3.0); a change applies from the next step" causality="parameter" variability="tunable">
-      <Real start="3.0" unit="1"/>
-    </ScalarVariable>
-    <!-- index 51 -->
-    <ScalarVariable name="d_s_2_polynomial_scale" valueReference="51" description="scale factor of the polynomial term Polynomial(coeffs=(0.0, 1.0), t_ref=0.0, scale=1.0) of the output disturbance d_s on its segment 2 [9.0, 14.0) s (Case 2 value 1.0); a change applies from the next step" causality="parameter" variability="tunable">
+    <ScalarVariable name="u_s_3_constant" valueReference="50" description="value of the constant term Constant(value=1.0) of the sensor fault u_s on its segment 3 [10.0, inf) s (Case 2 value 1.0); a change applies from the next step" causality="parameter" variability="tunable">
       <Real start="1.0" unit="1"/>
     </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="d_s_1_sin" valueReference="51" description="amplitude of the sin term Sin(amplitude=3.0, omega=3.141592653589793, phase=0.0) of the output disturbance d_s on its segment 1 [0.0, 9.0) s (Case 2 value 3.0); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="3.0" unit="1"/>
+    </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="d_s_3_constant" valueReference="52" description="value of the constant term Constant(value=1.0) of the output disturbance d_s on its segment 3 [14.0, inf) s (Case 2 value 1.0); a change applies from the next step" causality="parameter" variability="tunable">
+    <ScalarVariable name="d_s_2_polynomial_scale" valueReference="52" description="scale factor of the polynomial term Polynomial(coeffs=(0.0, 1.0), t_ref=0.0, scale=1.0) of the output disturbance d_s on its segment 2 [9.0, 14.0) s (Case 2 value 1.0); a change applies from the next step" causality="parameter" variability="tunable">
       <Real start="1.0" unit="1"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="dk_1_exp" valueReference="53" description="amplitude of the exp term Exp(amplitude=0.25, rate=-1.0, t_ref=0.0) of the stiffness uncertainty Delta k dk on its segment 1 [0.0, inf) s (Case 2 value 0.25); a change applies from the next step" causality="parameter" variability="tunable">
+    <ScalarVariable name="d_s_3_constant" valueReference="53" description="value of the constant term Constant(value=1.0) of the output disturbance d_s on its segment 3 [14.0, inf) s (Case 2 value 1.0); a change applies from the next step" causality="parameter" variability="tunable">
+      <Real start="1.0" unit="1"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="dk_1_exp" valueReference="54" description="amplitude of the exp term Exp(amplitude=0.25, rate=-1.0, t_ref=0.0) of the stiffness uncertainty Delta k dk on its segment 1 [0.0, inf) s (Case 2 value 0.25); a change applies from the next step" causality="parameter" variability="tunable">
       <Real start="0.25" unit="N.m/rad"/>
     </ScalarVariable>
   </ModelVariables>
@@ -250,10 +254,10 @@
       <Unknown index="8" dependencies="14" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="5" dependencies="1 13 35 36 48 49 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="6" dependencies="2 13 35 36 48 49 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="7" dependencies="3 13 35 36 48 49 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="8" dependencies="4 14 37 38 50 51 52 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="5" dependencies="1 13 36 37 49 50 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="6" dependencies="2 13 36 37 49 50 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="7" dependencies="3 13 36 37 49 50 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="8" dependencies="4 14 38 39 51 52 53 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -7,12 +7,12 @@
 #define casadi_int long long int
 
 #define MODEL_IDENTIFIER "sfjm_closed_loop_fmi3"
-#define INSTANTIATION_TOKEN "{c678e64f-91ca-4cd4-7dee-adcf866592ef}"
-#define N_VR 86
-#define SZ_ARG 8
+#define INSTANTIATION_TOKEN "{5daf2340-e07e-f949-7af5-bfb0a4f42057}"
+#define N_VR 87
+#define SZ_ARG 9
 #define SZ_RES 4
 #define SZ_IW 0
-#define SZ_W 109
+#define SZ_W 112
 #define INTERFACE_CS 1
 #define SUBSTEPS 0
 #define HAS_DIRECTIONAL 0
@@ -61,50 +61,51 @@
 #define VR_dk_in 39  /* dk_in */
 #define VR_dJ_m_in 40  /* dJ_m_in */
 #define VR_dJ_l_in 41  /* dJ_l_in */
-#define VR_a31 42  /* a31 */
-#define VR_a33 43  /* a33 */
-#define VR_b 44  /* b */
-#define VR_a41 45  /* a41 */
-#define VR_c_g 46  /* c_g */
-#define VR_k 47  /* k */
-#define VR_J_m 48  /* J_m */
-#define VR_J_l 49  /* J_l */
-#define VR_switch_u_f_1 50  /* switch_u_f_1 */
-#define VR_switch_u_f_2 51  /* switch_u_f_2 */
-#define VR_switch_u_f_3 52  /* switch_u_f_3 */
-#define VR_switch_d_m_1 53  /* switch_d_m_1 */
-#define VR_switch_d_m_2 54  /* switch_d_m_2 */
-#define VR_switch_d_l_1 55  /* switch_d_l_1 */
-#define VR_switch_d_l_2 56  /* switch_d_l_2 */
-#define VR_switch_d_l_3 57  /* switch_d_l_3 */
-#define VR_switch_u_s_1 58  /* switch_u_s_1 */
-#define VR_switch_u_s_2 59  /* switch_u_s_2 */
-#define VR_switch_d_s_1 60  /* switch_d_s_1 */
-#define VR_switch_d_s_2 61  /* switch_d_s_2 */
-#define VR_u_f_2_sin 62  /* u_f_2_sin */
-#define VR_u_f_4_sin 63  /* u_f_4_sin */
-#define VR_d_m_1_sin1 64  /* d_m_1_sin1 */
-#define VR_d_m_1_exp2 65  /* d_m_1_exp2 */
-#define VR_d_m_2_exp 66  /* d_m_2_exp */
-#define VR_d_m_3_constant 67  /* d_m_3_constant */
-#define VR_d_l_1_sin 68  /* d_l_1_sin */
-#define VR_d_l_2_sin 69  /* d_l_2_sin */
-#define VR_d_l_3_polynomial_scale 70  /* d_l_3_polynomial_scale */
-#define VR_u_s_2_cos 71  /* u_s_2_cos */
-#define VR_u_s_3_constant 72  /* u_s_3_constant */
-#define VR_d_s_1_sin 73  /* d_s_1_sin */
-#define VR_d_s_2_polynomial_scale 74  /* d_s_2_polynomial_scale */
-#define VR_d_s_3_constant 75  /* d_s_3_constant */
-#define VR_dk_1_exp 76  /* dk_1_exp */
-#define VR_beta1 77  /* beta1 */
-#define VR_beta2 78  /* beta2 */
-#define VR_beta3 79  /* beta3 */
-#define VR_k_a 80  /* k_a */
-#define VR_eta 81  /* eta */
-#define VR_gamma 82  /* gamma */
-#define VR_rho 83  /* rho */
-#define VR_eps 84  /* eps */
-#define VR_u_max 85  /* u_max */
+#define VR_exact_switches 42  /* exact_switches */
+#define VR_a31 43  /* a31 */
+#define VR_a33 44  /* a33 */
+#define VR_b 45  /* b */
+#define VR_a41 46  /* a41 */
+#define VR_c_g 47  /* c_g */
+#define VR_k 48  /* k */
+#define VR_J_m 49  /* J_m */
+#define VR_J_l 50  /* J_l */
+#define VR_switch_u_f_1 51  /* switch_u_f_1 */
+#define VR_switch_u_f_2 52  /* switch_u_f_2 */
+#define VR_switch_u_f_3 53  /* switch_u_f_3 */
+#define VR_switch_d_m_1 54  /* switch_d_m_1 */
+#define VR_switch_d_m_2 55  /* switch_d_m_2 */
+#define VR_switch_d_l_1 56  /* switch_d_l_1 */
+#define VR_switch_d_l_2 57  /* switch_d_l_2 */
+#define VR_switch_d_l_3 58  /* switch_d_l_3 */
+#define VR_switch_u_s_1 59  /* switch_u_s_1 */
+#define VR_switch_u_s_2 60  /* switch_u_s_2 */
+#define VR_switch_d_s_1 61  /* switch_d_s_1 */
+#define VR_switch_d_s_2 62  /* switch_d_s_2 */
+#define VR_u_f_2_sin 63  /* u_f_2_sin */
+#define VR_u_f_4_sin 64  /* u_f_4_sin */
+#define VR_d_m_1_sin1 65  /* d_m_1_sin1 */
+#define VR_d_m_1_exp2 66  /* d_m_1_exp2 */
+#define VR_d_m_2_exp 67  /* d_m_2_exp */
+#define VR_d_m_3_constant 68  /* d_m_3_constant */
+#define VR_d_l_1_sin 69  /* d_l_1_sin */
+#define VR_d_l_2_sin 70  /* d_l_2_sin */
+#define VR_d_l_3_polynomial_scale 71  /* d_l_3_polynomial_scale */
+#define VR_u_s_2_cos 72  /* u_s_2_cos */
+#define VR_u_s_3_constant 73  /* u_s_3_constant */
+#define VR_d_s_1_sin 74  /* d_s_1_sin */
+#define VR_d_s_2_polynomial_scale 75  /* d_s_2_polynomial_scale */
+#define VR_d_s_3_constant 76  /* d_s_3_constant */
+#define VR_dk_1_exp 77  /* dk_1_exp */
+#define VR_beta1 78  /* beta1 */
+#define VR_beta2 79  /* beta2 */
+#define VR_beta3 80  /* beta3 */
+#define VR_k_a 81  /* k_a */
+#define VR_eta 82  /* eta */
+#define VR_gamma 83  /* gamma */
+#define VR_rho 84  /* rho */
+#define VR_eps 85  /* eps */
+#define VR_u_max 86  /* u_max */
 
 /* variable table indexed by value reference: name, type, settable-in states, start, kind, guard (> 0: plausibility bound of a guarded input) */
 #define VAR_TABLE { \
@@ -150,6 +151,7 @@
     {"dk_in", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.0, "input, continuous", 0.0}, \
     {"dJ_m_in", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.0, "input, continuous", 0.0}, \
     {"dJ_l_in", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.0, "input, continuous", 0.0}, \
+    {"exact_switches", TYPE_BOOLEAN, Instantiated | InitializationMode, 0.0, "parameter, fixed", 0.0}, \
     {"a31", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 48.6, "parameter, tunable", 0.0}, \
     {"a33", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 1.25, "parameter, tunable", 0.0}, \
     {"b", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 21.6, "parameter, tunable", 0.0}, \

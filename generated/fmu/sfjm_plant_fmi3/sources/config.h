@@ -7,12 +7,12 @@
 #define casadi_int long long int
 
 #define MODEL_IDENTIFIER "sfjm_plant_fmi3"
-#define INSTANTIATION_TOKEN "{08eb26fc-65b2-2f5c-c50b-c95c09bc9496}"
-#define N_VR 54
-#define SZ_ARG 10
+#define INSTANTIATION_TOKEN "{1619dafd-e461-5f8f-bca6-1bd4f6016c95}"
+#define N_VR 55
+#define SZ_ARG 11
 #define SZ_RES 1
 #define SZ_IW 0
-#define SZ_W 67
+#define SZ_W 70
 #define INTERFACE_CS 1
 #define SUBSTEPS 1
 #define HAS_DIRECTIONAL 0
@@ -38,41 +38,42 @@
 #define VR_dJ_m 16  /* dJ_m */
 #define VR_dJ_l 17  /* dJ_l */
 #define VR_scenario 18  /* scenario */
-#define VR_a31 19  /* a31 */
-#define VR_a33 20  /* a33 */
-#define VR_b 21  /* b */
-#define VR_a41 22  /* a41 */
-#define VR_c_g 23  /* c_g */
-#define VR_k 24  /* k */
-#define VR_J_m 25  /* J_m */
-#define VR_J_l 26  /* J_l */
-#define VR_switch_u_f_1 27  /* switch_u_f_1 */
-#define VR_switch_u_f_2 28  /* switch_u_f_2 */
-#define VR_switch_u_f_3 29  /* switch_u_f_3 */
-#define VR_switch_d_m_1 30  /* switch_d_m_1 */
-#define VR_switch_d_m_2 31  /* switch_d_m_2 */
-#define VR_switch_d_l_1 32  /* switch_d_l_1 */
-#define VR_switch_d_l_2 33  /* switch_d_l_2 */
-#define VR_switch_d_l_3 34  /* switch_d_l_3 */
-#define VR_switch_u_s_1 35  /* switch_u_s_1 */
-#define VR_switch_u_s_2 36  /* switch_u_s_2 */
-#define VR_switch_d_s_1 37  /* switch_d_s_1 */
-#define VR_switch_d_s_2 38  /* switch_d_s_2 */
-#define VR_u_f_2_sin 39  /* u_f_2_sin */
-#define VR_u_f_4_sin 40  /* u_f_4_sin */
-#define VR_d_m_1_sin1 41  /* d_m_1_sin1 */
-#define VR_d_m_1_exp2 42  /* d_m_1_exp2 */
-#define VR_d_m_2_exp 43  /* d_m_2_exp */
-#define VR_d_m_3_constant 44  /* d_m_3_constant */
-#define VR_d_l_1_sin 45  /* d_l_1_sin */
-#define VR_d_l_2_sin 46  /* d_l_2_sin */
-#define VR_d_l_3_polynomial_scale 47  /* d_l_3_polynomial_scale */
-#define VR_u_s_2_cos 48  /* u_s_2_cos */
-#define VR_u_s_3_constant 49  /* u_s_3_constant */
-#define VR_d_s_1_sin 50  /* d_s_1_sin */
-#define VR_d_s_2_polynomial_scale 51  /* d_s_2_polynomial_scale */
-#define VR_d_s_3_constant 52  /* d_s_3_constant */
-#define VR_dk_1_exp 53  /* dk_1_exp */
+#define VR_exact_switches 19  /* exact_switches */
+#define VR_a31 20  /* a31 */
+#define VR_a33 21  /* a33 */
+#define VR_b 22  /* b */
+#define VR_a41 23  /* a41 */
+#define VR_c_g 24  /* c_g */
+#define VR_k 25  /* k */
+#define VR_J_m 26  /* J_m */
+#define VR_J_l 27  /* J_l */
+#define VR_switch_u_f_1 28  /* switch_u_f_1 */
+#define VR_switch_u_f_2 29  /* switch_u_f_2 */
+#define VR_switch_u_f_3 30  /* switch_u_f_3 */
+#define VR_switch_d_m_1 31  /* switch_d_m_1 */
+#define VR_switch_d_m_2 32  /* switch_d_m_2 */
+#define VR_switch_d_l_1 33  /* switch_d_l_1 */
+#define VR_switch_d_l_2 34  /* switch_d_l_2 */
+#define VR_switch_d_l_3 35  /* switch_d_l_3 */
+#define VR_switch_u_s_1 36  /* switch_u_s_1 */
+#define VR_switch_u_s_2 37  /* switch_u_s_2 */
+#define VR_switch_d_s_1 38  /* switch_d_s_1 */
+#define VR_switch_d_s_2 39  /* switch_d_s_2 */
+#define VR_u_f_2_sin 40  /* u_f_2_sin */
+#define VR_u_f_4_sin 41  /* u_f_4_sin */
+#define VR_d_m_1_sin1 42  /* d_m_1_sin1 */
+#define VR_d_m_1_exp2 43  /* d_m_1_exp2 */
+#define VR_d_m_2_exp 44  /* d_m_2_exp */
+#define VR_d_m_3_constant 45  /* d_m_3_constant */
+#define VR_d_l_1_sin 46  /* d_l_1_sin */
+#define VR_d_l_2_sin 47  /* d_l_2_sin */
+#define VR_d_l_3_polynomial_scale 48  /* d_l_3_polynomial_scale */
+#define VR_u_s_2_cos 49  /* u_s_2_cos */
+#define VR_u_s_3_constant 50  /* u_s_3_constant */
+#define VR_d_s_1_sin 51  /* d_s_1_sin */
+#define VR_d_s_2_polynomial_scale 52  /* d_s_2_polynomial_scale */
+#define VR_d_s_3_constant 53  /* d_s_3_constant */
+#define VR_dk_1_exp 54  /* dk_1_exp */
 
 /* variable table indexed by value reference: name, type, settable-in states, start, kind, guard (> 0: plausibility bound of a guarded input) */
 #define VAR_TABLE { \
@@ -95,6 +96,7 @@
     {"dJ_m", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.0, "input, continuous", 0.0}, \
     {"dJ_l", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.0, "input, continuous", 0.0}, \
     {"scenario", TYPE_BOOLEAN, Instantiated | InitializationMode, 1.0, "parameter, fixed", 0.0}, \
+    {"exact_switches", TYPE_BOOLEAN, Instantiated | InitializationMode, 1.0, "parameter, fixed", 0.0}, \
     {"a31", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 48.6, "parameter, tunable", 0.0}, \
     {"a33", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 1.25, "parameter, tunable", 0.0}, \
     {"b", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 21.6, "parameter, tunable", 0.0}, \

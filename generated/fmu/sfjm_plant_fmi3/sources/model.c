@@ -41,8 +41,9 @@ static Status model_update(ModelInstance *m) {
     m->arg[3] = &m->v[VR_u_f];
     m->arg[4] = &m->v[VR_switch_u_f_1];
     m->arg[5] = &m->v[VR_scenario];
-    m->arg[6] = &m->v[VR_a31];
-    m->arg[7] = &m->v[VR_u_f_2_sin];
+    m->arg[6] = &m->v[VR_exact_switches];
+    m->arg[7] = &m->v[VR_a31];
+    m->arg[8] = &m->v[VR_u_f_2_sin];
     m->res[0] = &m->v[VR_y_theta_m];
     if (callCasadi(m, sfjm_fmu_plant_output, "sfjm_fmu_plant_output") != OK) return Error;
     return OK;
@@ -67,8 +68,9 @@ static Status model_step(ModelInstance *m) {
     m->arg[3] = &m->v[VR_u_f];
     m->arg[4] = &m->v[VR_switch_u_f_1];
     m->arg[5] = &m->v[VR_scenario];
-    m->arg[6] = &m->v[VR_a31];
-    m->arg[7] = &m->v[VR_u_f_2_sin];
+    m->arg[6] = &m->v[VR_exact_switches];
+    m->arg[7] = &m->v[VR_a31];
+    m->arg[8] = &m->v[VR_u_f_2_sin];
     m->res[0] = x_next;
     if (callCasadi(m, sfjm_fmu_plant_step, "sfjm_fmu_plant_step") != OK) return Error;
     return store_state(m, x_next);
@@ -86,8 +88,9 @@ static Status model_substep(ModelInstance *m, double h) {
     m->arg[5] = &m->v[VR_u_f];
     m->arg[6] = &m->v[VR_switch_u_f_1];
     m->arg[7] = &m->v[VR_scenario];
-    m->arg[8] = &m->v[VR_a31];
-    m->arg[9] = &m->v[VR_u_f_2_sin];
+    m->arg[8] = &m->v[VR_exact_switches];
+    m->arg[9] = &m->v[VR_a31];
+    m->arg[10] = &m->v[VR_u_f_2_sin];
     m->res[0] = x_next;
     if (callCasadi(m, sfjm_fmu_plant_substep, "sfjm_fmu_plant_substep") != OK) return Error;
     return store_state(m, x_next);
