@@ -59,7 +59,15 @@ def built_cross(tmp_path_factory, zig_cache) -> dict:
     """{"plain": {id: system-cc archive}, "cross": {id: archive with every platform}, "binaries": {id: [...]}}."""
     root = tmp_path_factory.mktemp("fmu-cross")
     plain = {f.stem: f for f in build_all(root / "src", root / "plain")}
-    fmi3 = sorted(n for n, f in plain.items() if _fmi_version(f).startswith("3"))
+    # an FMI 3 co-simulation FMU (the qemu test drives it), the closed loop's if there is one
+    fmi3 = sorted(
+        (
+            n
+            for n, f in plain.items()
+            if _fmi_version(f).startswith("3") and read_model_description(str(f)).coSimulation
+        ),
+        key=lambda n: (not n.startswith(FMI2), n),
+    )
     assert FMI2 in plain and fmi3, sorted(plain)
     (root / "cross").mkdir()
     cross, binaries, seconds = {}, {}, {}
@@ -74,12 +82,23 @@ def built_cross(tmp_path_factory, zig_cache) -> dict:
     return {"plain": plain, "cross": cross, "binaries": binaries, "root": root, "fmi3": fmi3[0]}
 
 
-def _tool(*names: str) -> str:
-    for n in names:
-        if shutil.which(n):
-            return shutil.which(n)  # type: ignore[return-value]
-    missing(f"none of {', '.join(names)} found (run scripts/install-toolchains.sh: package llvm)")
-    raise AssertionError  # unreachable
+def _tool(name: str) -> str:
+    """An LLVM binary tool: ``name`` or the newest versioned ``name-<N>`` on PATH (Debian's llvm-lipo-14)."""
+    import os
+
+    found = shutil.which(name)
+    if found is None:
+        versioned = sorted(
+            (int(p.name.rsplit("-", 1)[1]), str(p))
+            for d in os.environ.get("PATH", "").split(os.pathsep)
+            if Path(d).is_dir()
+            for p in Path(d).glob(f"{name}-[0-9]*")
+            if p.name.rsplit("-", 1)[1].isdigit()
+        )
+        found = versioned[-1][1] if versioned else None
+    if found is None:
+        missing(f"{name} not found (run scripts/install-toolchains.sh: package llvm)")
+    return found  # type: ignore[return-value]
 
 
 def _out(cmd: list[str]) -> str:
@@ -95,18 +114,18 @@ def _extract(fmu: Path, dest: Path) -> Path:
 def _exports(lib: Path, kind: str) -> list[str]:
     """Exported (defined, global) symbol names of a shared library, by the LLVM tools."""
     if kind == "elf":
-        out = _out([_tool("llvm-nm", "llvm-nm-14"), "-D", "--defined-only", str(lib)])
+        out = _out([_tool("llvm-nm"), "-D", "--defined-only", str(lib)])
         return [line.split()[-1] for line in out.splitlines() if line.strip()]
     if kind == "pe":
-        out = _out([_tool("llvm-readobj", "llvm-readobj-14"), "--coff-exports", str(lib)])
+        out = _out([_tool("llvm-readobj"), "--coff-exports", str(lib)])
         return re.findall(r"^\s*Name: (\S+)$", out, flags=re.M)
-    out = _out([_tool("llvm-nm", "llvm-nm-14"), "-gU", "--arch=all", str(lib)])
+    out = _out([_tool("llvm-nm"), "-gU", "--arch=all", str(lib)])
     return [line.split()[-1] for line in out.splitlines() if re.match(r"^[0-9a-f]{8,} ", line)]
 
 
 def _glibc_needed(lib: Path) -> list[tuple[int, ...]]:
     """The GLIBC_x.y versions the ELF library needs (its version-needs section)."""
-    out = _out([_tool("llvm-readelf", "llvm-readelf-14"), "--version-info", str(lib)])
+    out = _out([_tool("llvm-readelf"), "--version-info", str(lib)])
     need = out.split("Version needs section", 1)
     assert len(need) == 2, out
     return sorted({tuple(map(int, v.split("."))) for v in re.findall(r"Name: GLIBC_([0-9.]+)", need[1])})
@@ -169,7 +188,7 @@ def test_every_binary_exports_only_fmi_symbols(built_cross, platform, tmp_path):
 
 def test_windows_dll_needs_only_the_system_runtime(built_cross, tmp_path):
     """The DLL imports only KERNEL32 and the Universal CRT (api-ms-win-crt-*), no mingw runtime DLL."""
-    objdump = _tool("llvm-objdump", "llvm-objdump-14")
+    objdump = _tool("llvm-objdump")
     for name, bins in built_cross["binaries"].items():
         root = _extract(built_cross["cross"][name], tmp_path / name)
         (dll,) = [b for b in bins if b.member.endswith(".dll")]
@@ -194,8 +213,8 @@ def test_linux_binaries_need_glibc_at_most_2_17(built_cross, tmp_path):
 
 # ------------------------------------------------------------------ Mach-O
 def test_darwin64_is_universal_and_matches_lipo(built_cross, tmp_path):
-    lipo = _tool("llvm-lipo", "llvm-lipo-14")
-    objdump = _tool("llvm-objdump", "llvm-objdump-14")
+    lipo = _tool("llvm-lipo")
+    objdump = _tool("llvm-objdump")
     root = _extract(built_cross["cross"][FMI2], tmp_path / "x")
     fat, arm = root / f"binaries/darwin64/{FMI2}.dylib", root / f"binaries/aarch64-darwin/{FMI2}.dylib"
     assert _out([lipo, "-info", str(fat)]).split(":")[-1].split() == ["x86_64", "arm64"]
@@ -236,12 +255,23 @@ def test_fmpy_runs_the_linux64_build_like_the_system_cc_build(built_cross):
 
 
 DRIVER = r"""
-/* Minimal FMI 2 co-simulation master: dlopen LIB, instantiate, step N times by DT, print the reals VR... */
+/* Minimal co-simulation master (FMI 2, or FMI 3 with -DFMI3): dlopen LIB, instantiate with TOKEN, step N times
+   by DT, print the Float64/Real values of VR... (hex floats, one line per communication point). */
 #include <dlfcn.h>
 #include <stdarg.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
-typedef void *Comp;
+typedef void *Inst;
+#define SYM(T, name) T name = (T)dlsym(h, #name); if (!name) { fprintf(stderr, "no %s\n", #name); return 3; }
+#ifdef FMI3
+static void logger(void *e, int s, const char *c, const char *m) { fprintf(stderr, "[%d %s] %s\n", s, c, m); }
+typedef Inst (*Instantiate)(const char *, const char *, const char *, bool, bool, bool, bool, const unsigned *,
+                            size_t, void *, void (*)(void *, int, const char *, const char *), void *);
+typedef int (*Enter)(Inst, bool, double, double, bool, double);
+typedef int (*Get)(Inst, const unsigned *, size_t, double *, size_t);
+typedef int (*Step)(Inst, double, double, bool, bool *, bool *, bool *, double *);
+#else
 typedef struct {
     void (*logger)(void *, const char *, int, const char *, const char *, ...);
     void *(*allocateMemory)(size_t, size_t);
@@ -252,47 +282,60 @@ typedef struct {
 static void logger(void *e, const char *n, int s, const char *c, const char *m, ...) {
     va_list ap; va_start(ap, m); fprintf(stderr, "[%d %s] ", s, c); vfprintf(stderr, m, ap); fputc('\n', stderr); va_end(ap);
 }
-typedef Comp (*Instantiate)(const char *, int, const char *, const char *, const Callbacks *, int, int);
-typedef int (*Setup)(Comp, int, double, double, int, double);
-typedef int (*Call)(Comp);
-typedef int (*GetReal)(Comp, const unsigned *, size_t, double *);
-typedef int (*DoStep)(Comp, double, double, int);
-typedef void (*Free)(Comp);
-#define SYM(T, name) T name = (T)dlsym(h, #name); if (!name) { fprintf(stderr, "no %s\n", #name); return 3; }
+typedef Inst (*Instantiate)(const char *, int, const char *, const char *, const Callbacks *, int, int);
+typedef int (*Setup)(Inst, int, double, double, int, double);
+typedef int (*Get)(Inst, const unsigned *, size_t, double *);
+typedef int (*Step)(Inst, double, double, int);
+#endif
+typedef int (*Call)(Inst);
+typedef void (*Free)(Inst);
 int main(int argc, char **argv) {
     if (argc < 6) return 2;
     void *h = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
     if (!h) { fprintf(stderr, "%s\n", dlerror()); return 3; }
-    SYM(Instantiate, fmi2Instantiate)
-    SYM(Setup, fmi2SetupExperiment)
-    SYM(Call, fmi2EnterInitializationMode)
-    SYM(Call, fmi2ExitInitializationMode)
-    SYM(GetReal, fmi2GetReal)
-    SYM(DoStep, fmi2DoStep)
-    SYM(Call, fmi2Terminate)
-    SYM(Free, fmi2FreeInstance)
-    Callbacks cb = {logger, calloc, free, NULL, NULL};
     long n = atol(argv[3]); double dt = atof(argv[4]);
     int nv = argc - 5; unsigned *vr = malloc(sizeof(unsigned) * nv); double *v = malloc(sizeof(double) * nv);
     for (int i = 0; i < nv; i++) vr[i] = (unsigned)atol(argv[5 + i]);
-    Comp c = fmi2Instantiate("qemu", 1, argv[2], "", &cb, 0, 0);
+#ifdef FMI3
+    SYM(Instantiate, fmi3InstantiateCoSimulation) SYM(Enter, fmi3EnterInitializationMode)
+    SYM(Call, fmi3ExitInitializationMode) SYM(Get, fmi3GetFloat64) SYM(Step, fmi3DoStep)
+    SYM(Call, fmi3Terminate) SYM(Free, fmi3FreeInstance)
+    Inst c = fmi3InstantiateCoSimulation("qemu", argv[2], "", false, false, false, false, NULL, 0, NULL, logger, NULL);
+    if (!c || fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0) || fmi3ExitInitializationMode(c)) return 4;
+#define GET(c) fmi3GetFloat64(c, vr, nv, v, nv)
+    bool ev, term, early; double last;
+#define STEP(c, t) fmi3DoStep(c, t, dt, true, &ev, &term, &early, &last)
+#define TERMINATE(c) fmi3Terminate(c); fmi3FreeInstance(c)
+#else
+    SYM(Instantiate, fmi2Instantiate) SYM(Setup, fmi2SetupExperiment) SYM(Call, fmi2EnterInitializationMode)
+    SYM(Call, fmi2ExitInitializationMode) SYM(Get, fmi2GetReal) SYM(Step, fmi2DoStep)
+    SYM(Call, fmi2Terminate) SYM(Free, fmi2FreeInstance)
+    Callbacks cb = {logger, calloc, free, NULL, NULL};
+    Inst c = fmi2Instantiate("qemu", 1, argv[2], "", &cb, 0, 0);
     if (!c || fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0) || fmi2EnterInitializationMode(c) || fmi2ExitInitializationMode(c))
         return 4;
+#define GET(c) fmi2GetReal(c, vr, nv, v)
+#define STEP(c, t) fmi2DoStep(c, t, dt, 1)
+#define TERMINATE(c) fmi2Terminate(c); fmi2FreeInstance(c)
+#endif
     for (long k = 0; k <= n; k++) {
-        if (fmi2GetReal(c, vr, nv, v)) return 5;
+        if (GET(c)) return 5;
         for (int i = 0; i < nv; i++) printf(i ? " %a" : "%a", v[i]);
         putchar('\n');
-        if (k < n && fmi2DoStep(c, k * dt, dt, 1)) return 6;
+        if (k < n && STEP(c, k * dt)) return 6;
     }
-    fmi2Terminate(c); fmi2FreeInstance(c); dlclose(h);
+    TERMINATE(c);
+    dlclose(h);
     return 0;
 }
 """
 
 
-def test_aarch64_linux_build_under_qemu_matches_x86_64(built_cross, tmp_path, zig_cache):
-    """The aarch64-linux closed loop, driven by a small C master (zig-built for aarch64-linux, dlopen) under
-    qemu-aarch64 over 20 s, gives the outputs of the x86_64-linux build driven by the same master natively."""
+@pytest.mark.parametrize("version", ["2", "3"])
+def test_aarch64_linux_build_under_qemu_matches_x86_64(built_cross, version, tmp_path, zig_cache):
+    """The aarch64-linux closed loop (FMI 2 and FMI 3 co-simulation), driven by a small C master (zig-built for
+    aarch64-linux, dlopen) under qemu-aarch64 over 20 s, gives the outputs of the x86_64-linux build driven by the
+    same master natively; that native run equals FMPy's."""
     import os
     import sys
 
@@ -300,28 +343,33 @@ def test_aarch64_linux_build_under_qemu_matches_x86_64(built_cross, tmp_path, zi
     sysroot = Path("/usr/aarch64-linux-gnu")
     if not (sysroot / "lib" / "ld-linux-aarch64.so.1").exists():
         missing("aarch64 glibc not found in /usr/aarch64-linux-gnu (package libc6-arm64-cross)")
-    root = _extract(built_cross["cross"][FMI2], tmp_path / "fmu")
+    name = FMI2 if version == "2" else built_cross["fmi3"]
+    fmu = built_cross["cross"][name]
+    root = _extract(fmu, tmp_path / "fmu")
     (tmp_path / "driver.c").write_text(DRIVER)
     env = dict(os.environ, ZIG_GLOBAL_CACHE_DIR=str(zig_cache), ZIG_LOCAL_CACHE_DIR=str(zig_cache))
-    md = read_model_description(str(built_cross["cross"][FMI2]))
-    outs = [v for v in md.modelVariables if v.causality == "output" and v.type == "Real"]
+    md = read_model_description(str(fmu))
+    assert md.coSimulation is not None
+    outs = [v for v in md.modelVariables if v.causality == "output" and v.type in ("Real", "Float64")]
     args = [md.guid, "20000", "0.001", *(str(v.valueReference) for v in outs)]
+    folders = {"x86_64": "linux64" if version == "2" else "x86_64-linux", "aarch64": "aarch64-linux"}
     runs = {}
     for arch, prefix in (("x86_64", []), ("aarch64", [qemu, "-L", str(sysroot)])):
         exe = tmp_path / f"driver-{arch}"
         cc = [sys.executable, "-m", "ziglang", "cc", "-target", f"{arch}-linux-gnu.2.17", "-std=c99", "-O2"]
+        cc += ["-DFMI3"] if version == "3" else []
         built = subprocess.run([*cc, str(tmp_path / "driver.c"), "-o", str(exe), "-ldl"], capture_output=True, env=env)
         assert built.returncode == 0, built.stderr.decode()
-        lib = root / ("binaries/linux64" if arch == "x86_64" else "binaries/aarch64-linux") / f"{FMI2}.so"
+        lib = root / "binaries" / folders[arch] / f"{name}.so"
         out = subprocess.run([*prefix, str(exe), str(lib), *args], capture_output=True, text=True)
         assert out.returncode == 0, (arch, out.returncode, out.stderr[-2000:])
         runs[arch] = np.array([[float.fromhex(x) for x in line.split()] for line in out.stdout.splitlines()])
     assert runs["x86_64"].shape == runs["aarch64"].shape == (20001, len(outs))
-    fm = simulate_fmu(str(built_cross["cross"][FMI2]), stop_time=20.0, output_interval=1e-3)
+    fm = simulate_fmu(str(fmu), stop_time=20.0, output_interval=1e-3, output=[v.name for v in outs])
     assert np.array_equal(runs["x86_64"], np.stack([fm[v.name] for v in outs], 1))  # the C master = FMPy
     d = np.abs(runs["aarch64"] - runs["x86_64"])
     worst = outs[int(np.argmax(d.max(0)))].name
-    print(f"aarch64 (qemu) vs x86_64: max |diff| = {d.max():.3e} ({worst}), bitwise equal {np.mean(d == 0):.4%}")
+    print(f"{name}: aarch64 (qemu) vs x86_64: max |diff| = {d.max():.3e} ({worst}), bitwise {np.mean(d == 0):.4%}")
     # measured 0 (bit for bit). The two glibc ports' libm could differ by an ulp on another CPU (x86-64 picks
     # FMA variants of some functions at run time), hence a bound of 1e-12 of each signal's scale, not equality
     scale = np.maximum(np.abs(runs["x86_64"]).max(0), 1.0)
