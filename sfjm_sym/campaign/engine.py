@@ -24,6 +24,7 @@
 
 from __future__ import annotations
 
+import itertools
 import json
 import logging
 import math
@@ -319,7 +320,7 @@ def run_campaign(
             batch_of[key] = b
             return client.submit(run_batch, spec_f, b * batch, stop, key=key, pure=False)
 
-        ac = as_completed([submit(b) for b, _ in zip(pending, range(window))])
+        ac = as_completed([submit(b) for b in itertools.islice(pending, window)])
         ran = 0
         for fut in ac:
             b = batch_of[fut.key]
