@@ -29,6 +29,7 @@ from sfjm_codegen.fmu.build import build_all  # noqa: E402
 from sfjm_codegen.fmu.platforms import (  # noqa: E402
     ALL_PLATFORMS,
     TARGETS,
+    CrossBuildError,
     PlatformError,
     add_platform_binaries,
     fat_macho,
@@ -426,6 +427,6 @@ def test_bad_inputs_give_one_clear_error(built_cross, zig_cache, tmp_path):
                 info, data + b"\n#error broken on purpose\n" if info.filename == f"sources/{FMI2}.c" else data
             )
     before = broken.read_bytes()
-    with pytest.raises(PlatformError, match="zig cc failed for sfjm_closed_loop on x86_64-linux") as e:
+    with pytest.raises(CrossBuildError, match="zig cc failed for sfjm_closed_loop on x86_64-linux") as e:
         add_platform_binaries(broken, ["x86_64-linux"], cache_dir=zig_cache)
     assert "broken on purpose" in str(e.value) and broken.read_bytes() == before  # the archive is left as it was

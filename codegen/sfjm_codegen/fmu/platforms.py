@@ -42,11 +42,13 @@ from dataclasses import dataclass
 from pathlib import Path, PurePosixPath
 
 from ..options import CodegenError
+from .emit import BuildError
 
 __all__ = [
     "ALL_PLATFORMS",
     "CFLAGS",
     "TARGETS",
+    "CrossBuildError",
     "PlatformBinary",
     "PlatformError",
     "Target",
@@ -73,7 +75,11 @@ ZIP_DATE = (1980, 1, 1, 0, 0, 0)
 
 
 class PlatformError(CodegenError):
-    """A bad platform name, an FMU that cannot be cross-built, or a failing cross compiler."""
+    """A bad platform name or option, or an FMU that cannot be cross-built (no sources, no build description)."""
+
+
+class CrossBuildError(BuildError):
+    """zig cc failed on an FMU's sources for one platform (the message carries the command and its output)."""
 
 
 @dataclass(frozen=True)
@@ -248,9 +254,9 @@ def _compile(zig: list[str], root: Path, b: _Build, t: Target, env: dict[str, st
     try:
         proc = subprocess.run(cmd, cwd=root, env=env, capture_output=True, text=True)
     except OSError as exc:
-        raise PlatformError(f"cannot run zig cc ({' '.join(cmd[:4])}): {exc}") from None
+        raise CrossBuildError(f"cannot run zig cc ({' '.join(cmd[:4])}): {exc}") from None
     if proc.returncode != 0 or proc.stderr.strip():
-        raise PlatformError(f"zig cc failed for {b.identifier} on {t.platform}:\n{' '.join(cmd)}\n{proc.stderr}")
+        raise CrossBuildError(f"zig cc failed for {b.identifier} on {t.platform}:\n{' '.join(cmd)}\n{proc.stderr}")
     return (root / out).read_bytes()
 
 
@@ -402,7 +408,9 @@ def add_platform_binaries(
     Raises
     ------
     PlatformError
-        Unknown platform, not an FMU, no build description, or zig cc failed (its output in the message).
+        Unknown platform, bad ``jobs``, not an FMU, no build description or sources.
+    CrossBuildError
+        zig cc failed (the command and its output in the message); the archive is left as it was.
     MissingExtraError
         The ``ziglang`` package is not installed.
 
