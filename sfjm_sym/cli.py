@@ -288,10 +288,14 @@ def _print_campaign(s: dict[str, Any]) -> None:
     )
     for name, r in s["schemes"].items():
         lo, hi = r["wilson"]
-        line = f"  {name:<14} pass {r['passed']}/{r['n']} = {r['pass_probability']:.3f} (95 % Wilson [{lo:.3f}, {hi:.3f}])"
+        line = (
+            f"  {name:<14} pass {r['passed']}/{r['n']} = {r['pass_probability']:.3f} (95 % Wilson [{lo:.3f}, {hi:.3f}])"
+        )
         breaking = r.get("breaking_faults") or []
         if breaking:
-            line += "; breaks it: " + ", ".join(str(b.get("fault", b)) if isinstance(b, dict) else str(b) for b in breaking[:4])
+            line += "; breaks it: " + ", ".join(
+                str(b.get("fault", b)) if isinstance(b, dict) else str(b) for b in breaking[:4]
+            )
         _out(line)
     if s["replay"]:
         _out(f"replay a worst run (all in {Path(s['out']) / 'worst' / 'index.json'}):")
@@ -515,7 +519,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--runs", type=int, default=None, help="number of runs (default: the spec's)")
     p.add_argument("--out", default=None, help="output folder (default: out/campaign/NAME)")
     grp = p.add_mutually_exclusive_group()
-    grp.add_argument("--workers", type=int, default=None, help="worker processes of the embedded cluster (default: cores)")
+    grp.add_argument(
+        "--workers", type=int, default=None, help="worker processes of the embedded cluster (default: cores)"
+    )
     grp.add_argument("--scheduler", default=None, metavar="ADDRESS", help="an existing Dask scheduler, tcp://HOST:8786")
     p.add_argument("--resume", action="store_true", help="keep the complete batches in --out and run the rest")
     p.add_argument("--batch-size", type=int, default=None, help="runs per Dask task (default: docs/campaign.md's rule)")

@@ -22,7 +22,10 @@ from sfjm_sym.scenarios.sensing import Measurement, ScenarioError
 from sfjm_sym.scenarios.signals import Signal
 
 BASE = load_spec("robustness-classic").data
-WINDOW = {"onset": {"dist": "uniform", "low": 0.2, "high": 1.0}, "duration": {"dist": "uniform", "low": 0.2, "high": 0.6}}
+WINDOW = {
+    "onset": {"dist": "uniform", "low": 0.2, "high": 1.0},
+    "duration": {"dist": "uniform", "low": 0.2, "high": 0.6},
+}
 
 
 def small_spec(**changes: object) -> dict:
@@ -66,7 +69,11 @@ def _bad(path: str, value: object) -> dict:
         ("base.exogenous", "some", "base.exogenous: 'some'; valid: scenario, none"),
         ("base.scenario", "case9", "unknown scenario 'case9'"),
         ("parameters.a99", {"dist": "uniform", "low": 0, "high": 1}, "parameters.a99: unknown parameter"),
-        ("parameters.physical.J_m", {"dist": "gauss", "sigma": 1}, "parameters.physical.J_m.dist: 'gauss'; valid: uniform"),
+        (
+            "parameters.physical.J_m",
+            {"dist": "gauss", "sigma": 1},
+            "parameters.physical.J_m.dist: 'gauss'; valid: uniform",
+        ),
         ("parameters.physical.J_m", {"dist": "uniform", "low": 0.2, "high": -0.2}, "uniform needs low < high"),
         ("parameters.physical.J_m", {"dist": "normal", "mean": 0.0}, "parameters.physical.J_m.sigma: missing"),
         ("parameters.physical.J_m", {"dist": "normal", "mean": 0, "sigma": 1, "mode": "absolute"}, "spread relatively"),
@@ -95,7 +102,9 @@ def test_a_campaign_needs_a_rig() -> None:
 
 def test_cli_bad_values_exit_2_with_one_line(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     bad = tmp_path / "bad.toml"
-    bad.write_text('name = "x"\nruns = 10\nseed = 1\nschemes = ["lqr"]\n[base]\nscenario = "case2-realistic"\nfoo = 1\n')
+    bad.write_text(
+        'name = "x"\nruns = 10\nseed = 1\nschemes = ["lqr"]\n[base]\nscenario = "case2-realistic"\nfoo = 1\n'
+    )
     for argv in (
         ["campaign", str(bad)],
         ["campaign", "robustness-classic", "--runs", "0"],
@@ -190,7 +199,7 @@ def test_faults_in_the_sampled_loop() -> None:
     clip = np.clip(r["u_cmd"], -12.0, 12.0)
     np.testing.assert_array_equal(r["u"][:100], clip[:100])
     np.testing.assert_allclose(r["u"][100:], 0.75 * clip[100:], rtol=0, atol=1e-15)
-    with pytest.raises(ScenarioError, match="measurement.faults\\[0\\].value: a 'stuck' fault has no value"):
+    with pytest.raises(ScenarioError, match=r"measurement\.faults\[0\]\.value: a .stuck. fault has no value"):
         Measurement(faults=[{"kind": "stuck", "channel": "theta_l", "t0": 0.3, "value": 1.0}])
 
 

@@ -12,11 +12,11 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from test_campaign import small_spec
 
 from sfjm_sym.api import campaign
 from sfjm_sym.campaign.engine import CampaignError, read_table, run_campaign
 from sfjm_sym.campaign.spec import spec_from_dict
-from test_campaign import small_spec
 
 pytestmark = pytest.mark.slow
 
@@ -83,7 +83,7 @@ def dask_cluster(tmp_path: Path):
     logs = []
 
     def start(name: str, *args: str) -> None:
-        log = open(tmp_path / f"{name}.log", "w")  # noqa: SIM115 - closed in the finalizer
+        log = open(tmp_path / f"{name}.log", "w")  # closed in the finalizer
         logs.append(log)
         procs[name] = subprocess.Popen([str(DASK), *args], stdout=log, stderr=subprocess.STDOUT, cwd=tmp_path)
 
@@ -126,7 +126,9 @@ def test_scheduler_with_a_killed_worker(reference, dask_cluster, tmp_path: Path)
         killed.append(name)
 
     try:
-        info = run_campaign(spec, tmp_path / "S", scheduler=addr, batch_size=8, progress=False, on_batch=kill_a_busy_worker)
+        info = run_campaign(
+            spec, tmp_path / "S", scheduler=addr, batch_size=8, progress=False, on_batch=kill_a_busy_worker
+        )
     finally:
         watcher.close()
     assert killed and info["batches"] == RUNS // 8
@@ -136,7 +138,7 @@ def test_scheduler_with_a_killed_worker(reference, dask_cluster, tmp_path: Path)
     _same(_sorted(reference[1]), _sorted(table))
 
 
-class _Stop(Exception):
+class _StopError(Exception):
     pass
 
 
@@ -146,9 +148,9 @@ def test_stopped_campaign_resumes_to_the_same_table(reference, tmp_path: Path) -
 
     def stop_after_two(batch: int) -> None:
         if len(list((out / "batches").glob("batch-*.parquet"))) >= 2:
-            raise _Stop
+            raise _StopError
 
-    with pytest.raises(_Stop):
+    with pytest.raises(_StopError):
         run_campaign(spec, out, workers=1, batch_size=8, progress=False, on_batch=stop_after_two)
     assert len(list((out / "batches").glob("*.parquet"))) == 2 and not (out / "runs.parquet").exists()
     with pytest.raises(CampaignError, match="not empty; use --resume"):

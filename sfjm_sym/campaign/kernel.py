@@ -226,11 +226,7 @@ class Kernel:
         tabf = cs.Function(
             "tab",
             [kk],
-            [
-                cs.vertcat(
-                    r[0], r[1], sc.exo_expr(kk * dt), sc.exo_expr(kk * dt + dt / 2), sc.exo_expr((kk + 1) * dt)
-                )
-            ],
+            [cs.vertcat(r[0], r[1], sc.exo_expr(kk * dt), sc.exo_expr(kk * dt + dt / 2), sc.exo_expr((kk + 1) * dt))],
         )
         self._tab = cs.DM(tabf.map(n + 1)(np.arange(n + 1, dtype=float).reshape(1, -1)))
 
@@ -240,7 +236,8 @@ class Kernel:
         from sfjm_sym.model.plant import default_model
 
         y0_true = np.array(
-            default_model().output_function(0.0, x0, 0.0, sc.exo_values(np.array([0.0]))[0], cs.DM(params.vector()))
+            default_model()
+            .output_function(0.0, x0, 0.0, sc.exo_values(np.array([0.0]))[0], cs.DM(params.vector()))
             .full()
         ).ravel()
         first = sensor_chain(sc.measurement, cs.DM(y0_true), noise0, prev, dt, 0.0, None, sensor)
@@ -288,7 +285,14 @@ class Kernel:
         y0 = np.array(y0.full()).ravel()
         z0 = self._z0(y0)
         S0 = np.concatenate(
-            [[0.0], self._x0, z0, np.tile(y0, meas.delay_samples), np.array(a0.full()).ravel(), np.array(h0.full()).ravel()]
+            [
+                [0.0],
+                self._x0,
+                z0,
+                np.tile(y0, meas.delay_samples),
+                np.array(a0.full()).ravel(),
+                np.array(h0.full()).ravel(),
+            ]
         )
         A0 = np.zeros(len(_ACC))
         for key in ("exit_m", "exit_l"):

@@ -97,7 +97,9 @@ def _params_toml(p: Params) -> str:
     data: dict[str, Any] = {"name": p.name, **{n: float(getattr(p, n)) for n in PARAM_NAMES}}
     if p.tuning_base is not None:
         data["tuning_base"] = p.tuning_base
-    return "# a sampled plant of a robustness campaign (sfjm campaign); normalized parameters of eq (3)\n" + to_toml(data)
+    return "# a sampled plant of a robustness campaign (sfjm campaign); normalized parameters of eq (3)\n" + to_toml(
+        data
+    )
 
 
 def export_run(spec: CampaignSpec, run: int, scheme: str, folder: Path, expected: Mapping[str, Any]) -> dict[str, Any]:

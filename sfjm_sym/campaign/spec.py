@@ -210,7 +210,11 @@ class Distribution:
 def _distribution(v: Any, where: str, *, parameter: bool) -> Distribution:
     if not parameter and not isinstance(v, Mapping):
         return Distribution("constant", _number(v, where), 0.0)
-    keys = ("dist", "mode", "low", "high", "mean", "sigma", "mu") if parameter else ("dist", "low", "high", "mean", "sigma", "mu")
+    keys = (
+        ("dist", "mode", "low", "high", "mean", "sigma", "mu")
+        if parameter
+        else ("dist", "low", "high", "mean", "sigma", "mu")
+    )
     v = _table(v, where, keys)
     dist = v.get("dist")
     if dist not in _DISTS:
@@ -378,7 +382,10 @@ class CampaignSpec:
 
     def criteria_rules(self) -> dict[str, str]:
         """Criterion name -> rule text, ``not_lost`` first (the campaign's ``c.<name>`` columns)."""
-        return {"not_lost": "status == ok (stays in the workspace, no error)", **{c.name: c.rule for c in self.criteria}}
+        return {
+            "not_lost": "status == ok (stays in the workspace, no error)",
+            **{c.name: c.rule for c in self.criteria},
+        }
 
 
 def _base(data: Any, where: str, root: Path | None) -> tuple[Scenario, Params, str, str | None, str]:
@@ -512,7 +519,8 @@ def spec_from_dict(
             for pk, pv in v.items():
                 if pk not in PHYSICAL_NAMES:
                     raise CampaignSpecError(
-                        f"{src}: parameters.physical.{pk}: unknown physical parameter; valid: {', '.join(PHYSICAL_NAMES)}"
+                        f"{src}: parameters.physical.{pk}: unknown physical parameter; "
+                        f"valid: {', '.join(PHYSICAL_NAMES)}"
                     )
                 d = _distribution(pv, f"{src}: parameters.physical.{pk}", parameter=True)
                 if d.mode != "relative":
@@ -525,7 +533,8 @@ def spec_from_dict(
             normalized.append((k, _distribution(v, f"{src}: parameters.{k}", parameter=True)))
         else:
             raise CampaignSpecError(
-                f"{src}: parameters.{k}: unknown parameter; valid: {', '.join(PARAM_NAMES)} or a [parameters.physical] table"
+                f"{src}: parameters.{k}: unknown parameter; valid: {', '.join(PARAM_NAMES)} "
+                "or a [parameters.physical] table"
             )
 
     faults_data = data.get("faults", [{"kind": "none"}])
@@ -538,7 +547,9 @@ def spec_from_dict(
     criteria = []
     for cname, cv in crit_data.items():
         if cname == "not_lost" or not cname.replace("_", "").isalnum():
-            raise CampaignSpecError(f"{src}: criteria.{cname}: expected a name of letters, digits and _ (not 'not_lost')")
+            raise CampaignSpecError(
+                f"{src}: criteria.{cname}: expected a name of letters, digits and _ (not 'not_lost')"
+            )
         criteria.append(_criterion(cname, cv, f"{src}: criteria.{cname}"))
     return CampaignSpec(
         name=name,
@@ -621,7 +632,8 @@ def load_spec(spec: str | Path | Mapping[str, Any] | CampaignSpec) -> CampaignSp
         path = Path(text)
         if not path.is_file():
             raise CampaignSpecError(
-                f"unknown campaign {text!r}; built-in campaigns: {', '.join(builtin_specs())}, or a path to a .toml file"
+                f"unknown campaign {text!r}; built-in campaigns: {', '.join(builtin_specs())}, "
+                "or a path to a .toml file"
             )
         try:
             raw = path.read_text(encoding="utf-8")

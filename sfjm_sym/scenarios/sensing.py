@@ -351,7 +351,9 @@ class Actuator:
 
     def __post_init__(self) -> None:
         object.__setattr__(
-            self, "faults", _faults_from_data(self.faults, "actuator.faults", ActuatorFault, ("kind", "t0", "t1", "value"))
+            self,
+            "faults",
+            _faults_from_data(self.faults, "actuator.faults", ActuatorFault, ("kind", "t0", "t1", "value")),
         )
         v = self.u_max
         if isinstance(v, bool) or not isinstance(v, (int, float)) or math.isnan(v) or v <= 0:

@@ -101,7 +101,7 @@ class ChainFault(NamedTuple):
     """A sensor or actuator fault as the loop's graph uses it (times and value may be CasADi symbols)."""
 
     kind: str  #: bias, drift, stuck, dropout (sensor) or loss (actuator)
-    index: int  #: channel of y (sensor faults; -1 for the actuator)
+    channel: int  #: channel of y (sensor faults; -1 for the actuator)
     t0: Any  #: start of the window, s
     t1: Any  #: end of the window, s (inf: none)
     value: Any  #: size (bias, drift rate, lost fraction; 0 for stuck, dropout)
@@ -198,21 +198,21 @@ def sensor_chain(
     parts = [y_true[i] for i in range(y_true.shape[0])]
     for f in faults:
         if f.kind == "bias":
-            parts[f.index] = parts[f.index] + cs.if_else(f.active(t), f.value, 0.0)
+            parts[f.channel] = parts[f.channel] + cs.if_else(f.active(t), f.value, 0.0)
         elif f.kind == "drift":
-            parts[f.index] = parts[f.index] + cs.if_else(f.active(t), f.value * (t - f.t0), 0.0)
+            parts[f.channel] = parts[f.channel] + cs.if_else(f.active(t), f.value * (t - f.t0), 0.0)
     parts = [parts[i] + noise[i] for i in range(len(parts))]
     for i, q in enumerate(meas.steps):
         if q > 0:
             parts[i] = q * cs.floor(parts[i] / q + 0.5)
-    held = []
+    held: list[Any] = []
     for f in faults:
         if f.kind == "stuck":
-            last = parts[f.index] if hold is None else hold[len(held)]
-            parts[f.index] = cs.if_else(f.active(t), last, parts[f.index])
-            held.append(parts[f.index])
+            last = parts[f.channel] if hold is None else hold[len(held)]
+            parts[f.channel] = cs.if_else(f.active(t), last, parts[f.channel])
+            held.append(parts[f.channel])
         elif f.kind == "dropout":
-            parts[f.index] = cs.if_else(f.active(t), 0.0, parts[f.index])
+            parts[f.channel] = cs.if_else(f.active(t), 0.0, parts[f.channel])
     angles = cs.vertcat(parts[0], parts[1])
     if meas.velocity == "difference":
         parts[2] = (parts[0] - prev_angles[0]) / dt
