@@ -159,10 +159,11 @@ def test_only_fmi_symbols_exported(built, name, tmp_path):
     assert syms and all(s.startswith(prefix) for s in syms), syms
 
 
-@pytest.mark.parametrize("name", NAMES)
+@pytest.mark.parametrize("name", ("sfjm_plant", "sfjm_plant_me", "sfjm_plant_me_fmi2", "sfjm_closed_loop_fmi3"))
 def test_rebuild_from_sources_with_fmpy_build(built, name, tmp_path):
     """fmpy's build tooling (CMake, buildDescription.xml / SourceFiles) rebuilds the binary;
-    the rebuilt FMU exports only fmi* and simulates like the original."""
+    the rebuilt FMU exports only fmi* and simulates like the original (one FMU per FMI version and interface:
+    every FMU's sources/ are the same glue and layout)."""
     if shutil.which("cmake") is None:
         _missing("cmake not installed")
     from fmpy.build import build_platform_binary
@@ -238,8 +239,6 @@ def test_fmi2_illegal_call_order(built, name):
         (lambda: fmu.doStep(0.0, -0.001), "must be > 0"),
         (lambda: fmu.setFMUstate(ctypes.c_void_p(0)), "NULL FMU state"),
     ]
-    if name == "sfjm_closed_loop":  # whole samples only (canHandleVariableCommunicationStepSize = false)
-        later.append((lambda: fmu.doStep(0.0, 0.0015), "not a positive multiple"))
     for call, msg in later:
         with pytest.raises(FMICallException) as e:
             call()

@@ -288,6 +288,21 @@ def test_plant_takes_any_communication_step(built, es):
     assert worst <= 1e-6
 
 
+def test_closed_loop_takes_any_communication_step(built, es):
+    """The closed loop (FMI 3) in 0.5-ms steps to 1.0005 s: at the sample instants within 1e-6 of the 1-ms run
+    (the plant in two RK4 pieces per sample), u held at the half samples."""
+    names = [*STATE_NAMES, "u"]
+    a = simulate_fmu(str(built["sfjm_closed_loop_fmi3"]), stop_time=1.0, output_interval=es.dt, output=names)
+    b = simulate_fmu(str(built["sfjm_closed_loop_fmi3"]), stop_time=1.0005, output_interval=es.dt / 2, output=names)
+    assert abs(b["time"][-1] - 1.0005) < 1e-12
+    grid, half = b[0:-1:2][: len(a)], b[1::2]
+    dx = max(np.max(np.abs(grid[n] - a[n])) for n in STATE_NAMES)
+    du = np.max(np.abs(grid["u"] - a["u"]))
+    print(f"closed loop, 0.5-ms steps vs 1 ms at the samples: max|dx| = {dx:.2e}, max|du| = {du:.2e}")
+    assert dx <= 1e-6 and du <= 1e-6
+    assert np.array_equal(half["u"][: len(grid)], grid["u"][: len(half)])
+
+
 def test_controller_holds_u_between_samples(built, es):
     """Controller FMU stepped by 0.5 ms with the inputs set at the sample instants only: u and z at every sample
     instant equal a 1-ms run bit for bit; at the half samples u is the last sample's."""

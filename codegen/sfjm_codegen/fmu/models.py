@@ -770,6 +770,28 @@ def closed_loop_cs(
         ["k", "x", "z", *bnames],
         ["u", "y", "x_ref", "w"],
     )
+    # a piece of a sample (any communication step): the controller's sample when leaving t_k, then RK4 pieces of
+    # the plant with u_k held (the signals' stages at the piece's times, selected at its start if exact)
+    tau, h, u_held = cs.SX.sym("tau"), cs.SX.sym("h"), cs.SX.sym("u_held")
+    y_k = default_model().output_expr(x, w(t))
+    u_k, z_k1 = ctrl(t, z, y_k, r)
+    sample = cs.Function(
+        "sfjm_fmu_cl_sample", [k, x, z, *blocks], [u_k, z_k1], ["k", "x", "z", *bnames], ["u", "z_next"]
+    )
+    t0 = t + tau
+    model = default_model()
+
+    def w_piece(tt):
+        return sc.w(tt, cs.if_else(exact, t0, tt), switchable=False)
+
+    x_piece = rk4_step(lambda s_, xx: model.rhs_expr(xx, u_held, w_piece(t0 + s_), sc.p), 0.0, x, h)  # type: ignore[arg-type]
+    piece = cs.Function(
+        "sfjm_fmu_cl_piece",
+        [k, tau, h, x, u_held, *blocks],
+        [x_piece],
+        ["k", "tau", "h", "x", "u", *bnames],
+        ["x_next"],
+    )
     z0 = cs.Function(
         "sfjm_fmu_cl_init",
         [k, x, *blocks],
@@ -822,7 +844,9 @@ static Status model_initialize(ModelInstance *m) {{
     return OK;
 }}
 
+/* at a sample instant: u_k, y_k, r_k, w(t_k); between sample instants they are held (x, z are states) */
 static Status model_update(ModelInstance *m) {{
+    if (m->tau != 0.0) return OK;
 {
             _c_call(
                 "sfjm_fmu_cl_outputs",
@@ -851,6 +875,37 @@ static Status model_step(ModelInstance *m) {{
     }}
     return OK;
 }}
+
+/* a piece of a sample: when leaving t_k the controller's sample (u_k, z_k+1), then an RK4 piece of length h of
+   the plant with u_k held */
+static Status model_substep(ModelInstance *m, double h) {{
+    double x_next[{NX}], z_next[{es.nz}];
+    int i;
+    if (check_plant(m) != OK || check_gains(m) != OK) return Error;
+    if (m->tau == 0.0) {{
+        if (model_update(m) != OK) return Error;  /* the outputs of the sample instant */
+{
+            _c_call(
+                "sfjm_fmu_cl_sample",
+                ["&m->sample", f"&m->v[{_VR_X}]", f"&m->v[{_VR_Z}]", *blk],
+                [f"&m->v[{_VR_U}]", "z_next"],
+            )
+        }
+        for (i = 0; i < {es.nz}; i++) {{
+            if (!isfinite(z_next[i])) {{
+                logError(m, "controller state %d is not finite at t = %g", i, m->time);
+                return Error;
+            }}
+            m->v[{_VR_Z} + i] = z_next[i];
+        }}
+    }}
+{_c_call("sfjm_fmu_cl_piece", ["&m->sample", "&m->tau", "&h", f"&m->v[{_VR_X}]", f"&m->v[{_VR_U}]", *blk], ["x_next"])}
+    for (i = 0; i < {NX}; i++) {{
+        if (!isfinite(x_next[i])) {{ logError(m, "plant state %d is not finite at t = %g", i, m->time); return Error; }}
+        m->v[{_VR_X} + i] = x_next[i];
+    }}
+    return OK;
+}}
 """
     )
     return FmuSpec(
@@ -862,13 +917,18 @@ static Status model_step(ModelInstance *m) {{
             f"own faults are inputs), sampled at {dt!r} s"
         ),
         variables=variables,
-        functions=[step, outs, z0],
+        functions=[step, outs, z0, sample, piece],
         model_c=model_c,
         stop_time=es.scenario.t_end,
         step=dt,
         dependencies=deps,
         provenance=f"scenario {es.scenario.name}, gains sha256 {es.gains_hash()}, dt = {dt!r} s",
-        timing=f"communication steps must be whole multiples of dt = {dt!r} s from a sample instant",
+        substeps=True,
+        timing=(
+            "any communication step: whole samples as the sampled loop; a step that ends between sample instants: the "
+            "controller's sample when leaving t_k, then RK4 pieces of the plant with u_k held; between sample "
+            "instants x and z (already z_k+1) move, u, y, the references and w are held at their sample values"
+        ),
     )
 
 

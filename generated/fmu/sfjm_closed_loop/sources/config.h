@@ -7,14 +7,14 @@
 #define casadi_int long long int
 
 #define MODEL_IDENTIFIER "sfjm_closed_loop"
-#define INSTANTIATION_TOKEN "{b7ec7dcb-e8f5-79ac-ffb5-1d489cd7cb80}"
+#define INSTANTIATION_TOKEN "{0de93a23-527d-9dd9-ecfc-52254abc7f90}"
 #define N_VR 87
-#define SZ_ARG 9
+#define SZ_ARG 11
 #define SZ_RES 4
 #define SZ_IW 0
 #define SZ_W 112
 #define INTERFACE_CS 1
-#define SUBSTEPS 0
+#define SUBSTEPS 1
 #define HAS_DIRECTIONAL 0
 #define FIXED_SOLVER_STEP 0.001
 

@@ -56,7 +56,9 @@ static Status model_initialize(ModelInstance *m) {
     return OK;
 }
 
+/* at a sample instant: u_k, y_k, r_k, w(t_k); between sample instants they are held (x, z are states) */
 static Status model_update(ModelInstance *m) {
+    if (m->tau != 0.0) return OK;
     m->arg[0] = &m->sample;
     m->arg[1] = &m->v[VR_theta_m];
     m->arg[2] = &m->v[VR_z_theta_m_hat];
@@ -100,6 +102,54 @@ static Status model_step(ModelInstance *m) {
             return Error;
         }
         m->v[VR_z_theta_m_hat + i] = z_next[i];
+    }
+    return OK;
+}
+
+/* a piece of a sample: when leaving t_k the controller's sample (u_k, z_k+1), then an RK4 piece of length h of
+   the plant with u_k held */
+static Status model_substep(ModelInstance *m, double h) {
+    double x_next[4], z_next[12];
+    int i;
+    if (check_plant(m) != OK || check_gains(m) != OK) return Error;
+    if (m->tau == 0.0) {
+        if (model_update(m) != OK) return Error;  /* the outputs of the sample instant */
+    m->arg[0] = &m->sample;
+    m->arg[1] = &m->v[VR_theta_m];
+    m->arg[2] = &m->v[VR_z_theta_m_hat];
+    m->arg[3] = &m->v[VR_u_f_in];
+    m->arg[4] = &m->v[VR_switch_u_f_1];
+    m->arg[5] = &m->v[VR_exact_switches];
+    m->arg[6] = &m->v[VR_a31];
+    m->arg[7] = &m->v[VR_u_f_2_sin];
+    m->arg[8] = &m->v[VR_beta1];
+    m->res[0] = &m->v[VR_u];
+    m->res[1] = z_next;
+    if (callCasadi(m, sfjm_fmu_cl_sample, "sfjm_fmu_cl_sample") != OK) return Error;
+        for (i = 0; i < 12; i++) {
+            if (!isfinite(z_next[i])) {
+                logError(m, "controller state %d is not finite at t = %g", i, m->time);
+                return Error;
+            }
+            m->v[VR_z_theta_m_hat + i] = z_next[i];
+        }
+    }
+    m->arg[0] = &m->sample;
+    m->arg[1] = &m->tau;
+    m->arg[2] = &h;
+    m->arg[3] = &m->v[VR_theta_m];
+    m->arg[4] = &m->v[VR_u];
+    m->arg[5] = &m->v[VR_u_f_in];
+    m->arg[6] = &m->v[VR_switch_u_f_1];
+    m->arg[7] = &m->v[VR_exact_switches];
+    m->arg[8] = &m->v[VR_a31];
+    m->arg[9] = &m->v[VR_u_f_2_sin];
+    m->arg[10] = &m->v[VR_beta1];
+    m->res[0] = x_next;
+    if (callCasadi(m, sfjm_fmu_cl_piece, "sfjm_fmu_cl_piece") != OK) return Error;
+    for (i = 0; i < 4; i++) {
+        if (!isfinite(x_next[i])) { logError(m, "plant state %d is not finite at t = %g", i, m->time); return Error; }
+        m->v[VR_theta_m + i] = x_next[i];
     }
     return OK;
 }

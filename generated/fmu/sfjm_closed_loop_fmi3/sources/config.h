@@ -7,14 +7,14 @@
 #define casadi_int long long int
 
 #define MODEL_IDENTIFIER "sfjm_closed_loop_fmi3"
-#define INSTANTIATION_TOKEN "{5daf2340-e07e-f949-7af5-bfb0a4f42057}"
+#define INSTANTIATION_TOKEN "{287ce61e-6f2c-a377-4f93-3db1d6a17bac}"
 #define N_VR 87
-#define SZ_ARG 9
+#define SZ_ARG 11
 #define SZ_RES 4
 #define SZ_IW 0
 #define SZ_W 112
 #define INTERFACE_CS 1
-#define SUBSTEPS 0
+#define SUBSTEPS 1
 #define HAS_DIRECTIONAL 0
 #define FIXED_SOLVER_STEP 0.001
 
