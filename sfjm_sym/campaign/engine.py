@@ -33,7 +33,6 @@ import platform
 import sys
 import time
 from collections.abc import Callable
-from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -366,24 +365,3 @@ def _combine(out: Path, spec: CampaignSpec) -> None:
         for f in files:
             w.write_table(pq.read_table(f, schema=schema(spec)))
     os.replace(tmp, out / "runs.parquet")
-
-
-def with_horizon(spec: CampaignSpec, t_end: float | None) -> CampaignSpec:
-    """``spec`` with another horizon (tests and benchmarks shorten the runs).
-
-    Parameters
-    ----------
-    spec : CampaignSpec
-        The campaign.
-    t_end : float or None
-        The horizon, s (None: unchanged).
-
-    Returns
-    -------
-    CampaignSpec
-        The changed spec (its hash changes with the data).
-    """
-    if t_end is None:
-        return spec
-    data = {**spec.data, "base": {**spec.data["base"], "t_end": float(t_end)}}
-    return replace(spec, scenario=replace(spec.scenario, t_end=float(t_end)), data=data)

@@ -211,6 +211,7 @@ class Kernel:
         )
         X = cs.vertcat(g.S, C, A)
         step = cs.Function("sfjm_campaign_step", [X, g.noise, tab], [cs.vertcat(g.S_next, C, A_next)])
+        self.step = step  #: one sample (SX), for the benchmarks
         self._nS, self._nC = g.S.numel(), C.numel()
         fold = step.fold(n + 1)  # samples 0..n, as the logged trajectory of simulate_sampled
         fun = fold.map("sfjm_campaign_runs", "serial", RUNS_PER_CALL, [2], [])

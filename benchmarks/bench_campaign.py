@@ -1,0 +1,157 @@
+"""Benchmark: robustness campaigns (issue 14): the compiled run, the engine's runs/s and parallel efficiency.
+
+Measured in one process, each against a baseline measured in the same run:
+
+* **kernel**: ms per 20-s, 1-kHz run of the implementable scheme (``sfjm_sym.campaign.kernel.Kernel``,
+  8 runs per call), against the single-run command (``sj.simulate(..., compiled=True)`` of a run's
+  replay files, what ``sfjm simulate`` does: scheme, graph, compiled C from the cache, the run) and
+  against the same sample stepped in Python (``numpy_eval.numpy_step`` of the kernel's SX sample, one
+  numpy call per instruction; timed on ``--numpy-steps`` samples and extrapolated to 20 s);
+* **engine**: steady runs/s of ``run_campaign`` (embedded LocalCluster) with 1 and 2 workers, from the
+  completion times of the batches after the first (so the cluster start and the kernels' build are
+  left out: reported apart), against the single-process ideal 1000 / (kernel ms per run); the
+  parallel efficiency is runs/s(W) / (W · ideal) and the task overhead 1 − runs/s(1) / ideal;
+* **10 000 runs**: the wall time of a 10 000-run campaign of the implementable scheme on the two
+  cores, extrapolated from the 2-worker measurement (start-up + runs / steady rate), or run for real
+  with ``--full``.
+
+Targets: kernel <= 5 ms per run, >= 400 runs/s on 2 cores, efficiency >= 0.9.  The machine may be
+shared: the numbers are meaningful as the ratios printed next to them.
+
+Run: ``python benchmarks/bench_campaign.py [--runs 96] [--full]``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from numpy_eval import numpy_step
+
+import sfjm_sym as sj
+from sfjm_sym.campaign.engine import run_campaign
+from sfjm_sym.campaign.kernel import RUNS_PER_CALL, Kernel
+from sfjm_sym.campaign.replay import export_run
+from sfjm_sym.campaign.sampling import draw_run
+from sfjm_sym.campaign.spec import load_spec, spec_from_dict
+
+
+def _spec(runs: int):
+    data = {**load_spec("robustness-classic").data, "schemes": ["implementable"], "runs": runs}
+    return spec_from_dict(data)
+
+
+def kernel_times(spec, repeat: int, numpy_steps: int) -> dict[str, float]:
+    t0 = time.perf_counter()
+    k = Kernel(spec, "implementable")
+    build = time.perf_counter() - t0
+    draws = [draw_run(spec, i) for i in range(2 * RUNS_PER_CALL)]
+    k.run(draws)
+    per_run = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        k.run(draws)
+        per_run.append((time.perf_counter() - t0) / len(draws))
+    inits = [k.initial(d) for d in draws[:RUNS_PER_CALL]]
+    X0 = np.stack([x for x, _ in inits], axis=1)
+    noise = np.concatenate([n for _, n in inits], axis=1)
+    call = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        k._fun(X0, noise, k._tab)
+        call.append((time.perf_counter() - t0) / RUNS_PER_CALL)
+    # the single-run command on the replay files of run 0
+    with tempfile.TemporaryDirectory() as d:
+        e = export_run(spec, 0, "implementable", Path(d), {})
+        sj.simulate(e["scenario"], spec.params, "implementable", plant=e["plant"], compiled=True)
+        t0 = time.perf_counter()
+        sj.simulate(e["scenario"], spec.params, "implementable", plant=e["plant"], compiled=True)
+        single = time.perf_counter() - t0
+    # the same sample stepped in Python (numpy calls), extrapolated
+    step = numpy_step(k.step)
+    x, nz = k.initial(draws[0])
+    tab = np.array(k._tab.full())
+    X = x.copy()
+    t0 = time.perf_counter()
+    for i in range(numpy_steps):
+        X = np.asarray(step(X, nz[:, i], tab[:, i])[0], dtype=float).ravel()
+    py = (time.perf_counter() - t0) / numpy_steps * (k.n + 1)
+    return {
+        "build_s": build,
+        "kernel_ms": 1e3 * statistics.median(per_run),
+        "call_ms": 1e3 * statistics.median(call),
+        "single_ms": 1e3 * single,
+        "python_ms": 1e3 * py,
+    }
+
+
+def engine_rate(spec, workers: int) -> dict[str, float]:
+    stamps: list[float] = []
+    batch = spec.runs // (4 * workers)
+    batch = max(RUNS_PER_CALL, RUNS_PER_CALL * (batch // RUNS_PER_CALL))
+    with tempfile.TemporaryDirectory() as d:
+        t0 = time.perf_counter()
+        info = run_campaign(
+            spec,
+            Path(d) / "c",
+            workers=workers,
+            batch_size=batch,
+            progress=False,
+            on_batch=lambda b: stamps.append(time.perf_counter()),
+        )
+        wall = time.perf_counter() - t0
+    # steady rate: the batches after the first one back from every worker
+    first = sorted(stamps)[workers - 1]
+    later = [s for s in stamps if s > first]
+    rate = len(later) * batch / (later[-1] - first) if len(later) >= 2 else info["runs_per_s"]
+    return {"wall_s": wall, "startup_s": first - t0, "runs_per_s": rate, "batch": batch}
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--runs", type=int, default=96, help="runs of the engine measurements")
+    ap.add_argument("--repeat", type=int, default=5)
+    ap.add_argument("--numpy-steps", type=int, default=300)
+    ap.add_argument("--full", action="store_true", help="run the 10 000-run campaign for real")
+    a = ap.parse_args()
+    spec = _spec(a.runs)
+    k = kernel_times(spec, a.repeat, a.numpy_steps)
+    print(f"kernel build (scheme, graph, C from the cache): {k['build_s']:.2f} s")
+    print(
+        f"kernel: {k['kernel_ms']:.2f} ms per 20-s run (compiled call alone {k['call_ms']:.2f} ms; target <= 5 ms); "
+        f"single-run command {k['single_ms']:.0f} ms ({k['single_ms'] / k['kernel_ms']:.0f}x); "
+        f"Python/numpy loop {k['python_ms']:.0f} ms ({k['python_ms'] / k['kernel_ms']:.0f}x)"
+    )
+    ideal = 1e3 / k["kernel_ms"]
+    e1 = engine_rate(spec, 1)
+    e2 = engine_rate(spec, 2)
+    eff1, eff2 = e1["runs_per_s"] / ideal, e2["runs_per_s"] / (2 * ideal)
+    print(f"single-process ideal: {ideal:.1f} runs/s")
+    for w, e, eff in ((1, e1, eff1), (2, e2, eff2)):
+        print(
+            f"engine {w} worker(s): {e['runs_per_s']:.1f} runs/s steady (batch {e['batch']}), efficiency {eff:.3f}; "
+            f"start-up (cluster + kernel build) {e['startup_s']:.1f} s, wall {e['wall_s']:.1f} s for {a.runs} runs"
+        )
+    print(f"task overhead (1 worker against the kernel alone): {100 * (1 - eff1):.1f} % (target < 5 %)")
+    print(f"targets: >= 400 runs/s on 2 cores (got {e2['runs_per_s']:.0f}), efficiency >= 0.9 (got {eff2:.2f})")
+    if a.full:
+        big = _spec(10_000)
+        with tempfile.TemporaryDirectory() as d:
+            t0 = time.perf_counter()
+            run_campaign(big, Path(d) / "c", workers=2, progress=True)
+            print(f"10 000-run campaign (implementable, 2 workers): {time.perf_counter() - t0:.0f} s wall")
+    else:
+        est = e2["startup_s"] + 10_000 / e2["runs_per_s"]
+        print(f"10 000-run campaign (implementable, 2 workers), extrapolated: {est:.0f} s wall")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
