@@ -174,6 +174,30 @@ def test_controller_gains_set_equal_rebuild_and_sampled_closed_loop(built, es, t
     assert np.max(np.abs(default["u"][:n] - ref.u)) > 1e-3  # the new gains change the run
 
 
+def test_u_max_is_a_parameter(built, es):
+    """u_max = 3 V set in the closed-loop FMU gives sampled_closed_loop of the registry built for 3 V (4 s, u at the
+    limit on many samples); u_max = -1 and eps = 0 are refused at initialisation with a message naming them."""
+    from fmpy.fmi1 import FMICallException
+    from helpers import Log, load_cs
+
+    es3 = embedded_set(u_max=3.0)
+    ref = sampled_closed_loop(es3.scenario, es3.params, es3.scheme, es3.dt, 4.0, ideal_sensor=True)
+    r = _closed_loop(built["sfjm_closed_loop"], 4.0, es.dt, {"u_max": 3.0})
+    n = len(ref.t)
+    d = max(np.max(np.abs(np.stack([r[s] for s in STATE_NAMES], 1)[:n] - ref.x)), np.max(np.abs(r["u"][:n] - ref.u)))
+    assert d <= 1e-12 and np.sum(np.abs(ref.u) == 3.0) > 10
+    for name, value, msg in (("u_max", -1.0, "u_max = -1 must be > 0"), ("eps", 0.0, "eps = 0 must be > 0")):
+        log = Log()
+        fmu, vr = load_cs(built["sfjm_controller"], log)
+        fmu.setReal([vr[name]], [value])
+        fmu.setupExperiment(startTime=0.0)
+        fmu.enterInitializationMode()
+        with pytest.raises(FMICallException):
+            fmu.exitInitializationMode()
+        assert msg in log.errors()[-1], log.errors()
+        fmu.freeInstance()
+
+
 def test_amplitudes_and_fault_inputs_of_the_closed_loop(built, es):
     """d_l_1_sin = 4 (Case 2: 5) and u_s_2_cos = 1.5 (2) scale those segments of the applied w, a fault input d_m_in
     adds to d_m; everything else stays the scenario's (exo_values)."""

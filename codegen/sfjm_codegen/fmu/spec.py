@@ -19,10 +19,9 @@ from xml.sax.saxutils import quoteattr
 
 import casadi as cs
 
-import sfjm_sym
 from sfjm_sym.core.errors import SfjmError
 
-__all__ = ["AUTHOR", "DISPLAY_UNITS", "LICENSE", "UNITS", "FmuSpec", "SpecError", "Var", "vr_macro"]
+__all__ = ["AUTHOR", "DISPLAY_UNITS", "LICENSE", "UNITS", "FmuSpec", "SpecError", "Var", "sfjm_version", "vr_macro"]
 
 FmiKind = Literal["fmi2-cs", "fmi2-me", "fmi3-cs", "fmi3-me"]
 
@@ -57,6 +56,28 @@ DISPLAY_UNITS: dict[str, tuple[str, float]] = {
     "rad/s": ("deg/s", 180.0 / math.pi),
     "rad/s2": ("deg/s2", 180.0 / math.pi),
 }
+
+
+def sfjm_version() -> str:
+    """The installed sfjm-sym version (``sfjm_sym.__version__``, read from the package metadata: importing
+    ``sfjm_sym`` itself here would close an import cycle through ``sfjm_sym.api``).
+
+    Returns
+    -------
+    str
+        For example ``"0.2.0"``; ``"unknown"`` in a source tree that is not installed.
+
+    Examples
+    --------
+    >>> sfjm_version().count(".") >= 1 or sfjm_version() == "unknown"
+    True
+    """
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version("sfjm-sym")
+    except PackageNotFoundError:  # pragma: no cover - source checkout without install
+        return "unknown"
 
 
 def vr_macro(name: str) -> str:
@@ -248,12 +269,12 @@ class FmuSpec:
         return out
 
     def _model_description(self, token: str) -> str:
-        tool = f"sfjm-sym {sfjm_sym.__version__} sfjm_codegen.fmu (CasADi {cs.CasadiMeta.version()})"
+        tool = f"sfjm-sym {sfjm_version()} sfjm_codegen.fmu (CasADi {cs.CasadiMeta.version()})"
         description = self.description + (f"; {self.timing}" if self.timing else "")
         common = (
             f'fmiVersion="{self.fmi_version}" modelName="{self.identifier}" '
             f"description={quoteattr(description)} author={quoteattr(AUTHOR)} "
-            f'version="{sfjm_sym.__version__}" license={quoteattr(LICENSE)} '
+            f'version="{sfjm_version()}" license={quoteattr(LICENSE)} '
             f"generationTool={quoteattr(tool)} "
             'variableNamingConvention="structured"'
         )
