@@ -1,8 +1,9 @@
 """The observer-based baselines (issue 13): ADRC, LQG and the observer-LQR ablation; lost-run status.
 
-Independent checks: the LESO's error poles and the chain's closed-loop poles by numpy eigenvalues, the
-Kalman gain from the Hamiltonian's stable subspace (not scipy's Riccati solver), the flat chain by hand,
-observer convergence on noise-free runs, every scheme on every built-in scenario, the CLI.
+Independent checks: ADRC's closed loop linearized by CasADi against its designed poles (numpy determinants),
+its ESO's decay by numpy eigenvalues, the chain's closed-loop poles, the Kalman gain from the Hamiltonian's
+stable subspace (not scipy's Riccati solver), the flat chain by hand, observer convergence on a noise-free
+run, every scheme on every built-in scenario, the CLI.
 """
 
 from __future__ import annotations
@@ -17,20 +18,15 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
+from sfjm_sym.control.tuning import tuning_for
 from sfjm_sym.core.errors import SfjmError
 from sfjm_sym.core.layout import X
 from sfjm_sym.model.params import preset
 from sfjm_sym.model.plant import default_model
 from sfjm_sym.scenarios.scenario import builtin_names, load_scenario
-from sfjm_sym.simulation.baselines import (
-    ADRC,
-    LQG,
-    baseline_knobs,
-    flat_chain,
-    lqg_model,
-)
+from sfjm_sym.simulation.baselines import LQG, baseline_knobs, flat_chain, lqg_model
 from sfjm_sym.simulation.schemes import SCHEMES, make_scheme, run_scheme
-from sfjm_sym.simulation.simulate import Trajectory, metrics
+from sfjm_sym.simulation.simulate import Trajectory, closed_loop, metrics
 
 NEW = ("adrc", "lqg", "observer-lqr")
 PRESETS = ("classic", "printed")
@@ -38,29 +34,45 @@ PRESETS = ("classic", "printed")
 
 # ------------------------------------------------------------------------------------------ design rules
 @pytest.mark.parametrize("pname", PRESETS)
-@pytest.mark.parametrize("omega_o", [5.0, 40.0, 200.0])
-def test_leso_error_poles_are_the_bandwidth_rule(pname, omega_o):
-    """Eigenvalues of A − L C by numpy: −ω_o (1, 1.2, 1.4, 1.6) for the chain, −ω_o (0.1, 0.12, 0.14) extended."""
-    a = ADRC(preset(pname), omega_o=omega_o, omega_c=3.0)
-    ev = np.sort(np.linalg.eigvals(a.error_matrix()).real)
-    want = np.sort(-omega_o * np.array([1.0, 1.2, 1.4, 1.6, 0.1, 0.12, 0.14]))
-    assert np.allclose(ev, want, rtol=1e-6, atol=0)
-    assert np.abs(np.linalg.eigvals(a.error_matrix()).imag).max() < 1e-6 * omega_o
+def test_adrc_eso_is_the_implementable_observer_at_its_bandwidth(pname):
+    """At the tuning's decay the ESO gain is the implementable scheme's L; at another ω_o every error pole of
+    A − L C lies left of −ω_o (numpy eigenvalues), the Riccati design's certified decay."""
+    p = preset(pname)
+    decay = tuning_for(p).observer_decay
+    same = make_scheme("adrc", p, knobs={"omega_o": decay, "omega_c": 5.0})
+    assert np.array_equal(same.L, make_scheme("implementable", p).L)
+    for omega_o in (0.01, 0.3, 2.0):
+        a = make_scheme("adrc", p, knobs={"omega_o": omega_o, "omega_c": 5.0})
+        assert np.linalg.eigvals(a.error_matrix()).real.max() < -omega_o
+    sigma = (1e-3, 1e-3, 1e-2, 1e-2)  # the rig's noise: the ESO is designed for it, as the implementable observer
+    noisy = make_scheme("adrc", p, noise=sigma, knobs={"omega_o": decay})
+    assert np.array_equal(noisy.L, make_scheme("implementable", p, noise=sigma).L)
+    assert not np.array_equal(noisy.L, same.L)
 
 
 @pytest.mark.parametrize("pname", PRESETS)
-def test_leso_bias_map_by_hand(pname):
-    """H = ∂T/∂x(0) [D_s D_N]: u_s shows as (−2, 0, 3 a41 + 2 c_g, a41/2), d_s as (0, 1, 0, −a41 − c_g)."""
+def test_adrc_separation_on_the_linearized_loop(pname):
+    """The closed loop (plant + ESO + law) linearized at 0 by CasADi has the characteristic polynomial
+    (s + ω_c)⁴ · det(sI − E), E the ESO's error dynamics (its own Jacobian, gravity included): the law
+    cancels the model's drift exactly, so the chain's poles are the design's and the ESO's are its own
+    (the first LESO, with the drift left to its lumped f̂, had poles at ζ = 0.1 on printed instead)."""
     p = preset(pname)
-    a41, c_g = p.a41, p.c_g
-    H = ADRC(p, omega_o=10.0, omega_c=1.0).chain_bias_map()
-    assert np.allclose(H[:, 0], [-2.0, 0.0, 3 * a41 + 2 * c_g, 0.5 * a41], rtol=1e-12, atol=1e-12)
-    assert np.allclose(H[:, 1], [0.0, 1.0, 0.0, -a41 - c_g], rtol=1e-12, atol=1e-12)
+    omega_c = 4.0
+    a = make_scheme("adrc", p, knobs={"omega_o": 0.2, "omega_c": omega_c})
+    cl = closed_loop(load_scenario("case1-corrected"), p, a)
+    X = cs.SX.sym("X", cl.X0.size)
+    A_cl = np.array(cs.Function("J", [X], [cs.jacobian(cl.rhs(0.0, X), X)])(np.zeros(cl.X0.size)).full())
+    z = cs.SX.sym("z", 8)
+    E = np.array(cs.Function("E", [z], [cs.jacobian(a.observer_rhs(0.0, z, cs.DM.zeros(4), 0.0), z)])(0).full())
+    assert np.all(np.linalg.eigvals(E).real < 0)
+    for s_ in (1.0 + 2.0j, -3.0 + 5.0j, 0.5j, 20.0):
+        ratio = np.linalg.det(s_ * np.eye(12) - A_cl) / ((s_ + omega_c) ** 4 * np.linalg.det(s_ * np.eye(8) - E))
+        assert abs(ratio - 1.0) < 1e-9, (s_, ratio)
 
 
 @pytest.mark.parametrize("omega_c", [2.0, 10.0, 35.0])
 def test_chain_closed_loop_poles_are_minus_omega_c(omega_c):
-    k = ADRC(preset("classic"), omega_o=50.0, omega_c=omega_c).controller_gains()
+    k = make_scheme("adrc", preset("classic"), knobs={"omega_c": omega_c}).controller_gains()
     closed = np.eye(4, k=1)
     closed[3, :] = -k  # ξ⁽⁴⁾ = v = −k·ξ on the nominal chain
     assert np.allclose(np.poly(closed), np.poly(np.full(4, -omega_c)), rtol=1e-9)
@@ -122,34 +134,6 @@ def test_noise_changes_the_kalman_gain_only():
 
 
 # --------------------------------------------------------------------------- observers converge (noise free)
-def test_leso_converges_on_the_nominal_chain():
-    """True chain ξ⁽⁴⁾ = b0 u + f with f constant, measured through y = T⁻¹(ξ) + D β with constant sensor biases
-    β = (u_s, d_s): the LESO's error (chain, f and β) vanishes."""
-    p = preset("classic")
-    a = ADRC(p, omega_o=60.0, omega_c=5.0)
-    f_true, beta = 40.0, np.array([0.3, -0.5])
-    D = np.array([[1.0, 0.0], [-2.0, 0.0], [0.5, 0.0], [0.0, 1.0]])  # D_s, D_N of the model
-    xs, zs, us = cs.SX.sym("xi", 4), cs.SX.sym("z", 7), cs.SX.sym("u")
-    y = cs.vertcat(
-        xs[0] + (xs[2] + p.c_g * cs.sin(xs[0])) / p.a41,
-        xs[0],
-        xs[1] + (xs[3] + p.c_g * cs.cos(xs[0]) * xs[1]) / p.a41,
-        xs[1],
-    ) + cs.DM(D @ beta)  # the inverse of T on the nominal plant, plus the output biases
-    rhs = cs.Function(
-        "r", [xs, zs, us], [cs.vertcat(xs[1], xs[2], xs[3], a.b0 * us + f_true, a.observer_rhs(zs, y, us))]
-    )
-
-    def f(t, s):
-        return np.array(rhs(s[:4], s[4:], 0.01 * math.sin(t)).full()).ravel()
-
-    s0 = np.concatenate([[0.1, 0.0, 0.5, -1.0], [0.0, 0.3, 0.0, 0.0, 0.0, 0.0, 0.0]])
-    sol = solve_ivp(f, (0, 4.0), s0, rtol=1e-10, atol=1e-10, method="LSODA")
-    err = sol.y[4:, -1] - np.concatenate([sol.y[:4, -1], [f_true], beta])
-    err0 = sol.y[4:, 0] - np.concatenate([sol.y[:4, 0], [f_true], beta])
-    assert np.abs(err).max() < 1e-6 * np.abs(err0).max()
-
-
 def test_kalman_converges_on_a_noise_free_run():
     """Nominal plant (with gravity) and a constant matched disturbance d_m: x̂ → x and d̂ → d_m."""
     p = preset("classic")
@@ -185,6 +169,8 @@ def test_knobs_override_and_bad_options():
     assert s.omega_c == 7.0 and s.omega_o == baseline_knobs("adrc", preset("classic"))["omega_o"]
     with pytest.raises(SfjmError, match="--tuning applies to the schemes"):
         make_scheme("lqg", preset("classic"), tuning=object())
+    with pytest.raises(SfjmError, match="--gains applies to the schemes"):
+        make_scheme("adrc", preset("classic"), gains="g.json")
     with pytest.raises(SfjmError, match="adrc knob omega_o"):
         make_scheme("adrc", preset("classic"), knobs={"omega_o": -1.0})
 
@@ -200,13 +186,9 @@ def test_observer_lqr_uses_the_implementable_observer():
     assert m["estimation_rms"]["u_s"] < 0.2  # the sensor fault is estimated, as in the implementable scheme
 
 
-#: runs the tuned ADRC loses (docs/baselines.md, "Lost runs"): on the printed joint (a41 = 1.95) its LESO's
-#: bias states cannot tell u_s, d_s from the link disturbance d_l and the d_s ramp, and θ_m leaves the workspace
-LOST = {
-    ("adrc", "printed", "case2-consistent"),
-    ("adrc", "printed", "case2-printed"),
-    ("adrc", "printed", "case2-realistic"),
-}
+#: runs a new baseline loses (docs/baselines.md, "Lost runs"): none since ADRC's model-based ESO (the first,
+#: model-free LESO lost printed case2-consistent, case2-printed and case2-realistic)
+LOST: set[tuple[str, str, str]] = set()
 
 
 def _check_run(name, pname, scen):
@@ -271,7 +253,7 @@ def test_cli_simulate_json_has_status(scheme, pname):
     assert r.returncode == 0, r.stderr
     m = json.loads(r.stdout)["metrics"]
     assert m["status"] in ("ok", "lost")
-    # the conventional SMC loses the arm on Case 2 (RMS 25 rad): a real lost run; so does printed's ADRC
+    # the conventional SMC loses the arm on Case 2 (RMS 25 rad): a real lost run
     if scheme == "smc" or (scheme, pname, "case2-consistent") in LOST:
         assert m["status"] == "lost" and "left the workspace" in m["status_reason"]
     else:

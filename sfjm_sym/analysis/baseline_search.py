@@ -72,15 +72,16 @@ def estimator_speed(scheme: str, params: Params, knobs: Mapping[str, float]) -> 
     Examples
     --------
     >>> from sfjm_sym.model.params import preset
-    >>> estimator_speed("adrc", preset("classic"), {"omega_o": 80.0, "omega_c": 10.0})  # 1.6 ω_o
-    128.0
+    >>> p = preset("classic")
+    >>> estimator_speed("adrc", p, {"omega_o": 0.05, "omega_c": 10.0}) == estimator_speed("implementable", p, {})
+    True
     """
     from sfjm_sym.observers.implementable import impl_matrices
     from sfjm_sym.simulation.baselines import lqg_model
     from sfjm_sym.simulation.schemes import make_scheme
 
     if scheme == "adrc":
-        return float(np.abs(make_scheme("adrc", params, knobs=dict(knobs)).design_poles()).max())
+        return float(np.abs(np.linalg.eigvals(make_scheme("adrc", params, knobs=dict(knobs)).error_matrix())).max())
     if scheme == "lqg":
         A, C = lqg_model(params)
         M = A - make_scheme("lqg", params, knobs=dict(knobs)).kalman() @ C

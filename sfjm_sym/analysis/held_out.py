@@ -20,7 +20,15 @@ from sfjm_sym.core.validation import finite_number
 from sfjm_sym.model.params import preset
 from sfjm_sym.scenarios.scenario import Scenario, ScenarioError, load_scenario
 
-__all__ = ["HELD_OUT_FREQUENCIES", "TIE", "case1_at", "held_out_runs", "held_out_verdicts", "write_held_out"]
+__all__ = [
+    "HELD_OUT_FREQUENCIES",
+    "HELD_OUT_SCHEMES",
+    "TIE",
+    "case1_at",
+    "held_out_runs",
+    "held_out_verdicts",
+    "write_held_out",
+]
 
 #: reference frequencies [rad/s]; 0.5π is the paper's (in-sample), the others are held out
 HELD_OUT_FREQUENCIES = (0.4 * math.pi, 0.5 * math.pi, 0.7 * math.pi)
@@ -59,9 +67,13 @@ def case1_at(omega: float) -> Scenario:
     )
 
 
+#: every scheme compared at the held-out frequencies: the implementable scheme and every baseline
+HELD_OUT_SCHEMES = ("implementable", "lqr", "smc", "observer-lqr", "lqg", "adrc")
+
+
 def held_out_runs(
     presets: Sequence[str] = ("printed", "classic"),
-    schemes: Sequence[str] = ("implementable", "lqr", "smc"),
+    schemes: Sequence[str] = HELD_OUT_SCHEMES,
     frequencies: Sequence[float] = HELD_OUT_FREQUENCIES,
     *,
     compiled: bool = True,
@@ -70,7 +82,8 @@ def held_out_runs(
     """RMS θ_m, θ_l of each scheme on :func:`case1_at` each frequency, for each preset (one row per run).
 
     A run that diverges (:class:`~sfjm_sym.simulation.simulate.SimulationError`) is a result, not an abort: its row has
-    ``status = "diverged"``, the error, and NaN RMS.
+    ``status = "diverged"``, the error, and NaN RMS; a run that leaves the workspace has ``status = "lost"`` and
+    its reason (and its RMS, which the verdicts do not use).
     """
     from sfjm_sym.simulation.schemes import run_scheme
     from sfjm_sym.simulation.simulate import SimulationError, metrics
@@ -89,14 +102,15 @@ def held_out_runs(
                     line = f"held-out {sc.name}/{scheme}/{pname}: diverged"
                 else:
                     row |= {
-                        "status": "ok",
+                        "status": m["status"],
                         "theta_m_rms": m["theta_m_rms"],
                         "theta_l_rms": m["theta_l_rms"],
-                        "error": "",
+                        "error": m["status_reason"] or "",
                     }
                     line = (
                         f"held-out {sc.name}/{scheme}/{pname}: theta_m / theta_l RMS "
                         f"{m['theta_m_rms']:.3g} / {m['theta_l_rms']:.3g} rad"
+                        + ("" if m["status"] == "ok" else f" ({m['status']})")
                     )
                 rows.append(row)
                 if progress is not None:
@@ -158,18 +172,25 @@ def write_held_out(rows: Sequence[dict[str, Any]], out: Path) -> list[Path]:
     schemes = list(dict.fromkeys(r["scheme"] for r in rows))
     plt = _plt()
     fig, axes = plt.subplots(
-        2, len(presets), figsize=(4.5 * len(presets), 6), sharex=True, squeeze=False, constrained_layout=True
+        2, len(presets), figsize=(4.5 * len(presets) + 2.0, 6), sharex=True, squeeze=False, constrained_layout=True
     )
     for i, pname in enumerate(presets):
         for j, angle in enumerate(ANGLES):
             ax = axes[j, i]
             for scheme in schemes:
-                pts = [(r["omega"] / math.pi, r[angle]) for r in rows if r["preset"] == pname and r["scheme"] == scheme]
+                pts = [
+                    (r["omega"] / math.pi, r[angle] if r["status"] == "ok" else math.nan)
+                    for r in rows
+                    if r["preset"] == pname and r["scheme"] == scheme
+                ]
                 ax.plot(*zip(*pts), marker="o", label=scheme)
             ax.axvline(0.5, color="0.7", lw=0.8)  # the frequency the tuning saw
-            ax.set_title(f"{pname}: {angle.replace('_rms', '')} RMS [rad]")
-            ax.set_xlabel("reference frequency / π [rad/s]")
-            ax.legend()
+            sym = {"theta_m_rms": "θ_m", "theta_l_rms": "θ_l"}[angle]
+            ax.set_title(f"Case 1 (corrected) at ω, {pname}: {sym} RMS", fontsize=9)
+            ax.set_ylabel(f"{sym} RMS error [rad]")
+            ax.set_xlabel("reference frequency ω / π [rad/s]")
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="outside right upper", fontsize=8)  # outside the axes: it covers no curve
     fig.savefig(out / "held_out.png", dpi=120)
     plt.close(fig)
     return [out / "held_out.csv", out / "held_out.png"]

@@ -16,7 +16,7 @@ from typing import Any
 
 import numpy as np
 
-from sfjm_sym.analysis.held_out import HELD_OUT_FREQUENCIES
+from sfjm_sym.analysis.held_out import HELD_OUT_FREQUENCIES, HELD_OUT_SCHEMES
 from sfjm_sym.core.errors import SfjmError
 from sfjm_sym.core.jsonutil import to_jsonable
 from sfjm_sym.model.params import PRESETS, preset
@@ -39,7 +39,6 @@ BASELINES = ("lqr", "smc", "observer-lqr", "lqg", "adrc")
 TIE_REL = 1e-3
 PRESET_ORDER = ("printed", "classic")
 BEST_WEIGHTS = (0.25, 0.5, 0.75)  #: weights on θ_m of the non-causal optimum reported for Case 1 (E17)
-HELD_OUT_SCHEMES = ("implementable", "lqr", "smc")  #: schemes of the held-out frequency check
 
 
 @dataclass
@@ -230,8 +229,7 @@ def _simulate(out: Path, progress: _Progress, schemes: tuple[str, ...], compiled
 
                     rows[key]["e17_bound_10_20s"] = inconsistency_bound(tr, params, (10.0, 20.0))
                 tr.to_csv(sim_dir / f"{scen}_{sname}_{pname}.csv")
-                if m["status"] == "ok":  # the figures are scaled to the runs that stay in the workspace
-                    trajs.append(tr)
+                trajs.append(tr)  # a lost run is drawn clipped to the bounded runs' range, labelled with its time
                 progress.step(f"simulate {key}: theta_l RMS {m['theta_l_rms']:.3g} rad")
             if case_number(scen) == 1:
                 from sfjm_sym.analysis.best_possible import best_possible

@@ -17,10 +17,11 @@ from typing import Any
 import numpy as np
 
 from sfjm_sym.control.tuning import Tuning, noise_weights, tuning_for
-from sfjm_sym.core.errors import SfjmError
+from sfjm_sym.core.errors import ParameterError, SfjmError
+from sfjm_sym.core.validation import finite_number
 from sfjm_sym.model.params import Params
 from sfjm_sym.observers.paper import PaperObserverGains
-from sfjm_sym.simulation.baselines import ADRC, LQG, ConventionalSMC, LQRIntegral, ObserverLQR
+from sfjm_sym.simulation.baselines import ADRC, LQG, ConventionalSMC, LQRIntegral, ObserverLQR, baseline_knobs
 from sfjm_sym.simulation.observer_schemes import ImplementableScheme, PaperScheme
 from sfjm_sym.simulation.simulate import Trajectory, closed_loop, simulate
 from sfjm_sym.synthesis.gains import parse_gains, read_gains
@@ -32,11 +33,12 @@ __all__ = ["SCHEMES", "make_scheme", "run_scheme"]
 
 def _no_gains_or_tuning(name: str, gains: Any, tuning: Any) -> None:
     """A baseline has no gains file and no tuning: either is an error, not ignored."""
-    for opt, val in (("--gains", gains), ("--tuning", tuning)):
+    for opt, val, schemes in (
+        ("--gains", gains, "'implementable', 'paper' and 'observer-lqr'"),
+        ("--tuning", tuning, "'implementable', 'paper', 'observer-lqr' and 'adrc'"),
+    ):
         if val is not None:
-            raise SfjmError(
-                f"{opt} applies to the schemes 'implementable', 'paper' and 'observer-lqr', not the baseline {name!r}"
-            )
+            raise SfjmError(f"{opt} applies to the schemes {schemes}, not the baseline {name!r}")
 
 
 def _baseline(name: str, cls: Callable[..., Any], *, noise_aware: bool = False) -> Callable[..., Any]:
@@ -79,12 +81,42 @@ def _observer_lqr(
     return ObserverLQR(params, L=L, u_max=u_max, noise=noise_t, **kw)
 
 
-@lru_cache(maxsize=32)
-def _designed_observer_gain(params: Params, tuning: Tuning | None, noise: tuple[float, ...] | None) -> np.ndarray:
-    """L of :func:`_implementable` without a gains file (cached: a search builds the scheme once per evaluation)."""
-    L = _implementable(params, None, tuning, None, noise).L
+def _adrc(
+    params: Params,
+    gains: Any = None,
+    tuning: Tuning | None = None,
+    u_max: float | None = None,
+    noise: tuple[float, ...] | None = None,
+    knobs: Mapping[str, float] | None = None,
+) -> ADRC:
+    """``adrc``: its ESO is the implementable observer designed at the decay rate ``omega_o`` (the tuning's weights
+    and, with ``noise``, the noise model); no gains file (the ESO's bandwidth is a knob of its own)."""
+    _no_gains_or_tuning("adrc", gains, None)
+    kw: dict[str, Any] = dict(knobs or {})
+    omega_o = kw.get("omega_o", baseline_knobs("adrc", params)["omega_o"])
+    omega_o = finite_number(omega_o, "adrc knob omega_o", positive=True, error=ParameterError)
+    noise_t = None if noise is None else tuple(float(v) for v in noise)
+    L = _designed_observer_gain(params, tuning, noise_t, omega_o)
+    return ADRC(params, L=L, u_max=u_max, noise=noise_t, **kw)
+
+
+@lru_cache(maxsize=64)
+def _designed_observer_gain(
+    params: Params, tuning: Tuning | None, noise: tuple[float, ...] | None, decay: float | None = None
+) -> np.ndarray:
+    """L of :func:`_implementable` without a gains file, at the tuning's decay or ``decay`` (cached: a search
+    builds the scheme once per evaluation)."""
+    tn = tuning or tuning_for(params)
+    L = _observer_gain(params, tn, noise, tn.observer_decay if decay is None else decay)
     L.setflags(write=False)
     return L
+
+
+def _observer_gain(params: Params, tn: Tuning, noise: tuple[float, ...] | None, decay: float) -> np.ndarray:
+    """The implementable observer's L designed at ``decay`` with the tuning's weights (and, with the sensor noise σ
+    ``noise``, the measurement weights :func:`~sfjm_sym.control.tuning.noise_weights`)."""
+    r = None if noise is None or not any(noise) else noise_weights(noise, tn.observer_noise_scale)
+    return design_implementable(params, decay, weights=tn.observer_weights, noise_weights=r).L
 
 
 def _read_gains(gains: str | Mapping[str, Any], scheme: str, params: Params) -> dict[str, Any]:
@@ -124,8 +156,7 @@ def _implementable(
     if gains is not None:
         L = np.asarray(_read_gains(gains, "implementable", params)["gains"]["L"], dtype=float)
     else:
-        r = None if noise is None or not any(noise) else noise_weights(noise, tn.observer_noise_scale)
-        L = design_implementable(params, tn.observer_decay, weights=tn.observer_weights, noise_weights=r).L
+        L = _observer_gain(params, tn, noise, tn.observer_decay)
     return ImplementableScheme(params, L, tn.controller)
 
 
@@ -168,7 +199,7 @@ _FACTORIES: dict[str, Callable[..., Any]] = {
     "smc": _baseline("smc", ConventionalSMC),
     "implementable": _implementable,
     "paper": _paper,
-    "adrc": _baseline("adrc", ADRC, noise_aware=True),
+    "adrc": _adrc,
     "lqg": _baseline("lqg", LQG, noise_aware=True),
     "observer-lqr": _observer_lqr,
 }
@@ -200,13 +231,13 @@ def make_scheme(name: str, params: Params, **kw: Any) -> Any:
     params : Params
         The plant parameters the scheme is built for.
     **kw
-        ``gains`` (path of a gains file, or its payload) and ``tuning`` (a
-        :class:`~sfjm_sym.control.tuning.Tuning`), for ``implementable``, ``paper`` and ``observer-lqr``
-        (whose observer is the implementable one) only;
+        ``gains`` (path of a gains file, or its payload), for ``implementable``, ``paper`` and ``observer-lqr``
+        (whose observer is the implementable one) only; ``tuning`` (a :class:`~sfjm_sym.control.tuning.Tuning`),
+        for those and ``adrc`` (whose ESO is the implementable observer designed at its own bandwidth);
         ``u_max``: the actuator limit the scheme clips its command to (with anti-windup), any scheme;
-        ``noise``: the sensor noise σ (4 values) the implementable observer (also that of ``observer-lqr``)
-        and the Kalman filter of ``lqg`` are designed for (the paper scheme's design, ``lqr``, ``smc`` and
-        ``adrc`` take no noise model: their gains stay);
+        ``noise``: the sensor noise σ (4 values) the implementable observer (also that of ``observer-lqr`` and
+        ``adrc``) and the Kalman filter of ``lqg`` are designed for (the paper scheme's design, ``lqr`` and
+        ``smc`` take no noise model: their gains stay);
         ``knobs``: for ``adrc``, ``lqg``, ``observer-lqr``, knob name → value instead of the defaults of
         :data:`~sfjm_sym.simulation.baselines.BASELINE_KNOBS` (docs/baselines.md).
 

@@ -38,6 +38,7 @@ __all__ = [
     "simulate_reference",
     "steps_of",
     "truths",
+    "workspace_exit",
 ]
 
 
@@ -315,15 +316,42 @@ def metrics(traj: Trajectory, workspace: float = 2 * np.pi) -> dict[str, Any]:
             est[n[:-4]] = float(np.sqrt(np.mean((d[n] - d[n[:-4]]) ** 2)))
     out["estimation_rms"] = est
     out["status"], out["status_reason"] = "ok", None
-    exits = [
-        (int(np.argmax(np.abs(d[n]) > workspace)), n)
-        for n in ("theta_m", "theta_l")
-        if np.any(np.abs(d[n]) > workspace)
-    ]
-    if exits:
-        k, n = min(exits)
+    exit_ = workspace_exit(traj, workspace)
+    if exit_ is not None:
+        k, n = exit_
         out["status"] = "lost"
         out["status_reason"] = (
             f"{n} left the workspace |theta| <= {workspace:.4g} rad at t = {traj.t[k]:.4g} s ({n} = {d[n][k]:.4g} rad)"
         )
     return out
+
+
+def workspace_exit(traj: Trajectory, workspace: float = 2 * np.pi) -> tuple[int, str] | None:
+    """(sample index, angle) of the first sample where |θ_m| or |θ_l| exceeds ``workspace``; None if never.
+
+    Parameters
+    ----------
+    traj : Trajectory
+        A run.
+    workspace : float
+        Largest |angle| (rad).
+
+    Returns
+    -------
+    (int, str) or None
+        The first index k with |θ(t_k)| > ``workspace`` and the angle's name (θ_m first on a tie).
+
+    Examples
+    --------
+    >>> t = np.linspace(0.0, 1.0, 11)
+    >>> d = {"theta_m": np.zeros(11), "theta_l": 10.0 * t}
+    >>> workspace_exit(Trajectory(t, d, "s", "c", "p"))
+    (7, 'theta_l')
+    """
+    d = traj.data
+    exits = [
+        (int(np.argmax(np.abs(d[n]) > workspace)), n)
+        for n in ("theta_m", "theta_l")
+        if np.any(np.abs(d[n]) > workspace)
+    ]
+    return min(exits) if exits else None

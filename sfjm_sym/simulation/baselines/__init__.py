@@ -4,8 +4,8 @@ observer-based ones an expert would try first (docs/baselines.md).
 * :class:`LQRIntegral`, :class:`ConventionalSMC`: no observer; both see the sensor fault u_s and output
   disturbance d_s in y, which is what the paper's scheme is meant to beat (Sec. IV compares with [5],
   [18], [24]);
-* :class:`ADRC`: linear active disturbance rejection control of the link (LESO + PD-type law on the
-  link's chain, bandwidths ω_o, ω_c);
+* :class:`ADRC`: linear active disturbance rejection control of the link (a model-based extended-state
+  observer + the link chain's law with the total disturbance cancelled, bandwidths ω_o, ω_c);
 * :class:`LQG`: the LQR-I on a steady-state Kalman filter with a matched disturbance state;
 * :class:`ObserverLQR` (ablation): the implementable scheme's observer feeding an LQR-I instead of the
   sliding mode.
@@ -14,18 +14,10 @@ The knobs of the last three come from :func:`sfjm_sym.analysis.baseline_search.s
 search's budget and objective), stored per preset in :data:`BASELINE_KNOBS`.
 
 One module a baseline (``lqr_integral``, ``smc``, ``adrc``, ``lqg``, ``observer_lqr``), the shared pieces
-once (``common``, ``estimator_lqri``, ``knobs``); everything is re-exported here.
+once (``common``, ``estimator_lqri``, ``model_eso``, ``knobs``); everything is re-exported here.
 """
 
-from sfjm_sym.simulation.baselines.adrc import (
-    ADRC,
-    LESO_CHAIN_POLES,
-    LESO_EXTENDED_POLES,
-    FlatChain,
-    flat_chain,
-    leso_bias_design,
-    sensor_directions,
-)
+from sfjm_sym.simulation.baselines.adrc import ADRC, FlatChain, flat_chain
 from sfjm_sym.simulation.baselines.common import (
     binomial_gains,
     clip_input,
@@ -44,8 +36,6 @@ from sfjm_sym.simulation.baselines.smc import ConventionalSMC
 __all__ = [
     "ADRC",
     "BASELINE_KNOBS",
-    "LESO_CHAIN_POLES",
-    "LESO_EXTENDED_POLES",
     "LQG",
     "SPEED_WEIGHT",
     "ConventionalSMC",
@@ -58,9 +48,7 @@ __all__ = [
     "conditional_integration",
     "flat_chain",
     "kalman_gain",
-    "leso_bias_design",
     "linearized_plant",
     "lqg_model",
     "lqri_gain",
-    "sensor_directions",
 ]

@@ -1,29 +1,22 @@
-"""Linear ADRC of the link: an extended-state observer on the link's chain with output-bias states and a PD-type law
-in the bandwidth parameterization (:class:`ADRC`, scheme ``adrc``; docs/baselines.md)."""
+"""Linear ADRC of the link: a model-based extended-state observer and the link chain's law in the bandwidth
+parameterization (:class:`ADRC`, scheme ``adrc``; docs/baselines.md)."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any, cast
+from typing import ClassVar, cast
 
 import casadi as cs
 import numpy as np
 
 from sfjm_sym.model.params import Params
-from sfjm_sym.model.plant import SFJMModel, default_model
+from sfjm_sym.model.plant import default_model
 from sfjm_sym.simulation.baselines.common import MeasuredStart, binomial_gains, clip_input
 from sfjm_sym.simulation.baselines.knobs import fill_knobs
+from sfjm_sym.simulation.baselines.model_eso import ESO_ESTIMATES, ModelESO
 from sfjm_sym.simulation.simulate import SchemeTerms
 
-__all__ = [
-    "ADRC",
-    "LESO_CHAIN_POLES",
-    "LESO_EXTENDED_POLES",
-    "FlatChain",
-    "flat_chain",
-    "leso_bias_design",
-    "sensor_directions",
-]
+__all__ = ["ADRC", "FlatChain", "flat_chain"]
 
 
 @dataclass(frozen=True)
@@ -73,162 +66,66 @@ def flat_chain(params: Params) -> FlatChain:
     return FlatChain(fn, float(b0))
 
 
-def sensor_directions(model: SFJMModel | None = None) -> np.ndarray:
-    """[D_s D_N] (4×2): the output directions of the sensor fault u_s and the output disturbance d_s.
-
-    Parameters
-    ----------
-    model : SFJMModel, optional
-        The plant model (default: :func:`default_model`).
-
-    Returns
-    -------
-    ndarray (4, 2)
-        ∂y/∂(u_s, d_s) of eq (3).
-
-    Examples
-    --------
-    >>> sensor_directions().tolist()
-    [[1.0, 0.0], [-2.0, 0.0], [0.5, 0.0], [0.0, 1.0]]
-    """
-    m = default_model() if model is None else model
-    D = cs.jacobian(m.y, cs.vertcat(m.exo("u_s"), m.exo("d_s")))
-    return np.array(cs.evalf(D).full(), dtype=float)
-
-
-#: the LESO's chain poles and extended-state poles, in units of −ω_o (:func:`leso_bias_design`)
-LESO_CHAIN_POLES: tuple[float, ...] = (1.0, 1.2, 1.4, 1.6)
-LESO_EXTENDED_POLES: tuple[float, ...] = (0.1, 0.12, 0.14)
-
-
-def leso_bias_design(omega_o: float, H: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """(A, C, L, poles) of the bias-extended LESO of :class:`ADRC`: state [ξ (4); f; u_s; d_s].
-
-    A: the chain's integrators ξ̇ = (ξ₂, ξ₃, ξ₄, f) with constant f, u_s, d_s (input b₀ e₄ apart); C = [I₄ 0 H]
-    (H = ∂T/∂x(0) D: the biases seen on the measured chain).  The poles are placed by a fixed rule,
-    −ω_o · (:data:`LESO_CHAIN_POLES`, :data:`LESO_EXTENDED_POLES`): the chain's four at the LESO's bandwidth
-    (spread by 20 % steps: with 4 outputs repeated poles make the placement ill-conditioned), the three
-    extended states (total disturbance, u_s, d_s) a decade slower, so that the step of a sensor fault is
-    not taken into f̂ and the biases are not taken from the chain's fast transients; L by
-    :func:`scipy.signal.place_poles` (KNV0) on the dual.
-
-    Parameters
-    ----------
-    omega_o : float
-        Observer bandwidth, rad/s.
-    H : ndarray (4, 2)
-        The biases' directions on the measured chain.
-
-    Returns
-    -------
-    A : ndarray (7, 7)
-    C : ndarray (4, 7)
-    L : ndarray (7, 4)
-    poles : ndarray (7,)
-
-    Examples
-    --------
-    >>> from sfjm_sym.model.params import preset
-    >>> A, C, L, poles = leso_bias_design(10.0, ADRC(preset("classic")).chain_bias_map())
-    >>> np.allclose(np.sort(np.linalg.eigvals(A - L @ C).real), np.sort(poles), atol=1e-4)
-    True
-    """
-    from scipy.signal import place_poles
-
-    A = np.zeros((7, 7))
-    A[:4, 1:5] = np.eye(4)
-    C = np.hstack([np.eye(4), np.zeros((4, 1)), np.asarray(H, dtype=float)])
-    poles = -omega_o * np.concatenate([LESO_CHAIN_POLES, LESO_EXTENDED_POLES])
-    L = place_poles(A.T, C.T, poles, method="KNV0").gain_matrix.T
-    return A, C, np.asarray(L, dtype=float), poles
-
-
 @dataclass
-class ADRC(MeasuredStart):
-    """Linear ADRC of the link: a LESO on the link's chain with output-bias extended states + a PD-type law.
+class ADRC(ModelESO, MeasuredStart):
+    """Linear ADRC of the link: a model-based extended-state observer (ESO) + the link chain's law.
 
-    The nominal chain is ξ⁽⁴⁾ = b₀ u + f (ξ = T(x) of :func:`flat_chain`), f the total disturbance
-    (everything but b₀ u: the flexible joint's own dynamics, gravity, faults, disturbances).  Every state
-    is measured, but the sensor fault u_s and the output disturbance d_s enter y = x + D β (β = (u_s, d_s),
-    D = :func:`sensor_directions`), so the LESO's measurement model carries them as extended states
-    (state ẑ = [ξ̂ (4); f̂; β̂ (2)])::
+    The nominal chain is ξ⁽⁴⁾ = f₀(x) + b₀ u (ξ = T(x) of :func:`flat_chain`).  The ESO is the
+    implementable observer (:class:`~sfjm_sym.simulation.baselines.model_eso.ModelESO`) with gain ``L``,
+    designed by the factory at the ESO bandwidth ``omega_o``: the Riccati design of
+    :func:`~sfjm_sym.synthesis.implementable.design_implementable` with decay rate ω_o (every error pole
+    left of −ω_o), the tuning's weights and, with ``noise``, its noise model.  It estimates the state,
+    the matched total disturbance v (Remark 3), the link disturbance d_l and the sensor biases u_s, d_s.
+    With ẋ = f(x, u) + e₃ v + e₄ d_l the chain obeys ξ̇₄ = f₀(x) + b₀ u + ∂T₄/∂x (e₃ v + e₄ d_l) and
+    θ̈_l = ξ₃ + d_l.  Law: the known drift and the estimated total disturbance are cancelled, the
+    unmatched d_l is compensated by shifting the chain's target (ξ₃ → ξ_r3 − d̂_l, the GESO rule for
+    mismatched disturbances), and the chain's error gets the bandwidth gains (all four closed-loop poles
+    of the nominal chain at −ω_c)::
 
-        dẑ/dt = A ẑ + B b₀ u + L (T(y − D β̂) − ẑ[:4]),   L = :func:`leso_bias_design`
+        u = (ξ̇_r4 + Σ_j k_j (ξ_r,j − ξ̂_j − δ_j3 d̂_l) − f₀(x̂) − ∂T₄/∂x(x̂) (e₃ v̂ + e₄ d̂_l)) / b₀,
+        ξ̂ = T(x̂),  ξ_r = T(x_r),  ξ̇_r4 = ∂T₄/∂x(x_r) ẋ_r,  k_j = C(4, j−1) ω_c⁵⁻ʲ
 
-    Law (all four poles of the nominal chain at −ω_c), references through the same chain:
-    ξ_r = T(x_r), ξ̇_r4 = ∂T₄/∂x(x_r) ẋ_r, ::
-
-        u = (ξ̇_r4 + Σ_j k_j (ξ_r,j − ξ̂_j) − f̂) / b₀,   k_j = C(4, j−1) ω_c⁵⁻ʲ
-
-    ``omega_o``, ``omega_c`` (rad/s): None takes :data:`BASELINE_KNOBS`.  With ``u_max`` the command is
-    clipped and the LESO gets the applied u (the LESO is the only integrator: no windup).  ``noise`` is
-    accepted and not used (the bandwidth design has no noise model).  ẑ(0) = [T(y(0)); f₀(y(0)); 0; 0].
+    ``omega_o``, ``omega_c`` (rad/s): None takes :data:`~sfjm_sym.simulation.baselines.knobs.BASELINE_KNOBS`.
+    With ``u_max`` the command is clipped and the ESO gets the applied u (no integrator outside the ESO: no
+    windup).  ẑ(0) = [y(0); 0; 0; 0; 0].
     """
 
     params: Params
+    L: np.ndarray | None = None
     omega_o: float | None = None
     omega_c: float | None = None
     name: str = "adrc"
-    nz: int = 7
+    nz: int = 8
     u_max: float | None = None
     noise: tuple[float, ...] | None = None
+    estimate_names: ClassVar[tuple[str, ...]] = ESO_ESTIMATES
 
     def __post_init__(self) -> None:
         fill_knobs(self, "adrc")
+        self._init_observer("ADRC")
         self._chain = flat_chain(self.params)
-        self._D = sensor_directions()
 
     @property
     def b0(self) -> float:
         """The nominal input gain b₀ = a41 b of the link chain."""
         return self._chain.b0
 
-    def chain_bias_map(self) -> np.ndarray:
-        """H = ∂T/∂x(0) D (4×2): how u_s and d_s show on the measured chain T(y) near x = 0."""
-        x = cs.SX.sym("x", 4)
-        J = cs.evalf(cs.substitute(cs.jacobian(self._chain.function(x)[0], x), x, cs.DM.zeros(4)))
-        return np.array(J.full()) @ self._D
-
-    def observer_matrices(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """(A, B, C, L) of the LESO: chain integrators, input b₀ e₄, C = [I₄ 0 H], gain L."""
-        A, C, L, _ = leso_bias_design(float(cast(float, self.omega_o)), self.chain_bias_map())
-        B = np.zeros((7, 1))
-        B[3, 0] = self.b0
-        return A, B, C, L
-
-    def design_poles(self) -> np.ndarray:
-        """The LESO's error poles by the rule of :func:`leso_bias_design`."""
-        return leso_bias_design(float(cast(float, self.omega_o)), self.chain_bias_map())[3]
-
-    def error_matrix(self) -> np.ndarray:
-        """A − L C: the LESO's error dynamics at x = 0 (eigenvalues :meth:`design_poles`)."""
-        A, _, C, l_ = self.observer_matrices()
-        return A - l_ @ C
-
     def controller_gains(self) -> np.ndarray:
         """k_1..k_4 on ξ_r − ξ̂ (the chain's closed loop is (s + ω_c)⁴)."""
         return binomial_gains(float(cast(float, self.omega_c)), 4)[::-1]
 
-    def observer_rhs(self, z: Any, y: Any, u: Any) -> Any:
-        """dẑ/dt of the LESO at measurement y (innovation T(y − D β̂) − ξ̂) and applied input u."""
-        A, B, _, l_ = (cs.DM(m) for m in self.observer_matrices())
-        y_c = y - cs.DM(self._D) @ z[5:7]
-        return A @ z + B * u + l_ @ (self._chain.function(y_c)[0] - z[:4])
-
-    def initial_state(self, y0: Any) -> np.ndarray:
-        """ẑ(0) = [T(y0); f₀(y0); 0; 0] (the chain and its drift at the first measurement, no bias)."""
-        xi, _, f0 = self._chain.function(np.asarray(y0, dtype=float))
-        return np.concatenate([np.array(xi.full()).ravel(), [float(f0)], [0.0, 0.0]])
-
     def terms(self, t: cs.SX, z: cs.SX, y: cs.SX, refs: tuple[cs.SX, ...], oracle: dict[str, cs.SX]) -> SchemeTerms:
-        """The LESO and the law above."""
-        xi_r, dxi4_dx, _ = self._chain.function(refs[0])
+        """The ESO and the law above."""
+        xi_r, dxi4_r, _ = self._chain.function(refs[0])
+        xi_h, dxi4_h, f0 = self._chain.function(z[:4])
+        v_hat, dl_hat = z[4], z[5]
         k = cs.DM(self.controller_gains()).T
-        v = dxi4_dx @ refs[1] + k @ (xi_r - z[:4])
-        u = clip_input((v - z[4]) / self.b0, self.u_max)
+        v = dxi4_r @ refs[1] + k @ (xi_r - xi_h - cs.vertcat(0, 0, dl_hat, 0))
+        total = dxi4_h[2] * v_hat + dxi4_h[3] * dl_hat
+        u = clip_input((v - f0 - total) / self.b0, self.u_max)
         return SchemeTerms(
             u=u,
-            dz=self.observer_rhs(z, y, u),
-            estimates={"theta_l": z[0], "w_l": z[1], "u_s": z[5], "d_s": z[6]},
-            extras={"xi3_hat": z[2], "xi4_hat": z[3], "f_hat": z[4]},
+            dz=self.observer_rhs(t, z, y, u),
+            estimates={n: z[i] for i, n in enumerate(self.estimate_names)},
+            extras={"xi3_hat": xi_h[2], "xi4_hat": xi_h[3]},
         )

@@ -205,9 +205,11 @@ def lqri_law(K: Any, e: Any, zi: Any, u_max: float | None, feedforward: Any = No
 class MeasuredStart:
     """Mixin: a scheme whose state starts from the first measurement, ``initial_state(y0)``."""
 
+    nz: int
+
     def initial_state(self, y0: Any) -> np.ndarray:
-        """z(0) from the first measurement (each scheme defines it)."""
-        raise NotImplementedError
+        """z(0): the state estimate x̂ = y0, every other entry 0."""
+        return np.concatenate([np.asarray(y0, dtype=float), np.zeros(self.nz - 4)])
 
     def z0(self, scenario: Scenario, params: Params) -> np.ndarray:
         """:meth:`initial_state` at y(0)."""

@@ -56,10 +56,6 @@ class EstimatorLQRI(MeasuredStart):
         """Derivative of the estimator state at measurement y and applied input u."""
         raise NotImplementedError
 
-    def initial_state(self, y0: Any) -> np.ndarray:
-        """z(0): x̂ = y0, the other estimates and the integrator 0."""
-        return np.concatenate([np.asarray(y0, dtype=float), np.zeros(self.nz - 4)])
-
     def terms(self, t: cs.SX, z: cs.SX, y: cs.SX, refs: tuple[cs.SX, ...], oracle: dict[str, cs.SX]) -> SchemeTerms:
         """LQR-I on x̂ with the feed-forward −v̂/b; the estimator's right-hand side at the applied u."""
         zo, zi = z[: self.nz - 1], z[self.nz - 1]
