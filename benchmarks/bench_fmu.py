@@ -4,10 +4,12 @@ Wall time of fmpy simulating 20 s (Case 2) of each FMU, as a ratio to the Python
 :func:`sfjm_sym.embedded.sil_reference.sampled_closed_loop` (CasADi mapaccum) measured in the same run.
 Median of N runs each (one warm-up).  FMUs are built fresh into a temporary folder.
 
-* ``sfjm_closed_loop``: fmpy CS master, output every 1 ms;
+* ``sfjm_closed_loop`` (FMI 2) and ``sfjm_closed_loop_fmi3``: fmpy CS master, output every 1 ms;
 * ``sfjm_plant``: fmpy CS master, 1 ms, u = 0 (open loop, built-in Case 2);
 * ``sfjm_controller``: fmpy CS master, 1 ms, inputs held at their start values;
-* ``sfjm_plant_me``: fmpy CVode (rtol 1e-8), output every 10 ms, u = 0, time events at the switches;
+* ``sfjm_plant`` with 0.5-ms communication steps (each sample in two RK4 pieces);
+* ``sfjm_plant_me`` (FMI 3) and ``sfjm_plant_me_fmi2``: fmpy CVode (rtol 1e-8), output every 10 ms, u = 0, time
+  events at the switches;
 * co-simulation: the Python master of the tests (plant CS + controller CS, 1 ms).
 
 Run:  .venv/bin/python benchmarks/bench_fmu.py [--repeat 5]
@@ -53,14 +55,27 @@ def main() -> None:
             "sfjm_closed_loop (CS, 1 ms)": lambda: simulate_fmu(
                 str(fmus["sfjm_closed_loop"]), stop_time=T_END, output_interval=es.dt
             ),
+            "sfjm_closed_loop_fmi3 (CS, 1 ms)": lambda: simulate_fmu(
+                str(fmus["sfjm_closed_loop_fmi3"]), stop_time=T_END, output_interval=es.dt
+            ),
             "sfjm_plant (CS, 1 ms)": lambda: simulate_fmu(
                 str(fmus["sfjm_plant"]), stop_time=T_END, output_interval=es.dt
+            ),
+            "sfjm_plant (CS, 0.5-ms steps)": lambda: simulate_fmu(
+                str(fmus["sfjm_plant"]), stop_time=T_END, output_interval=es.dt / 2
             ),
             "sfjm_controller (CS, 1 ms)": lambda: simulate_fmu(
                 str(fmus["sfjm_controller"]), stop_time=T_END, output_interval=es.dt
             ),
             "sfjm_plant_me (ME, CVode)": lambda: simulate_fmu(
                 str(fmus["sfjm_plant_me"]),
+                fmi_type="ModelExchange",
+                stop_time=T_END,
+                output_interval=0.01,
+                relative_tolerance=1e-8,
+            ),
+            "sfjm_plant_me_fmi2 (ME, CVode)": lambda: simulate_fmu(
+                str(fmus["sfjm_plant_me_fmi2"]),
                 fmi_type="ModelExchange",
                 stop_time=T_END,
                 output_interval=0.01,

@@ -402,7 +402,8 @@ def test_fmu_state_rewind(built, es, name):
 @pytest.mark.parametrize("name", ("sfjm_plant_me", "sfjm_plant_me_fmi2"))
 def test_me_directional_derivatives_match_finite_differences(built, es, name):
     """getDirectionalDerivative of der(x) and y along x, u, w (CasADi forward mode) against central differences
-    of the FMU's own derivatives and outputs (relative 1e-6), at t = 4.5 (u_s, d_m, d_l active)."""
+    of the FMU's own derivatives and outputs (relative 1e-6), at t = 4.5 (u_s, d_m, d_l active); every non-zero
+    sensitivity is among the model description's dependencies."""
     md = read_model_description(str(built[name]))
     vr = {v.name: v.valueReference for v in md.modelVariables}
     fmi3 = md.fmiVersion == "3.0"
@@ -427,10 +428,14 @@ def test_me_directional_derivatives_match_finite_differences(built, es, name):
     base = np.array([0.3, -0.2, 1.5, -0.7, 2.0, 0.4, 0.1])
     put(knowns, list(base))
     worst = 0.0
+    declared = {u.variable.valueReference: {d.valueReference for d in u.dependencies or []} for u in md.derivatives}
+    declared.update({u.variable.valueReference: {d.valueReference for d in u.dependencies or []} for u in md.outputs})
     for i in range(len(knowns)):
         seed = np.zeros(len(knowns))
         seed[i] = 1.0
         dd = np.array(fmu.getDirectionalDerivative(unknowns, knowns, list(seed)))
+        for j in np.flatnonzero(dd):  # a non-zero sensitivity is a declared dependency (CasADi sparsity)
+            assert knowns[i] in declared[unknowns[j]], (unknowns[j], knowns[i])
         eps = 1e-6
         put(knowns, list(base + eps * seed))
         fp = np.array(get(unknowns))

@@ -16,13 +16,30 @@ __all__ = ["BuiltFmu", "build_all", "build_fmus"]
 
 @dataclass(frozen=True)
 class BuiltFmu:
-    """One built FMU: its archive, its sources and what its model description says."""
+    """One built FMU: its archive, its sources and what its model description says.
+
+    ``archive`` (also ``path``) is the ``.fmu``; ``sources`` its folder of sources and model description;
+    ``fmi_version`` "2.0" or "3.0"; ``interface`` "CS" or "ME"; the counts of variables, parameters and
+    tunable parameters.
+    """
 
     archive: Path
     sources: Path
     fmi_version: str
     interface: str  #: "CS" or "ME"
     n_variables: int
+    n_parameters: int = 0
+    n_tunable: int = 0
+
+    @property
+    def path(self) -> Path:
+        """The ``.fmu`` archive (the same as :attr:`archive`)."""
+        return self.archive
+
+    @property
+    def identifier(self) -> str:
+        """The model identifier (the archive's stem)."""
+        return self.archive.stem
 
 
 def build_all(sources: str | Path, archives: str | Path, es: Any = None) -> list[Path]:
@@ -66,7 +83,7 @@ def build_fmus(out: str | Path | None = None, es: Any = None, command: str = "sf
     Returns
     -------
     list of BuiltFmu
-        One per FMU, in build order.
+        One per FMU, in build order (:func:`sfjm_codegen.fmu.models.all_specs`); ``.path`` is the archive.
 
     Raises
     ------
@@ -88,7 +105,16 @@ def build_fmus(out: str | Path | None = None, es: Any = None, command: str = "sf
     built = []
     for f in build_all(sources, archives, es):
         md = read_model_description(str(f))
+        params = [v for v in md.modelVariables if v.causality == "parameter"]
         built.append(
-            BuiltFmu(f, sources / f.stem, md.fmiVersion, "CS" if md.coSimulation else "ME", len(md.modelVariables))
+            BuiltFmu(
+                f,
+                sources / f.stem,
+                md.fmiVersion,
+                "CS" if md.coSimulation else "ME",
+                len(md.modelVariables),
+                len(params),
+                sum(v.variability == "tunable" for v in params),
+            )
         )
     return built

@@ -613,7 +613,14 @@ def controller_cs(es: EmbeddedSet, identifier: str = "sfjm_controller", kind: Fm
     t, z, y, r = (cs.SX.sym("t"), cs.SX.sym("z", es.nz), cs.SX.sym("y", NX), cs.SX.sym("r", es.nr))
     g = cs.SX.sym("g", len(gains))
     u = ctrl(t, z, y, r, g)[0]
-    deps: dict[str, list[str] | None] = {_U: _deps(u, {**_scalars(Y.fmu_names, y), **_scalars(R.fmu_names, r)})}
+    # u of (51) depends on r and z only (CasADi: not on y, which enters the observer's derivative); y holds u
+    # through the input guard (a rejected entry keeps the last good command), so u depends on y as well
+    deps: dict[str, list[str] | None] = {
+        _U: sorted(
+            {*Y.fmu_names, *_deps(u, {**_scalars(Y.fmu_names, y), **_scalars(R.fmu_names, r)})},
+            key=[*Y.fmu_names, *R.fmu_names].index,
+        )
+    }
     deps.update({n: [] for n in Z.fmu_names})
     deps["input_status"] = [*Y.fmu_names, *R.fmu_names]
     vr_g = vr_macro(gains[0])

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="sfjm_controller" description="Implementable observer + sliding-mode controller (scheme implementable), sampled at 0.001 s, u clipped at u_max with anti-windup, guarded inputs; the scalar gains are tunable parameters, the observer gain L and the surface weights lambda are compiled in (design hash 7a775b9717199f12); sampled at t_k = k dt (integer sample counter k): any communication step; the sample k runs when a step leaves t_k (with the y, r inputs set at t_k), u and z are held between sample instants" author="sfjm-sym authors" version="0.2.0" license="MIT (generated code); FMI headers: 2-clause BSD (Modelica Association)" generationTool="sfjm-sym 0.2.0 sfjm_codegen.fmu (CasADi 3.8.2)" variableNamingConvention="structured" guid="{254b2a55-31cf-2db9-d27c-e64f77b8db85}" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="sfjm_controller" description="Implementable observer + sliding-mode controller (scheme implementable), sampled at 0.001 s, u clipped at u_max with anti-windup, guarded inputs; the scalar gains are tunable parameters, the observer gain L and the surface weights lambda are compiled in (design hash 7a775b9717199f12); sampled at t_k = k dt (integer sample counter k): any communication step; the sample k runs when a step leaves t_k (with the y, r inputs set at t_k), u and z are held between sample instants" author="sfjm-sym authors" version="0.2.0" license="MIT (generated code); FMI headers: 2-clause BSD (Modelica Association)" generationTool="sfjm-sym 0.2.0 sfjm_codegen.fmu (CasADi 3.8.2)" variableNamingConvention="structured" guid="{c7a190cd-49d8-6648-ee52-10471a788cce}" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="sfjm_controller" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false">
     <SourceFiles>
       <File name="sfjm_controller.c"/>
@@ -215,7 +215,7 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="13" dependencies="5 6 7 8 9 10 11 12" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="13" dependencies="1 2 3 4 5 6 7 8 9 10 11 12" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="14" dependencies=""/>
       <Unknown index="15" dependencies=""/>
       <Unknown index="16" dependencies=""/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="sfjm_controller_fmi3" description="Implementable observer + sliding-mode controller (scheme implementable), sampled at 0.001 s, u clipped at u_max with anti-windup, guarded inputs; the scalar gains are tunable parameters, the observer gain L and the surface weights lambda are compiled in (design hash 7a775b9717199f12); sampled at t_k = k dt (integer sample counter k): any communication step; the sample k runs when a step leaves t_k (with the y, r inputs set at t_k), u and z are held between sample instants" author="sfjm-sym authors" version="0.2.0" license="MIT (generated code); FMI headers: 2-clause BSD (Modelica Association)" generationTool="sfjm-sym 0.2.0 sfjm_codegen.fmu (CasADi 3.8.2)" variableNamingConvention="structured" instantiationToken="{6c3a6c4c-31b5-441c-3b28-66de4ad8118e}">
+<fmiModelDescription fmiVersion="3.0" modelName="sfjm_controller_fmi3" description="Implementable observer + sliding-mode controller (scheme implementable), sampled at 0.001 s, u clipped at u_max with anti-windup, guarded inputs; the scalar gains are tunable parameters, the observer gain L and the surface weights lambda are compiled in (design hash 7a775b9717199f12); sampled at t_k = k dt (integer sample counter k): any communication step; the sample k runs when a step leaves t_k (with the y, r inputs set at t_k), u and z are held between sample instants" author="sfjm-sym authors" version="0.2.0" license="MIT (generated code); FMI headers: 2-clause BSD (Modelica Association)" generationTool="sfjm-sym 0.2.0 sfjm_codegen.fmu (CasADi 3.8.2)" variableNamingConvention="structured" instantiationToken="{93f6ba90-4add-7296-fc35-7142969846c4}">
   <CoSimulation modelIdentifier="sfjm_controller_fmi3" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" fixedInternalStepSize="0.001" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
@@ -68,7 +68,7 @@
     <Float64 name="z_phi_start" valueReference="48" description="start value of z_phi, the sliding-surface offset phi = s(0) exp(-c t) (erratum E21), if init_from_y = false" causality="parameter" variability="fixed" start="0.0" unit="rad/s" displayUnit="deg/s"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="13" dependencies="5 6 7 8 9 10 11 12" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="13" dependencies="1 2 3 4 5 6 7 8 9 10 11 12" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <Output valueReference="14" dependencies=""/>
     <Output valueReference="15" dependencies=""/>
     <Output valueReference="16" dependencies=""/>

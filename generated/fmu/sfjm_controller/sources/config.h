@@ -7,7 +7,7 @@
 #define casadi_int long long int
 
 #define MODEL_IDENTIFIER "sfjm_controller"
-#define INSTANTIATION_TOKEN "{254b2a55-31cf-2db9-d27c-e64f77b8db85}"
+#define INSTANTIATION_TOKEN "{c7a190cd-49d8-6648-ee52-10471a788cce}"
 #define N_VR 49
 #define SZ_ARG 5
 #define SZ_RES 2

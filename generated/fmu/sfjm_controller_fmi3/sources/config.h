@@ -7,7 +7,7 @@
 #define casadi_int long long int
 
 #define MODEL_IDENTIFIER "sfjm_controller_fmi3"
-#define INSTANTIATION_TOKEN "{6c3a6c4c-31b5-441c-3b28-66de4ad8118e}"
+#define INSTANTIATION_TOKEN "{93f6ba90-4add-7296-fc35-7142969846c4}"
 #define N_VR 49
 #define SZ_ARG 5
 #define SZ_RES 2
