@@ -44,9 +44,27 @@ def package(fmus, tmp_path_factory) -> Path:
     return write_ssp(out, *(fmus[ROLES[r]] for r in ("plant", "controller", "reference")))
 
 
+def like_plant(fmus) -> dict[str, object]:
+    """Start values that configure sfjm_closed_loop like the package's components: every parameter it shares with
+    the plant, controller or reference FMU whose defaults differ (``exact_switches``: true in the plant, false in
+    the closed loop, docs/fmu.md)."""
+    comps = {}
+    for name in ROLES.values():
+        comps |= {
+            v.name: v for v in read_model_description(str(fmus[name])).modelVariables if v.causality == "parameter"
+        }
+    out: dict[str, object] = {}
+    for v in read_model_description(str(fmus["sfjm_closed_loop"])).modelVariables:
+        p = comps.get(v.name)
+        if v.causality == "parameter" and p is not None and p.start != v.start:
+            out[v.name] = p.start == "true" if v.type == "Boolean" else float(p.start)
+    return out
+
+
 @pytest.fixture(scope="session")
 def closed_loop(fmus) -> np.ndarray:
-    return simulate_fmu(str(fmus["sfjm_closed_loop"]), stop_time=T_END, output_interval=1e-3)
+    kw = dict(stop_time=T_END, output_interval=1e-3, start_values=like_plant(fmus))
+    return simulate_fmu(str(fmus["sfjm_closed_loop"]), **kw)
 
 
 def _unzipped(package: Path, tmp_path: Path) -> Path:
@@ -130,9 +148,10 @@ def test_parameter_set_holds_every_parameter_start_value(package, fmus):
 
 
 # ------------------------------------------------------------------ running it
-def test_own_master_reproduces_the_closed_loop_fmu(package, closed_loop):
+def test_own_master_reproduces_the_closed_loop_fmu(package, fmus, closed_loop):
     """run_ssp (parameters from the .ssv, reference -> plant output -> controller -> plant input, then step)
     against sfjm_closed_loop over the 20-s Case 2 run (two CasADi builds of the same loop; measured ~1e-14)."""
+    print("sfjm_closed_loop set like the plant:", like_plant(fmus))
     r = run_ssp(package)
     assert len(r) == len(closed_loop) == round(T_END / 1e-3) + 1
     np.testing.assert_array_equal(r["time"], closed_loop["time"])
@@ -156,7 +175,10 @@ def test_ssv_values_reach_the_fmus(fmus, package, tmp_path):
     cols = [f"plant.{x}" for x in X.names]
     r = run_ssp(pkg, stop_time=4.0, outputs=cols)
     ref = simulate_fmu(
-        str(fmus["sfjm_closed_loop"]), stop_time=4.0, output_interval=1e-3, start_values={"switch_u_f_1": 2.5}
+        str(fmus["sfjm_closed_loop"]),
+        stop_time=4.0,
+        output_interval=1e-3,
+        start_values=like_plant(fmus) | {"switch_u_f_1": 2.5},
     )
     d = max(float(np.max(np.abs(r[f"plant.{x}"] - ref[x]))) for x in X.names)
     print(f"run_ssp (switch_u_f_1 = 2.5 from the .ssv) vs sfjm_closed_loop (the same start value): {d:.3e}")
