@@ -181,7 +181,7 @@ def test_sensor_faults_by_hand() -> None:
 
 
 def test_faults_in_the_sampled_loop() -> None:
-    """Stuck holds the last reading before t0, dropout reads 0, loss scales the applied voltage."""
+    """Stuck holds the last reading before t0, dropout reads 0, loss scales the plant's input (not the voltage)."""
     import sfjm_sym as sj
 
     sc = load_scenario("case2-realistic").to_dict()
@@ -196,9 +196,17 @@ def test_faults_in_the_sampled_loop() -> None:
     k0, k1 = 300, 500
     assert np.all(r["y_theta_l"][k0:k1] == r["theta_l"][k0 - 1]) and r["y_theta_l"][k1] == r["theta_l"][k1]
     assert np.all(r["y_w_m"][200:250] == 0.0) and np.all(r["y_w_m"][250:] == r["w_m"][250:])
-    clip = np.clip(r["u_cmd"], -12.0, 12.0)
-    np.testing.assert_array_equal(r["u"][:100], clip[:100])
-    np.testing.assert_allclose(r["u"][100:], 0.75 * clip[100:], rtol=0, atol=1e-15)
+    np.testing.assert_array_equal(r["u"], np.clip(r["u_cmd"], -12.0, 12.0))
+    from sfjm_sym.embedded.sampled import plant_step_function
+
+    step, scn = plant_step_function(preset("classic"), 1e-3), load_scenario(sc)
+    x = np.column_stack([r[n] for n in ("theta_m", "theta_l", "w_m", "w_l")])
+    for k in (50, 99, 100, 101, 400):  # x_{k+1} = RK4 step of eq (2) with u_k, times 0.75 from t = 0.1 on
+        t = k * 1e-3
+        w = scn.exo_values(np.array([t, t + 5e-4, t + 1e-3]))
+        gain = 0.75 if t >= 0.1 else 1.0
+        nxt = np.array(step(t, x[k], gain * r["u"][k], w[0], w[1], w[2])[0].full()).ravel()
+        np.testing.assert_allclose(x[k + 1], nxt, rtol=0, atol=1e-12)
     with pytest.raises(ScenarioError, match=r"measurement\.faults\[0\]\.value: a .stuck. fault has no value"):
         Measurement(faults=[{"kind": "stuck", "channel": "theta_l", "t0": 0.3, "value": 1.0}])
 

@@ -17,7 +17,7 @@ A scenario may carry (``docs/scenarios.md``)::
     channel = "theta_l"
     t0 = 5.0
     t1 = inf
-    [[actuator.faults]]        # loss of effectiveness: the motor gets (1 - value) times the voltage
+    [[actuator.faults]]        # loss of effectiveness: the motor makes (1 - value) of its torque per volt
     kind = "loss"
     t0 = 5.0
     value = 0.3
@@ -28,8 +28,9 @@ and ``drift`` (+ value·(t − t0)) of their channel, add the noise sample, quan
 (``q·floor(v/q + 1/2)``), apply ``stuck`` (the channel keeps the reading of the last sample before
 t0) and ``dropout`` (the channel reads 0), replace the velocities by backward differences of the
 reported angles (if asked; the first sample's difference is 0), delay by ``delay_samples`` (the
-first measurement stands for the samples before it).  An actuator fault ``loss`` multiplies the
-applied (clipped) voltage by ``1 − value`` during its window.  Absent tables mean an ideal sensor
+first measurement stands for the samples before it).  An actuator fault ``loss`` scales the input
+the plant's eq (2) gets by ``1 − value`` during its window (the motor's torque per volt; the
+applied, clipped voltage ``u`` is unchanged).  Absent tables mean an ideal sensor
 and an unlimited actuator.
 """
 
@@ -162,7 +163,7 @@ class SensorFault:
 
 @dataclass(frozen=True)
 class ActuatorFault:
-    """A fault of the motor driver during ``[t0, t1)``: ``loss`` of effectiveness, u applied × (1 − value).
+    """A fault of the actuator during ``[t0, t1)``: ``loss`` of effectiveness, the plant gets (1 − value)·u.
 
     Parameters
     ----------

@@ -16,7 +16,8 @@ same numbers.  The implementable scheme's sample is the embedded controller step
 integrate their continuous controller over the sample with y_k, u_k held (RK4).
 
 The scenario's sensor faults (bias, drift, stuck, dropout of a channel) act inside the chain and its
-actuator faults (loss of effectiveness) on the applied voltage (:mod:`sfjm_sym.scenarios.sensing`).
+actuator faults (loss of effectiveness) on the torque the applied voltage makes
+(:mod:`sfjm_sym.scenarios.sensing`).
 The plant may differ from the parameters the controller and the references are designed for
 (``plant=``): the robustness campaigns (:mod:`sfjm_sym.campaign`) run their sampled plants against
 the controller of the nominal parameters, and :func:`sample_graph` is the one sample both this
@@ -48,6 +49,7 @@ __all__ = [
     "apply_actuator",
     "chain_faults",
     "delay_line",
+    "effective_input",
     "measured_output",
     "parametric_plant_step",
     "sample_graph",
@@ -220,8 +222,8 @@ def sensor_chain(
     return ChainOutput(cs.vertcat(*parts), angles, cs.vertcat(*held) if held else cs.SX(0, 1))
 
 
-def apply_actuator(u_cmd: Any, u_max: float, t: Any, faults: Sequence[ChainFault] = ()) -> Any:
-    """The voltage the motor gets: ``clip(u_cmd, ±u_max)``, times ``1 − value`` of each active loss fault.
+def apply_actuator(u_cmd: Any, u_max: float) -> Any:
+    """The voltage the driver applies: ``clip(u_cmd, ±u_max)`` (the command itself without a limit).
 
     Parameters
     ----------
@@ -229,10 +231,6 @@ def apply_actuator(u_cmd: Any, u_max: float, t: Any, faults: Sequence[ChainFault
         The controller's command.
     u_max : float
         The driver's limit (inf: none).
-    t : SX or float
-        The sample time.
-    faults : sequence of ChainFault
-        Loss-of-effectiveness faults.
 
     Returns
     -------
@@ -241,11 +239,39 @@ def apply_actuator(u_cmd: Any, u_max: float, t: Any, faults: Sequence[ChainFault
 
     Examples
     --------
+    >>> float(cs.evalf(apply_actuator(cs.DM(20.0), 12.0)))
+    12.0
+    """
+    return cs.fmin(u_max, cs.fmax(-u_max, u_cmd)) if math.isfinite(u_max) else u_cmd
+
+
+def effective_input(u: Any, t: Any, faults: Sequence[ChainFault] = ()) -> Any:
+    """The input the plant gets from the applied voltage ``u``: times ``1 − value`` of each active loss fault.
+
+    A loss of effectiveness (a weaker motor, a demagnetized field) scales the torque per volt, not the
+    voltage: the logged ``u`` stays the driver's voltage (so its limit still shows), the plant's eq (2)
+    gets ``(1 − value)·u``.
+
+    Parameters
+    ----------
+    u : SX
+        The applied voltage.
+    t : SX or float
+        The sample time.
+    faults : sequence of ChainFault
+        Loss-of-effectiveness faults.
+
+    Returns
+    -------
+    SX
+        The plant's input.
+
+    Examples
+    --------
     >>> f = ChainFault("loss", -1, 0.0, math.inf, 0.25)
-    >>> float(cs.evalf(apply_actuator(cs.DM(20.0), 12.0, 1.0, [f])))
+    >>> float(cs.evalf(effective_input(cs.DM(12.0), 1.0, [f])))
     9.0
     """
-    u = cs.fmin(u_max, cs.fmax(-u_max, u_cmd)) if math.isfinite(u_max) else u_cmd
     for f in faults:
         u = u * (1.0 - cs.if_else(f.active(t), f.value, 0.0))
     return u
@@ -458,8 +484,8 @@ def sample_graph(
     y_ctrl, buf_next = delay_line(buf, chain.y, d)
     r = refs(k)
     u_cmd, z_next, logged = ctrl.function(t, z, y_ctrl, x, w0, r)
-    u = apply_actuator(u_cmd, u_max, t, act_faults)
-    x_next = plant_next(t, x, u, w0, wh, w1)
+    u = apply_actuator(u_cmd, u_max)
+    x_next = plant_next(t, x, effective_input(u, t, act_faults), w0, wh, w1)
     tr = truths(model, x, w0, p_truth)
     names: list[str] = []
     cols: list[Any] = []
