@@ -164,11 +164,16 @@ def test_only_binaries_change_and_linux64_is_replaced(built_cross):
 
 
 def test_fmi3_build_description_present(built_cross):
-    """FMI 3 needs sources/buildDescription.xml; it names the model's translation unit."""
+    """FMI 3 needs sources/buildDescription.xml: valid against the FMI 3.0 XSD (FMPy's copy, with lxml), naming
+    the model's translation unit."""
+    from lxml import etree
+
+    xsd = etree.XMLSchema(etree.parse(str(Path(fmpy.__file__).parent / "schema/fmi3/fmi3BuildDescription.xsd")))
     name = built_cross["fmi3"]
     with zipfile.ZipFile(built_cross["cross"][name]) as zf:
-        bd = zf.read("sources/buildDescription.xml").decode()
-        assert f'modelIdentifier="{name}"' in bd and f'<SourceFile name="{name}.c"/>' in bd
+        bd = zf.read("sources/buildDescription.xml")
+        assert xsd.validate(etree.fromstring(bd)), xsd.error_log
+        assert f'modelIdentifier="{name}"'.encode() in bd and f'<SourceFile name="{name}.c"/>'.encode() in bd
         assert f"sources/{name}.c" in zf.namelist()
 
 
