@@ -219,7 +219,7 @@ def test_fmi2_bad_value_reference(built, name):
 def test_fmi2_illegal_call_order(built, name):
     log = Log()
     fmu, vr = _cs(built[name], log)
-    param = next(n for n in vr if n.startswith("switch_") or n.endswith("_start"))  # fixed parameters
+    param = "theta_m" if "theta_m" in vr else next(n for n in vr if n.endswith("_start"))  # start values only
     checks = [
         (lambda: fmu.doStep(0.0, 0.001), "fmi2DoStep: illegal call sequence"),
         (lambda: fmu.getReal([1]), "fmi2GetReal: illegal call sequence"),
@@ -491,12 +491,13 @@ def test_fmutool_check_passes(built):
         assert "ERROR" not in text, text
 
 
-def test_container_runtime_runs_me_plant_like_fmpy(built, es, reference, tmp_path):
+@pytest.mark.parametrize("name", ("sfjm_plant_me", "sfjm_plant_me_fmi2"))
+def test_container_runtime_runs_me_plant_like_fmpy(built, es, reference, tmp_path, name):
     """fmu-manipulation-toolbox's container (its own C runtime, RK4 at 1 ms, time events) as a second
-    importer of the ME plant, against fmpy's CVode."""
+    importer of the ME plant (FMI 3 and FMI 2), against fmpy's CVode."""
     require_module("fmu_manipulation_toolbox", "fmu-manipulation-toolbox not installed (extra 'fmu')")
     exe = shutil.which("fmucontainer") or str(Path(fmpy.__file__).parents[4] / "bin" / "fmucontainer")
-    shutil.copy(built["sfjm_plant_me"], tmp_path)
+    shutil.copy(built[name], tmp_path)
     (tmp_path / "c.json").write_text(
         json.dumps(
             {
@@ -504,7 +505,7 @@ def test_container_runtime_runs_me_plant_like_fmpy(built, es, reference, tmp_pat
                 "step_size": es.dt,
                 "auto_input": True,
                 "auto_output": True,
-                "fmu": ["sfjm_plant_me.fmu"],
+                "fmu": [f"{name}.fmu"],
             }
         )
     )
@@ -531,7 +532,7 @@ def test_container_runtime_runs_me_plant_like_fmpy(built, es, reference, tmp_pat
         output=[outs[n] for n in STATE_NAMES],
     )
     rf = simulate_fmu(
-        str(built["sfjm_plant_me"]),
+        str(built[name]),
         fmi_type="ModelExchange",
         stop_time=T_END,
         input=_me_input(tt, uu),
@@ -544,7 +545,7 @@ def test_container_runtime_runs_me_plant_like_fmpy(built, es, reference, tmp_pat
     Xc = np.stack([rc[outs[n]] for n in STATE_NAMES], 1)
     Xf = np.stack([rf[n] for n in STATE_NAMES], 1)[idx]
     err = np.max(np.abs(Xc - Xf))
-    print(f"container runtime (RK4, 1 ms) vs fmpy CVode, ME plant: max|dx| = {err:.3e}")
+    print(f"container runtime (RK4, 1 ms) vs fmpy CVode, {name}: max|dx| = {err:.3e}")
     assert err <= 1e-6
 
 

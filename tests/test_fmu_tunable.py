@@ -200,11 +200,14 @@ def test_u_max_is_a_parameter(built, es):
 
 def test_amplitudes_and_fault_inputs_of_the_closed_loop(built, es):
     """d_l_1_sin = 4 (Case 2: 5) and u_s_2_cos = 1.5 (2) scale those segments of the applied w, a fault input d_m_in
-    adds to d_m; everything else stays the scenario's (exo_values)."""
+    adds to d_m from 6 s, switch_u_f_1 = 1.5 set at 1 s (tunable) starts the actuator fault at 1.5 s instead of 2;
+    everything else stays the scenario's (exo_values)."""
     f = Cs(built["sfjm_closed_loop"], {"d_l_1_sin": 4.0, "u_s_2_cos": 1.5}).start()
     t = np.arange(0, 12000) * es.dt
     w = np.zeros((len(t), len(W)))
     for k, tk in enumerate(t):
+        if k == 1000:
+            f.set({"switch_u_f_1": 1.5})
         if k == 6000:
             f.set({"d_m_in": 0.3})
         w[k] = f.get(W.fmu_names)
@@ -215,6 +218,8 @@ def test_amplitudes_and_fault_inputs_of_the_closed_loop(built, es):
     ref[t < 8.0, i_dl] *= 0.8
     ref[(t >= 4.0) & (t < 10.0), i_us] *= 0.75
     ref[6000:, i_dm] += 0.3
+    early = (t >= 1.5) & (t < 2.0)
+    ref[early, W.index("u_f")] = es.scenario.exo_values(t[early] + 14.0)[:, W.index("u_f")]  # 0.6 sin(pi t), period 2
     err = np.max(np.abs(w - ref))
     print(f"closed-loop applied w vs scaled scenario: {err:.3e}")
     assert err <= 1e-12

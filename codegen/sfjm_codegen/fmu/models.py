@@ -221,8 +221,14 @@ def _u(causality: str, note: str | None = None) -> Var:
     return v
 
 
-def _switch_params(table: SwitchTable) -> list[Var]:
-    return [Var(p.name, "parameter", "fixed", p.description, "s", p.value, min=0.0) for p in table.params]
+def _switch_params(table: SwitchTable, tunable: bool) -> list[Var]:
+    """Switch times: tunable in a CS FMU (a change applies from the next step), fixed in an ME FMU (its time events
+    are scheduled from them)."""
+    note = "; a change applies from the next step" if tunable else "; fixed: the time events are scheduled from it"
+    return [
+        Var(p.name, "parameter", "tunable" if tunable else "fixed", p.description + note, "s", p.value, min=0.0)
+        for p in table.params
+    ]
 
 
 def _amp_params(amps: tuple[AmplitudeParam, ...]) -> list[Var]:
@@ -467,7 +473,7 @@ def plant_cs(es: EmbeddedSet, sc: _Scenario, identifier: str = "sfjm_plant", kin
         + _exo_inputs("added to the built-in Case 2 value if scenario = true; held over the step")
         + [_scenario_flag(), _exact_flag(True)]
         + _plant_params(es, "tunable: a change applies from the next step")
-        + _switch_params(sc.table)
+        + _switch_params(sc.table, True)
         + _amp_params(sc.amps)
     )
     inputs = {_U: u, **_scalars(W.fmu_names, sc.w_in)}
@@ -506,7 +512,7 @@ static Status store_state(ModelInstance *m, const double *x_next) {{
 /* x <- RK4 step over the sample [t_k, t_k + dt] (w at k*dt, k*dt + dt/2, (k+1)*dt; k = m->sample), u, w_in held */
 static Status model_step(ModelInstance *m) {{
     double x_next[{NX}];
-    if (check_plant(m) != OK) return Error;
+    if (check_plant(m) != OK || check_switches(m) != OK) return Error;
 {_c_call("sfjm_fmu_plant_step", ["&m->sample", *state_u, *blk], ["x_next"])}
     return store_state(m, x_next);
 }}
@@ -514,7 +520,7 @@ static Status model_step(ModelInstance *m) {{
 /* x <- one RK4 step of length h from t = k*dt + tau (a piece of a sample) */
 static Status model_substep(ModelInstance *m, double h) {{
     double x_next[{NX}];
-    if (check_plant(m) != OK) return Error;
+    if (check_plant(m) != OK || check_switches(m) != OK) return Error;
 {_c_call("sfjm_fmu_plant_substep", ["&m->sample", "&m->tau", "&h", *state_u, *blk], ["x_next"])}
     return store_state(m, x_next);
 }}
@@ -824,7 +830,7 @@ def closed_loop_cs(
         )
         + [_exact_flag(False)]
         + _plant_params(es, "of the plant (the controller keeps its design model); a change applies from the next step")
-        + _switch_params(sc.table)
+        + _switch_params(sc.table, True)
         + _amp_params(sc.amps)
         + _gain_params(gains, g0)
     )
@@ -867,7 +873,7 @@ static Status model_update(ModelInstance *m) {{
 static Status model_step(ModelInstance *m) {{
     double x_next[{NX}], z_next[{es.nz}];
     int i;
-    if (check_plant(m) != OK || check_gains(m) != OK) return Error;
+    if (check_plant(m) != OK || check_gains(m) != OK || check_switches(m) != OK) return Error;
 {_c_call("sfjm_fmu_cl_step", ["&m->sample", f"&m->v[{_VR_X}]", f"&m->v[{_VR_Z}]", *blk], ["x_next", "z_next"])}
     for (i = 0; i < {NX}; i++) {{
         if (!isfinite(x_next[i])) {{ logError(m, "plant state %d is not finite at t = %g", i, m->time); return Error; }}
@@ -888,7 +894,7 @@ static Status model_step(ModelInstance *m) {{
 static Status model_substep(ModelInstance *m, double h) {{
     double x_next[{NX}], z_next[{es.nz}];
     int i;
-    if (check_plant(m) != OK || check_gains(m) != OK) return Error;
+    if (check_plant(m) != OK || check_gains(m) != OK || check_switches(m) != OK) return Error;
     if (m->tau == 0.0) {{
         if (model_update(m) != OK) return Error;  /* the outputs of the sample instant */
 {
@@ -982,7 +988,7 @@ def plant_me(es: EmbeddedSet, sc: _Scenario, identifier: str = "sfjm_plant_me", 
         + _exo_inputs("added to the built-in Case 2 value if scenario = true")
         + [_scenario_flag()]
         + _plant_params(es, "tunable (in event mode)")
-        + _switch_params(sc.table)
+        + _switch_params(sc.table, False)
         + _amp_params(sc.amps)
     )
     knowns = {**_scalars(X.fmu_names, x), _U: u, **_scalars(W.fmu_names, sc.w_in)}

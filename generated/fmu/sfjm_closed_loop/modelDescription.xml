@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="sfjm_closed_loop" description="SFJM plant + implementable observer/sliding-mode controller, Case 2 built in (scenario case2-realistic; switch times, amplitudes, plant parameters and gains are parameters, own faults are inputs), sampled at 0.001 s; any communication step: whole samples as the sampled loop; a step that ends between sample instants: the controller's sample when leaving t_k, then RK4 pieces of the plant with u_k held; between sample instants x and z (already z_k+1) move, u, y, the references and w are held at their sample values" author="sfjm-sym authors" version="0.2.0" license="MIT (generated code); FMI headers: 2-clause BSD (Modelica Association)" generationTool="sfjm-sym 0.2.0 sfjm_codegen.fmu (CasADi 3.8.2)" variableNamingConvention="structured" guid="{0de93a23-527d-9dd9-ecfc-52254abc7f90}" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="sfjm_closed_loop" description="SFJM plant + implementable observer/sliding-mode controller, Case 2 built in (scenario case2-realistic; switch times, amplitudes, plant parameters and gains are parameters, own faults are inputs), sampled at 0.001 s; any communication step: whole samples as the sampled loop; a step that ends between sample instants: the controller's sample when leaving t_k, then RK4 pieces of the plant with u_k held; between sample instants x and z (already z_k+1) move, u, y, the references and w are held at their sample values" author="sfjm-sym authors" version="0.2.0" license="MIT (generated code); FMI headers: 2-clause BSD (Modelica Association)" generationTool="sfjm-sym 0.2.0 sfjm_codegen.fmu (CasADi 3.8.2)" variableNamingConvention="structured" guid="{736d266f-0739-ef7b-1534-e232706d995a}" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="sfjm_closed_loop" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false">
     <SourceFiles>
       <File name="sfjm_closed_loop.c"/>
@@ -227,51 +227,51 @@
       <Real start="0.0093" unit="kg.m2" min="0.0" nominal="0.0093"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="switch_u_f_1" valueReference="51" description="switch time 1 of the actuator fault u_f (s), Case 2 value 2.0" causality="parameter" variability="fixed">
+    <ScalarVariable name="switch_u_f_1" valueReference="51" description="switch time 1 of the actuator fault u_f (s), Case 2 value 2.0; a change applies from the next step" causality="parameter" variability="tunable">
       <Real start="2.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="switch_u_f_2" valueReference="52" description="switch time 2 of the actuator fault u_f (s), Case 2 value 3.0" causality="parameter" variability="fixed">
+    <ScalarVariable name="switch_u_f_2" valueReference="52" description="switch time 2 of the actuator fault u_f (s), Case 2 value 3.0; a change applies from the next step" causality="parameter" variability="tunable">
       <Real start="3.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="switch_u_f_3" valueReference="53" description="switch time 3 of the actuator fault u_f (s), Case 2 value 14.0" causality="parameter" variability="fixed">
+    <ScalarVariable name="switch_u_f_3" valueReference="53" description="switch time 3 of the actuator fault u_f (s), Case 2 value 14.0; a change applies from the next step" causality="parameter" variability="tunable">
       <Real start="14.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="switch_d_m_1" valueReference="54" description="switch time 1 of the motor-side disturbance d_m (s), Case 2 value 8.0" causality="parameter" variability="fixed">
+    <ScalarVariable name="switch_d_m_1" valueReference="54" description="switch time 1 of the motor-side disturbance d_m (s), Case 2 value 8.0; a change applies from the next step" causality="parameter" variability="tunable">
       <Real start="8.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="switch_d_m_2" valueReference="55" description="switch time 2 of the motor-side disturbance d_m (s), Case 2 value 10.0" causality="parameter" variability="fixed">
+    <ScalarVariable name="switch_d_m_2" valueReference="55" description="switch time 2 of the motor-side disturbance d_m (s), Case 2 value 10.0; a change applies from the next step" causality="parameter" variability="tunable">
       <Real start="10.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="switch_d_l_1" valueReference="56" description="switch time 1 of the link-side disturbance d_l (s), Case 2 value 8.0" causality="parameter" variability="fixed">
+    <ScalarVariable name="switch_d_l_1" valueReference="56" description="switch time 1 of the link-side disturbance d_l (s), Case 2 value 8.0; a change applies from the next step" causality="parameter" variability="tunable">
       <Real start="8.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="switch_d_l_2" valueReference="57" description="switch time 2 of the link-side disturbance d_l (s), Case 2 value 13.0" causality="parameter" variability="fixed">
+    <ScalarVariable name="switch_d_l_2" valueReference="57" description="switch time 2 of the link-side disturbance d_l (s), Case 2 value 13.0; a change applies from the next step" causality="parameter" variability="tunable">
       <Real start="13.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="switch_d_l_3" valueReference="58" description="switch time 3 of the link-side disturbance d_l (s), Case 2 value 15.0" causality="parameter" variability="fixed">
+    <ScalarVariable name="switch_d_l_3" valueReference="58" description="switch time 3 of the link-side disturbance d_l (s), Case 2 value 15.0; a change applies from the next step" causality="parameter" variability="tunable">
       <Real start="15.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="switch_u_s_1" valueReference="59" description="switch time 1 of the sensor fault u_s (s), Case 2 value 4.0" causality="parameter" variability="fixed">
+    <ScalarVariable name="switch_u_s_1" valueReference="59" description="switch time 1 of the sensor fault u_s (s), Case 2 value 4.0; a change applies from the next step" causality="parameter" variability="tunable">
       <Real start="4.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="switch_u_s_2" valueReference="60" description="switch time 2 of the sensor fault u_s (s), Case 2 value 10.0" causality="parameter" variability="fixed">
+    <ScalarVariable name="switch_u_s_2" valueReference="60" description="switch time 2 of the sensor fault u_s (s), Case 2 value 10.0; a change applies from the next step" causality="parameter" variability="tunable">
       <Real start="10.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="switch_d_s_1" valueReference="61" description="switch time 1 of the output disturbance d_s (s), Case 2 value 9.0" causality="parameter" variability="fixed">
+    <ScalarVariable name="switch_d_s_1" valueReference="61" description="switch time 1 of the output disturbance d_s (s), Case 2 value 9.0; a change applies from the next step" causality="parameter" variability="tunable">
       <Real start="9.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="switch_d_s_2" valueReference="62" description="switch time 2 of the output disturbance d_s (s), Case 2 value 14.0" causality="parameter" variability="fixed">
+    <ScalarVariable name="switch_d_s_2" valueReference="62" description="switch time 2 of the output disturbance d_s (s), Case 2 value 14.0; a change applies from the next step" causality="parameter" variability="tunable">
       <Real start="14.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 63 -->

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="sfjm_plant" description="SFJM plant eq (2)/(3), preset classic: fixed RK4 step of 0.001 s with the exogenous signals sampled at t, t+dt/2, t+dt inside the FMU (built-in Case 2, switch times, amplitudes and plant parameters settable) plus held w inputs; any communication step: whole samples of dt are RK4 steps from t_k = k dt (integer sample counter k, the signals at t_k, t_k + dt/2, t_k + dt), a remainder is one RK4 step of its length; u and the w inputs are held over the step" author="sfjm-sym authors" version="0.2.0" license="MIT (generated code); FMI headers: 2-clause BSD (Modelica Association)" generationTool="sfjm-sym 0.2.0 sfjm_codegen.fmu (CasADi 3.8.2)" variableNamingConvention="structured" guid="{ba6eeba1-c3f7-c738-4d09-2edabc5fab4f}" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="sfjm_plant" description="SFJM plant eq (2)/(3), preset classic: fixed RK4 step of 0.001 s with the exogenous signals sampled at t, t+dt/2, t+dt inside the FMU (built-in Case 2, switch times, amplitudes and plant parameters settable) plus held w inputs; any communication step: whole samples of dt are RK4 steps from t_k = k dt (integer sample counter k, the signals at t_k, t_k + dt/2, t_k + dt), a remainder is one RK4 step of its length; u and the w inputs are held over the step" author="sfjm-sym authors" version="0.2.0" license="MIT (generated code); FMI headers: 2-clause BSD (Modelica Association)" generationTool="sfjm-sym 0.2.0 sfjm_codegen.fmu (CasADi 3.8.2)" variableNamingConvention="structured" guid="{f6086289-f0c2-7456-6782-0c240bb4e14f}" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="sfjm_plant" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false">
     <SourceFiles>
       <File name="sfjm_plant.c"/>
@@ -134,51 +134,51 @@
       <Real start="0.0093" unit="kg.m2" min="0.0" nominal="0.0093"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="switch_u_f_1" valueReference="28" description="switch time 1 of the actuator fault u_f (s), Case 2 value 2.0" causality="parameter" variability="fixed">
+    <ScalarVariable name="switch_u_f_1" valueReference="28" description="switch time 1 of the actuator fault u_f (s), Case 2 value 2.0; a change applies from the next step" causality="parameter" variability="tunable">
       <Real start="2.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="switch_u_f_2" valueReference="29" description="switch time 2 of the actuator fault u_f (s), Case 2 value 3.0" causality="parameter" variability="fixed">
+    <ScalarVariable name="switch_u_f_2" valueReference="29" description="switch time 2 of the actuator fault u_f (s), Case 2 value 3.0; a change applies from the next step" causality="parameter" variability="tunable">
       <Real start="3.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="switch_u_f_3" valueReference="30" description="switch time 3 of the actuator fault u_f (s), Case 2 value 14.0" causality="parameter" variability="fixed">
+    <ScalarVariable name="switch_u_f_3" valueReference="30" description="switch time 3 of the actuator fault u_f (s), Case 2 value 14.0; a change applies from the next step" causality="parameter" variability="tunable">
       <Real start="14.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="switch_d_m_1" valueReference="31" description="switch time 1 of the motor-side disturbance d_m (s), Case 2 value 8.0" causality="parameter" variability="fixed">
+    <ScalarVariable name="switch_d_m_1" valueReference="31" description="switch time 1 of the motor-side disturbance d_m (s), Case 2 value 8.0; a change applies from the next step" causality="parameter" variability="tunable">
       <Real start="8.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="switch_d_m_2" valueReference="32" description="switch time 2 of the motor-side disturbance d_m (s), Case 2 value 10.0" causality="parameter" variability="fixed">
+    <ScalarVariable name="switch_d_m_2" valueReference="32" description="switch time 2 of the motor-side disturbance d_m (s), Case 2 value 10.0; a change applies from the next step" causality="parameter" variability="tunable">
       <Real start="10.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="switch_d_l_1" valueReference="33" description="switch time 1 of the link-side disturbance d_l (s), Case 2 value 8.0" causality="parameter" variability="fixed">
+    <ScalarVariable name="switch_d_l_1" valueReference="33" description="switch time 1 of the link-side disturbance d_l (s), Case 2 value 8.0; a change applies from the next step" causality="parameter" variability="tunable">
       <Real start="8.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="switch_d_l_2" valueReference="34" description="switch time 2 of the link-side disturbance d_l (s), Case 2 value 13.0" causality="parameter" variability="fixed">
+    <ScalarVariable name="switch_d_l_2" valueReference="34" description="switch time 2 of the link-side disturbance d_l (s), Case 2 value 13.0; a change applies from the next step" causality="parameter" variability="tunable">
       <Real start="13.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="switch_d_l_3" valueReference="35" description="switch time 3 of the link-side disturbance d_l (s), Case 2 value 15.0" causality="parameter" variability="fixed">
+    <ScalarVariable name="switch_d_l_3" valueReference="35" description="switch time 3 of the link-side disturbance d_l (s), Case 2 value 15.0; a change applies from the next step" causality="parameter" variability="tunable">
       <Real start="15.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="switch_u_s_1" valueReference="36" description="switch time 1 of the sensor fault u_s (s), Case 2 value 4.0" causality="parameter" variability="fixed">
+    <ScalarVariable name="switch_u_s_1" valueReference="36" description="switch time 1 of the sensor fault u_s (s), Case 2 value 4.0; a change applies from the next step" causality="parameter" variability="tunable">
       <Real start="4.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="switch_u_s_2" valueReference="37" description="switch time 2 of the sensor fault u_s (s), Case 2 value 10.0" causality="parameter" variability="fixed">
+    <ScalarVariable name="switch_u_s_2" valueReference="37" description="switch time 2 of the sensor fault u_s (s), Case 2 value 10.0; a change applies from the next step" causality="parameter" variability="tunable">
       <Real start="10.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="switch_d_s_1" valueReference="38" description="switch time 1 of the output disturbance d_s (s), Case 2 value 9.0" causality="parameter" variability="fixed">
+    <ScalarVariable name="switch_d_s_1" valueReference="38" description="switch time 1 of the output disturbance d_s (s), Case 2 value 9.0; a change applies from the next step" causality="parameter" variability="tunable">
       <Real start="9.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="switch_d_s_2" valueReference="39" description="switch time 2 of the output disturbance d_s (s), Case 2 value 14.0" causality="parameter" variability="fixed">
+    <ScalarVariable name="switch_d_s_2" valueReference="39" description="switch time 2 of the output disturbance d_s (s), Case 2 value 14.0; a change applies from the next step" causality="parameter" variability="tunable">
       <Real start="14.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 40 -->

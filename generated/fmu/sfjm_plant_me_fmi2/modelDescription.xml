@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="sfjm_plant_me_fmi2" description="SFJM plant eq (2)/(3) in continuous time (sfjm_plant_rhs), parameters and amplitudes tunable; built-in Case 2 signals with time events at their switch times, plus w inputs; directional derivatives by CasADi forward mode" author="sfjm-sym authors" version="0.2.0" license="MIT (generated code); FMI headers: 2-clause BSD (Modelica Association)" generationTool="sfjm-sym 0.2.0 sfjm_codegen.fmu (CasADi 3.8.2)" variableNamingConvention="structured" guid="{0a2cd29c-f921-2717-b47a-99c25804199e}" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="sfjm_plant_me_fmi2" description="SFJM plant eq (2)/(3) in continuous time (sfjm_plant_rhs), parameters and amplitudes tunable; built-in Case 2 signals with time events at their switch times, plus w inputs; directional derivatives by CasADi forward mode" author="sfjm-sym authors" version="0.2.0" license="MIT (generated code); FMI headers: 2-clause BSD (Modelica Association)" generationTool="sfjm-sym 0.2.0 sfjm_codegen.fmu (CasADi 3.8.2)" variableNamingConvention="structured" guid="{39a19472-397e-6241-e87d-068f753baebf}" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="sfjm_plant_me_fmi2" completedIntegratorStepNotNeeded="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true">
     <SourceFiles>
       <File name="sfjm_plant_me_fmi2.c"/>
@@ -146,51 +146,51 @@
       <Real start="0.0093" unit="kg.m2" min="0.0" nominal="0.0093"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="switch_u_f_1" valueReference="31" description="switch time 1 of the actuator fault u_f (s), Case 2 value 2.0" causality="parameter" variability="fixed">
+    <ScalarVariable name="switch_u_f_1" valueReference="31" description="switch time 1 of the actuator fault u_f (s), Case 2 value 2.0; fixed: the time events are scheduled from it" causality="parameter" variability="fixed">
       <Real start="2.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="switch_u_f_2" valueReference="32" description="switch time 2 of the actuator fault u_f (s), Case 2 value 3.0" causality="parameter" variability="fixed">
+    <ScalarVariable name="switch_u_f_2" valueReference="32" description="switch time 2 of the actuator fault u_f (s), Case 2 value 3.0; fixed: the time events are scheduled from it" causality="parameter" variability="fixed">
       <Real start="3.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="switch_u_f_3" valueReference="33" description="switch time 3 of the actuator fault u_f (s), Case 2 value 14.0" causality="parameter" variability="fixed">
+    <ScalarVariable name="switch_u_f_3" valueReference="33" description="switch time 3 of the actuator fault u_f (s), Case 2 value 14.0; fixed: the time events are scheduled from it" causality="parameter" variability="fixed">
       <Real start="14.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="switch_d_m_1" valueReference="34" description="switch time 1 of the motor-side disturbance d_m (s), Case 2 value 8.0" causality="parameter" variability="fixed">
+    <ScalarVariable name="switch_d_m_1" valueReference="34" description="switch time 1 of the motor-side disturbance d_m (s), Case 2 value 8.0; fixed: the time events are scheduled from it" causality="parameter" variability="fixed">
       <Real start="8.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="switch_d_m_2" valueReference="35" description="switch time 2 of the motor-side disturbance d_m (s), Case 2 value 10.0" causality="parameter" variability="fixed">
+    <ScalarVariable name="switch_d_m_2" valueReference="35" description="switch time 2 of the motor-side disturbance d_m (s), Case 2 value 10.0; fixed: the time events are scheduled from it" causality="parameter" variability="fixed">
       <Real start="10.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="switch_d_l_1" valueReference="36" description="switch time 1 of the link-side disturbance d_l (s), Case 2 value 8.0" causality="parameter" variability="fixed">
+    <ScalarVariable name="switch_d_l_1" valueReference="36" description="switch time 1 of the link-side disturbance d_l (s), Case 2 value 8.0; fixed: the time events are scheduled from it" causality="parameter" variability="fixed">
       <Real start="8.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="switch_d_l_2" valueReference="37" description="switch time 2 of the link-side disturbance d_l (s), Case 2 value 13.0" causality="parameter" variability="fixed">
+    <ScalarVariable name="switch_d_l_2" valueReference="37" description="switch time 2 of the link-side disturbance d_l (s), Case 2 value 13.0; fixed: the time events are scheduled from it" causality="parameter" variability="fixed">
       <Real start="13.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="switch_d_l_3" valueReference="38" description="switch time 3 of the link-side disturbance d_l (s), Case 2 value 15.0" causality="parameter" variability="fixed">
+    <ScalarVariable name="switch_d_l_3" valueReference="38" description="switch time 3 of the link-side disturbance d_l (s), Case 2 value 15.0; fixed: the time events are scheduled from it" causality="parameter" variability="fixed">
       <Real start="15.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="switch_u_s_1" valueReference="39" description="switch time 1 of the sensor fault u_s (s), Case 2 value 4.0" causality="parameter" variability="fixed">
+    <ScalarVariable name="switch_u_s_1" valueReference="39" description="switch time 1 of the sensor fault u_s (s), Case 2 value 4.0; fixed: the time events are scheduled from it" causality="parameter" variability="fixed">
       <Real start="4.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="switch_u_s_2" valueReference="40" description="switch time 2 of the sensor fault u_s (s), Case 2 value 10.0" causality="parameter" variability="fixed">
+    <ScalarVariable name="switch_u_s_2" valueReference="40" description="switch time 2 of the sensor fault u_s (s), Case 2 value 10.0; fixed: the time events are scheduled from it" causality="parameter" variability="fixed">
       <Real start="10.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="switch_d_s_1" valueReference="41" description="switch time 1 of the output disturbance d_s (s), Case 2 value 9.0" causality="parameter" variability="fixed">
+    <ScalarVariable name="switch_d_s_1" valueReference="41" description="switch time 1 of the output disturbance d_s (s), Case 2 value 9.0; fixed: the time events are scheduled from it" causality="parameter" variability="fixed">
       <Real start="9.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="switch_d_s_2" valueReference="42" description="switch time 2 of the output disturbance d_s (s), Case 2 value 14.0" causality="parameter" variability="fixed">
+    <ScalarVariable name="switch_d_s_2" valueReference="42" description="switch time 2 of the output disturbance d_s (s), Case 2 value 14.0; fixed: the time events are scheduled from it" causality="parameter" variability="fixed">
       <Real start="14.0" unit="s" min="0.0"/>
     </ScalarVariable>
     <!-- index 43 -->

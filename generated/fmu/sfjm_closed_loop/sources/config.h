@@ -7,7 +7,7 @@
 #define casadi_int long long int
 
 #define MODEL_IDENTIFIER "sfjm_closed_loop"
-#define INSTANTIATION_TOKEN "{0de93a23-527d-9dd9-ecfc-52254abc7f90}"
+#define INSTANTIATION_TOKEN "{736d266f-0739-ef7b-1534-e232706d995a}"
 #define N_VR 87
 #define SZ_ARG 11
 #define SZ_RES 4
@@ -159,18 +159,18 @@
     {"k", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.18, "parameter, tunable", 0.0}, \
     {"J_m", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.0037, "parameter, tunable", 0.0}, \
     {"J_l", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.0093, "parameter, tunable", 0.0}, \
-    {"switch_u_f_1", TYPE_FLOAT64, Instantiated | InitializationMode, 2.0, "parameter, fixed", 0.0}, \
-    {"switch_u_f_2", TYPE_FLOAT64, Instantiated | InitializationMode, 3.0, "parameter, fixed", 0.0}, \
-    {"switch_u_f_3", TYPE_FLOAT64, Instantiated | InitializationMode, 14.0, "parameter, fixed", 0.0}, \
-    {"switch_d_m_1", TYPE_FLOAT64, Instantiated | InitializationMode, 8.0, "parameter, fixed", 0.0}, \
-    {"switch_d_m_2", TYPE_FLOAT64, Instantiated | InitializationMode, 10.0, "parameter, fixed", 0.0}, \
-    {"switch_d_l_1", TYPE_FLOAT64, Instantiated | InitializationMode, 8.0, "parameter, fixed", 0.0}, \
-    {"switch_d_l_2", TYPE_FLOAT64, Instantiated | InitializationMode, 13.0, "parameter, fixed", 0.0}, \
-    {"switch_d_l_3", TYPE_FLOAT64, Instantiated | InitializationMode, 15.0, "parameter, fixed", 0.0}, \
-    {"switch_u_s_1", TYPE_FLOAT64, Instantiated | InitializationMode, 4.0, "parameter, fixed", 0.0}, \
-    {"switch_u_s_2", TYPE_FLOAT64, Instantiated | InitializationMode, 10.0, "parameter, fixed", 0.0}, \
-    {"switch_d_s_1", TYPE_FLOAT64, Instantiated | InitializationMode, 9.0, "parameter, fixed", 0.0}, \
-    {"switch_d_s_2", TYPE_FLOAT64, Instantiated | InitializationMode, 14.0, "parameter, fixed", 0.0}, \
+    {"switch_u_f_1", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 2.0, "parameter, tunable", 0.0}, \
+    {"switch_u_f_2", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 3.0, "parameter, tunable", 0.0}, \
+    {"switch_u_f_3", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 14.0, "parameter, tunable", 0.0}, \
+    {"switch_d_m_1", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 8.0, "parameter, tunable", 0.0}, \
+    {"switch_d_m_2", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 10.0, "parameter, tunable", 0.0}, \
+    {"switch_d_l_1", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 8.0, "parameter, tunable", 0.0}, \
+    {"switch_d_l_2", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 13.0, "parameter, tunable", 0.0}, \
+    {"switch_d_l_3", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 15.0, "parameter, tunable", 0.0}, \
+    {"switch_u_s_1", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 4.0, "parameter, tunable", 0.0}, \
+    {"switch_u_s_2", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 10.0, "parameter, tunable", 0.0}, \
+    {"switch_d_s_1", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 9.0, "parameter, tunable", 0.0}, \
+    {"switch_d_s_2", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 14.0, "parameter, tunable", 0.0}, \
     {"u_f_2_sin", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.6, "parameter, tunable", 0.0}, \
     {"u_f_4_sin", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.6, "parameter, tunable", 0.0}, \
     {"d_m_1_sin1", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 2.0, "parameter, tunable", 0.0}, \

@@ -79,7 +79,7 @@ static Status model_update(ModelInstance *m) {
 static Status model_step(ModelInstance *m) {
     double x_next[4], z_next[12];
     int i;
-    if (check_plant(m) != OK || check_gains(m) != OK) return Error;
+    if (check_plant(m) != OK || check_gains(m) != OK || check_switches(m) != OK) return Error;
     m->arg[0] = &m->sample;
     m->arg[1] = &m->v[VR_theta_m];
     m->arg[2] = &m->v[VR_z_theta_m_hat];
@@ -111,7 +111,7 @@ static Status model_step(ModelInstance *m) {
 static Status model_substep(ModelInstance *m, double h) {
     double x_next[4], z_next[12];
     int i;
-    if (check_plant(m) != OK || check_gains(m) != OK) return Error;
+    if (check_plant(m) != OK || check_gains(m) != OK || check_switches(m) != OK) return Error;
     if (m->tau == 0.0) {
         if (model_update(m) != OK) return Error;  /* the outputs of the sample instant */
     m->arg[0] = &m->sample;

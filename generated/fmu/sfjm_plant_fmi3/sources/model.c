@@ -61,7 +61,7 @@ static Status store_state(ModelInstance *m, const double *x_next) {
 /* x <- RK4 step over the sample [t_k, t_k + dt] (w at k*dt, k*dt + dt/2, (k+1)*dt; k = m->sample), u, w_in held */
 static Status model_step(ModelInstance *m) {
     double x_next[4];
-    if (check_plant(m) != OK) return Error;
+    if (check_plant(m) != OK || check_switches(m) != OK) return Error;
     m->arg[0] = &m->sample;
     m->arg[1] = &m->v[VR_theta_m];
     m->arg[2] = &m->v[VR_u];
@@ -79,7 +79,7 @@ static Status model_step(ModelInstance *m) {
 /* x <- one RK4 step of length h from t = k*dt + tau (a piece of a sample) */
 static Status model_substep(ModelInstance *m, double h) {
     double x_next[4];
-    if (check_plant(m) != OK) return Error;
+    if (check_plant(m) != OK || check_switches(m) != OK) return Error;
     m->arg[0] = &m->sample;
     m->arg[1] = &m->tau;
     m->arg[2] = &h;

@@ -7,7 +7,7 @@
 #define casadi_int long long int
 
 #define MODEL_IDENTIFIER "sfjm_plant_me"
-#define INSTANTIATION_TOKEN "{2a312e35-557e-c7c0-6818-06bfb7413173}"
+#define INSTANTIATION_TOKEN "{02a211ad-7943-da4a-66cc-b3b21b0f8f18}"
 #define N_VR 58
 #define SZ_ARG 10
 #define SZ_RES 2

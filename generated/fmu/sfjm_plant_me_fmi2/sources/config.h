@@ -7,7 +7,7 @@
 #define casadi_int long long int
 
 #define MODEL_IDENTIFIER "sfjm_plant_me_fmi2"
-#define INSTANTIATION_TOKEN "{0a2cd29c-f921-2717-b47a-99c25804199e}"
+#define INSTANTIATION_TOKEN "{39a19472-397e-6241-e87d-068f753baebf}"
 #define N_VR 58
 #define SZ_ARG 10
 #define SZ_RES 2
