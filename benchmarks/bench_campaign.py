@@ -60,12 +60,12 @@ def kernel_times(spec, repeat: int, numpy_steps: int) -> dict[str, float]:
         k.run(draws)
         per_run.append((time.perf_counter() - t0) / len(draws))
     inits = [k.initial(d) for d in draws[:RUNS_PER_CALL]]
-    X0 = np.stack([x for x, _ in inits], axis=1)
-    noise = np.concatenate([n for _, n in inits], axis=1)
+    X0 = np.stack([x for x, _ in inits])
+    noise = np.stack([n for _, n in inits])
     call = []
     for _ in range(repeat):
         t0 = time.perf_counter()
-        k._fun(X0, noise, k._tab)
+        k._call(X0, noise)
         call.append((time.perf_counter() - t0) / RUNS_PER_CALL)
     # the single-run command on the replay files of run 0
     with tempfile.TemporaryDirectory() as d:
@@ -77,11 +77,10 @@ def kernel_times(spec, repeat: int, numpy_steps: int) -> dict[str, float]:
     # the same sample stepped in Python (numpy calls), extrapolated
     step = numpy_step(k.step)
     x, nz = k.initial(draws[0])
-    tab = np.array(k._tab.full())
     X = x.copy()
     t0 = time.perf_counter()
     for i in range(numpy_steps):
-        X = np.asarray(step(X, nz[:, i], tab[:, i])[0], dtype=float).ravel()
+        X = np.asarray(step(X, nz[i], k._tab[i])[0], dtype=float).ravel()
     py = (time.perf_counter() - t0) / numpy_steps * (k.n + 1)
     return {
         "build_s": build,

@@ -289,3 +289,26 @@ def test_plant_other_than_design_needs_the_sampled_loop() -> None:
 
     with pytest.raises(sj.SfjmError, match="needs the sampled loop"):
         sj.simulate("case2-consistent", "classic", "lqr", plant=preset("printed"), t_end=0.01)
+
+
+def test_native_loop_equals_the_casadi_fold() -> None:
+    """The C loop over CasADi's generated sample gives the CasADi fold's numbers bit for bit."""
+    spec = spec_from_dict(small_spec())
+    draws = [draw_run(spec, i) for i in range(4)]
+    for scheme in ("implementable", "lqr"):
+        a = Kernel(spec, scheme, compiled=False, t_end=0.3).run(draws)
+        b = Kernel(spec, scheme, t_end=0.3).run(draws)
+        for x, y in zip(a, b):
+            assert x["status"] == y["status"] and x["reason"] == y["reason"]
+            for k in x:
+                if k not in ("status", "reason"):
+                    assert x[k] == y[k] or (math.isnan(x[k]) and math.isnan(y[k])), (scheme, k)
+
+
+@pytest.mark.parametrize("module", ["spec", "sampling", "kernel", "engine", "replay", "native"])
+def test_campaign_examples_run(module: str) -> None:
+    import doctest
+    import importlib
+
+    res = doctest.testmod(importlib.import_module(f"sfjm_sym.campaign.{module}"))
+    assert res.attempted > 0 and res.failed == 0

@@ -12,9 +12,9 @@ The graph of one sample is :func:`sfjm_sym.simulation.sampled_loop.sample_graph`
   and max, RMS after the fault onset, max |u|, RMS of u, total variation, samples at the limit,
   the first sample outside the workspace, the largest magnitude of x, z, y, u for the divergence check).
 
-The sample is folded over the horizon (``Function.fold``: ``mapaccum`` keeping only the last
-state) and mapped over :data:`RUNS_PER_CALL` runs, generated as C and compiled once per worker,
-scheme and spec (:func:`sfjm_sym.core.jit.compile_function`, cached on disk by the hash of the C),
+The sample is generated as C by CasADi and stepped over the horizon and the runs by a C loop
+(:class:`sfjm_sym.campaign.native.NativeFold`: the fold of ``Function.fold`` without its unrolled
+call sites), compiled once per worker, scheme and spec and cached on disk by the hash of the C;
 never a Python loop per step and never a compilation per run.  A run's noise is drawn on the host
 exactly as ``Measurement.noise_samples`` draws it from the run's noise seed.
 """
@@ -42,7 +42,7 @@ from sfjm_sym.simulation.simulate import steps_of
 
 __all__ = ["RUNS_PER_CALL", "WORKSPACE", "Kernel", "RunResult", "scheme_options"]
 
-#: runs per call of the compiled function (a batch is cut into calls of this many, the last padded)
+#: runs per call of the compiled loop (bounds the memory of the noise arrays: 8 x 20001 x 4 doubles)
 RUNS_PER_CALL = 8
 #: |θ| beyond it is a lost run (as sfjm_sym.simulation.simulate.metrics)
 WORKSPACE = 2 * math.pi
@@ -213,13 +213,13 @@ class Kernel:
         step = cs.Function("sfjm_campaign_step", [X, g.noise, tab], [cs.vertcat(g.S_next, C, A_next)])
         self.step = step  #: one sample (SX), for the benchmarks
         self._nS, self._nC = g.S.numel(), C.numel()
-        fold = step.fold(n + 1)  # samples 0..n, as the logged trajectory of simulate_sampled
-        fun = fold.map("sfjm_campaign_runs", "serial", RUNS_PER_CALL, [2], [])
+        # samples 0..n, as the logged trajectory of simulate_sampled
         if compiled:
-            from sfjm_sym.core.jit import compile_function
+            from sfjm_sym.campaign.native import NativeFold
 
-            fun = compile_function(fun)
-        self._fun = fun
+            self._native: NativeFold | None = NativeFold(step)
+        else:
+            self._native, self._fold = None, step.fold(n + 1)
 
         # the table of the base scenario (numbers: the same expressions as simulate_sampled's)
         kk = cs.SX.sym("k")
@@ -229,7 +229,9 @@ class Kernel:
             [kk],
             [cs.vertcat(r[0], r[1], sc.exo_expr(kk * dt), sc.exo_expr(kk * dt + dt / 2), sc.exo_expr((kk + 1) * dt))],
         )
-        self._tab = cs.DM(tabf.map(n + 1)(np.arange(n + 1, dtype=float).reshape(1, -1)))
+        self._tab = np.ascontiguousarray(
+            np.array(tabf.map(n + 1)(np.arange(n + 1, dtype=float).reshape(1, -1)).full()).T
+        )  # one row a sample
 
         # the first measurement and the controller's initial state, as initial_loop_state computes them
         noise0, prev = cs.SX.sym("noise", len(layout.Y)), cs.SX.sym("prev", 2)
@@ -266,7 +268,7 @@ class Kernel:
         return np.concatenate(c)
 
     def initial(self, d: RunDraw) -> tuple[np.ndarray, np.ndarray]:
-        """The loop's initial state and the noise of run ``d`` (``(X0, noise (4, n+1))``).
+        """The loop's initial state and the noise of run ``d`` (``(X0, noise (n+1, 4))``).
 
         Parameters
         ----------
@@ -298,7 +300,7 @@ class Kernel:
         A0 = np.zeros(len(_ACC))
         for key in ("exit_m", "exit_l"):
             A0[_ACC.index(key)] = -1.0
-        return np.concatenate([S0, C, A0]), noise.T
+        return np.concatenate([S0, C, A0]), noise
 
     def run(self, draws: list[RunDraw]) -> list[RunResult]:
         """Run ``draws`` (any number; cut into calls of :data:`RUNS_PER_CALL`).
@@ -323,13 +325,19 @@ class Kernel:
         for c in range(0, len(todo), RUNS_PER_CALL):
             idx = todo[c : c + RUNS_PER_CALL]
             inits = [self.initial(draws[i]) for i in idx]
-            inits += [inits[-1]] * (RUNS_PER_CALL - len(inits))  # padding, discarded
-            X0 = np.stack([x for x, _ in inits], axis=1)
-            noise = np.concatenate([nz for _, nz in inits], axis=1)
-            XN = np.array(self._fun(X0, noise, self._tab).full())
-            for col, i in enumerate(idx):
-                results[i] = self._result(XN[self._nS + self._nC :, col])
+            X0 = np.stack([x for x, _ in inits])
+            noise = np.stack([nz for _, nz in inits])
+            XN = self._call(X0, noise)
+            for row, i in enumerate(idx):
+                results[i] = self._result(XN[row, self._nS + self._nC :])
         return [r for r in results if r is not None]
+
+    def _call(self, X0: np.ndarray, noise: np.ndarray) -> np.ndarray:
+        """Final loop states (R, nX) of the runs X0 (R, nX) with their noise (R, n+1, 4)."""
+        if self._native is not None:
+            return self._native(X0, noise, self._tab)
+        tab = self._tab.T
+        return np.stack([np.array(self._fold(x, nz.T, tab).full()).ravel() for x, nz in zip(X0, noise)])
 
     def _failed(self, status: str, reason: str) -> RunResult:
         return RunResult(status=status, reason=reason, **dict.fromkeys(METRICS, math.nan))
