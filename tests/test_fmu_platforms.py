@@ -424,6 +424,15 @@ def test_bad_inputs_give_one_clear_error(built_cross, zig_cache, tmp_path):
                 zout.writestr(info, zin.read(info))
     with pytest.raises(PlatformError, match=r"FMI 3 FMU needs sources/buildDescription\.xml"):
         add_platform_binaries(bare)
+    linker = tmp_path / "linker.fmu"
+    with zipfile.ZipFile(fmu) as zin, zipfile.ZipFile(linker, "w") as zout:
+        for info in zin.infolist():
+            data = zin.read(info)
+            if info.filename == "sources/buildDescription.xml":
+                data = data.replace(b'compilerOptions="', b'compilerOptions="-Wl,-rpath,/tmp ')
+            zout.writestr(info, data)
+    with pytest.raises(PlatformError, match=r"build description entry '-Wl,-rpath,/tmp' for 'sfjm_closed_loop' is not"):
+        add_platform_binaries(linker)
     broken = tmp_path / "broken.fmu"
     with zipfile.ZipFile(fmu) as zin, zipfile.ZipFile(broken, "w") as zout:
         for info in zin.infolist():

@@ -30,6 +30,7 @@ from __future__ import annotations
 
 import importlib.util
 import os
+import re
 import struct
 import subprocess
 import sys
@@ -70,6 +71,9 @@ CFLAGS: tuple[str, ...] = (
 )
 #: ELF version script: only the FMI functions are global
 VERSION_SCRIPT = "{ global: fmi2*; fmi3*; local: *; };\n"
+#: build-description compiler options passed on (the archive is data: no linker, plugin or output options)
+SAFE_OPTION = re.compile(r"-(O[0-3sz]?|g0?|std=[\w+]+|W(?![lap],)[\w=+-]*|f(?!plugin)[\w=+-]+)")
+_NAME = re.compile(r"[A-Za-z_][\w]*(=[\w.+-]*)?|[A-Za-z0-9_.+-]+")
 #: fixed timestamp of every archive member (the earliest a zip can hold)
 ZIP_DATE = (1980, 1, 1, 0, 0, 0)
 
@@ -215,6 +219,15 @@ def _builds(zf: zipfile.ZipFile, fmu: Path) -> tuple[str, list[_Build]]:
         for s in sources:
             if f"sources/{_safe_member(s, fmu)}" not in zf.namelist():
                 raise PlatformError(f"{fmu}: the source file sources/{s} named in the build description is missing")
+        for i in includes:
+            _safe_member(i, fmu)
+        bad = [o for o in options if not SAFE_OPTION.fullmatch(o)]
+        bad += [x for x in (*defines, *libraries) if not _NAME.fullmatch(x)]
+        if bad:
+            raise PlatformError(
+                f"{fmu}: build description entry {bad[0]!r} for {ident!r} is not accepted "
+                "(compiler options: -O, -g, -std=, -W and -f options; definitions NAME[=value]; library names)"
+            )
         builds.append(_Build(ident, sources, includes, defines, tuple(x for x in libraries if x), options))
     return major, builds
 
