@@ -88,6 +88,7 @@ class _Fmu:
     path: Path
     variables: dict[str, _Var]
     units: dict[str, dict[str, float]]
+    stop_time: float | None  # DefaultExperiment
 
 
 def _type(t: str) -> str | None:
@@ -124,7 +125,9 @@ def _read_fmu(path: str | os.PathLike, role: str) -> _Fmu:
         u.name: {b: float(getattr(u.baseUnit, b) or 0) for b in (*_BASE, "factor", "offset")}
         for u in md.unitDefinitions
     }
-    return _Fmu(p, variables, units)
+    exp = md.defaultExperiment
+    stop = None if exp is None or exp.stopTime is None else float(exp.stopTime)
+    return _Fmu(p, variables, units, stop)
 
 
 def _check_connections(fmus: Mapping[str, _Fmu]) -> None:
@@ -220,11 +223,10 @@ def _ssv(fmus: Mapping[str, _Fmu], units: Mapping, parameters: Mapping[str, Any]
     return _xml(root)
 
 
-def _ssd(fmus: Mapping[str, _Fmu], units: Mapping, name: str, stop_time: float | None) -> bytes:
+def _ssd(fmus: Mapping[str, _Fmu], units: Mapping, name: str, parameter_set: str) -> bytes:
     root = ET.Element(_q("ssd", "SystemStructureDescription"), version="1.0", name=name)
-    system = ET.SubElement(
-        root, _q("ssd", "System"), name=name, description="SFJM plant + controller + reference, Case 2 parameters"
-    )
+    what = f"{', '.join(f'{r} {f.path.stem}' for r, f in fmus.items())}; parameter set {parameter_set} ({SSV_PATH})"
+    system = ET.SubElement(root, _q("ssd", "System"), name=name, description=what)
     binds = ET.SubElement(system, _q("ssd", "ParameterBindings"))
     ET.SubElement(binds, _q("ssd", "ParameterBinding"), source=SSV_PATH)
     elements = ET.SubElement(system, _q("ssd", "Elements"))
@@ -250,8 +252,9 @@ def _ssd(fmus: Mapping[str, _Fmu], units: Mapping, name: str, stop_time: float |
     for a, ca, b, cb in connections():
         ET.SubElement(cons, _q("ssd", "Connection"), startElement=a, startConnector=ca, endElement=b, endConnector=cb)
     root.append(_units_element("ssd", units, used))
+    stop_time = fmus["plant"].stop_time
     if stop_time is not None:
-        ET.SubElement(root, _q("ssd", "DefaultExperiment"), startTime="0.0", stopTime=repr(float(stop_time)))
+        ET.SubElement(root, _q("ssd", "DefaultExperiment"), startTime="0.0", stopTime=repr(stop_time))
     return _xml(root)
 
 
@@ -307,11 +310,8 @@ def write_ssp(
         raise SspError("the plant, controller and reference FMUs must have different file names")
     _check_connections(fmus)
     units = _units(fmus)
-    from fmpy import read_model_description
-
-    stop = read_model_description(str(fmus["plant"].path), validate=False).defaultExperiment
     members = {
-        "SystemStructure.ssd": _ssd(fmus, units, SSP_NAME, None if stop is None else stop.stopTime),
+        "SystemStructure.ssd": _ssd(fmus, units, SSP_NAME, parameter_set),
         SSV_PATH: _ssv(fmus, units, dict(parameters or {}), parameter_set),
     }
     members |= {f"resources/{f.path.name}": f.path.read_bytes() for f in fmus.values()}

@@ -134,31 +134,14 @@ fmi3Instance fmi3InstantiateScheduledExecution(fmi3String instanceName, fmi3Stri
     return NULL;
 }
 
-void fmi3FreeInstance(fmi3Instance instance) {
-    ModelInstance *m = (ModelInstance *)instance;
-    if (!m) return;
-    free(m->instanceName);
-    free(m);
-}
+void fmi3FreeInstance(fmi3Instance instance) { instanceFree((ModelInstance *)instance); }
 
 fmi3Status fmi3EnterInitializationMode(fmi3Instance instance, fmi3Boolean toleranceDefined, fmi3Float64 tolerance,
                                        fmi3Float64 startTime, fmi3Boolean stopTimeDefined, fmi3Float64 stopTime) {
     GET_INSTANCE("fmi3EnterInitializationMode", Instantiated)
     (void)toleranceDefined; (void)tolerance;
-    if (!isfinite(startTime) || (stopTimeDefined && !(stopTime >= startTime))) {
-        logError(m, "fmi3EnterInitializationMode: invalid start/stop time");
-        return fmi3Error;
-    }
-#if INTERFACE_CS
-    if (csStart(m, "fmi3EnterInitializationMode", startTime) != OK) return fmi3Error;
-#else
-    m->startTime = startTime;
-    m->time = startTime;
-#endif
-    m->stopTimeDefined = stopTimeDefined ? 1 : 0;
-    m->stopTime = stopTime;
+    if (startExperiment(m, "fmi3EnterInitializationMode", startTime, stopTimeDefined, stopTime) != OK) return fmi3Error;
     m->state = InitializationMode;
-    m->gateTime = m->time;
     m->dirty = 1;
     return fmi3OK;
 }
@@ -482,20 +465,6 @@ fmi3Status fmi3GetNominalsOfContinuousStates(fmi3Instance instance, fmi3Float64 
 fmi3Status fmi3GetEventIndicators(fmi3Instance instance, fmi3Float64 eventIndicators[], size_t n) {
     (void)eventIndicators; (void)n; return unsupported(instance, "fmi3GetEventIndicators");
 }
-fmi3Status fmi3GetNumberOfEventIndicators(fmi3Instance instance, size_t *n) {
-    ModelInstance *m = (ModelInstance *)instance;
-    if (!m) return fmi3Error;
-    if (!n) { logError(m, "fmi3GetNumberOfEventIndicators: NULL pointer"); return fmi3Error; }
-    *n = 0;
-    return fmi3OK;
-}
-fmi3Status fmi3GetNumberOfContinuousStates(fmi3Instance instance, size_t *n) {
-    ModelInstance *m = (ModelInstance *)instance;
-    if (!m) return fmi3Error;
-    if (!n) { logError(m, "fmi3GetNumberOfContinuousStates: NULL pointer"); return fmi3Error; }
-    *n = 0;
-    return fmi3OK;
-}
 #else
 /* ------------------------------------------------------------------ events */
 fmi3Status fmi3UpdateDiscreteStates(fmi3Instance instance, fmi3Boolean *discreteStatesNeedUpdate,
@@ -565,20 +534,27 @@ fmi3Status fmi3GetEventIndicators(fmi3Instance instance, fmi3Float64 eventIndica
     if (n != 0) { logError(m, "fmi3GetEventIndicators: %s has no event indicators, got n = %zu", MODEL_IDENTIFIER, n); return fmi3Error; }
     return fmi3OK;
 }
+#endif
 
-fmi3Status fmi3GetNumberOfEventIndicators(fmi3Instance instance, size_t *n) {
+/* ------------------------------------------------------------------ sizes (CS: no continuous states) */
+#if INTERFACE_CS
+#define N_CONTINUOUS 0
+#else
+#define N_CONTINUOUS NX
+#endif
+
+static fmi3Status count(fmi3Instance instance, const char *f, size_t *n, size_t value) {
     ModelInstance *m = (ModelInstance *)instance;
     if (!m) return fmi3Error;
-    if (!n) { logError(m, "fmi3GetNumberOfEventIndicators: NULL pointer"); return fmi3Error; }
-    *n = 0;
+    if (!n) { logError(m, "%s: NULL pointer", f); return fmi3Error; }
+    *n = value;
     return fmi3OK;
+}
+
+fmi3Status fmi3GetNumberOfEventIndicators(fmi3Instance instance, size_t *n) {
+    return count(instance, "fmi3GetNumberOfEventIndicators", n, 0);
 }
 
 fmi3Status fmi3GetNumberOfContinuousStates(fmi3Instance instance, size_t *n) {
-    ModelInstance *m = (ModelInstance *)instance;
-    if (!m) return fmi3Error;
-    if (!n) { logError(m, "fmi3GetNumberOfContinuousStates: NULL pointer"); return fmi3Error; }
-    *n = NX;
-    return fmi3OK;
+    return count(instance, "fmi3GetNumberOfContinuousStates", n, N_CONTINUOUS);
 }
-#endif

@@ -84,31 +84,13 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
     return m;
 }
 
-void fmi2FreeInstance(fmi2Component c) {
-    ModelInstance *m = (ModelInstance *)c;
-    if (!m) return;
-    free(m->instanceName);
-    free(m);
-}
+void fmi2FreeInstance(fmi2Component c) { instanceFree((ModelInstance *)c); }
 
 fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fmi2Real tolerance,
                                fmi2Real startTime, fmi2Boolean stopTimeDefined, fmi2Real stopTime) {
     GET_INSTANCE("fmi2SetupExperiment", Instantiated)
     (void)toleranceDefined; (void)tolerance;
-    if (!isfinite(startTime) || (stopTimeDefined && !(stopTime >= startTime))) {
-        logError(m, "fmi2SetupExperiment: invalid start/stop time");
-        return fmi2Error;
-    }
-#if INTERFACE_CS
-    if (csStart(m, "fmi2SetupExperiment", startTime) != OK) return fmi2Error;
-#else
-    m->startTime = startTime;
-    m->time = startTime;
-    m->gateTime = startTime;
-#endif
-    m->stopTimeDefined = stopTimeDefined ? 1 : 0;
-    m->stopTime = stopTime;
-    return fmi2OK;
+    return (fmi2Status)startExperiment(m, "fmi2SetupExperiment", startTime, stopTimeDefined, stopTime);
 }
 
 fmi2Status fmi2EnterInitializationMode(fmi2Component c) {

@@ -196,6 +196,35 @@ static Status callCasadi(ModelInstance *m, CasadiFn f, const char *name) {
     return OK;
 }
 
+/* ------------------------------------------------------------------ life cycle (both FMI versions) */
+static void instanceFree(ModelInstance *m) {
+    if (!m) return;
+    free(m->instanceName);
+    free(m);
+}
+
+#if INTERFACE_CS
+static Status csStart(ModelInstance *m, const char *f, double startTime);
+#endif
+
+/* start and stop time of the experiment (CS: the start time must be a sample instant) */
+static Status startExperiment(ModelInstance *m, const char *f, double startTime, int stopTimeDefined, double stopTime) {
+    if (!isfinite(startTime) || (stopTimeDefined && !(stopTime >= startTime))) {
+        logError(m, "%s: invalid start/stop time", f);
+        return Error;
+    }
+#if INTERFACE_CS
+    if (csStart(m, f, startTime) != OK) return Error;
+#else
+    m->startTime = startTime;
+    m->time = startTime;
+#endif
+    m->gateTime = m->time;
+    m->stopTimeDefined = stopTimeDefined ? 1 : 0;
+    m->stopTime = stopTime;
+    return OK;
+}
+
 /* ------------------------------------------------------------------ FMU state (get / set / serialize)
  * A snapshot is a copy of everything that evolves (mode, times, sample counter, all variable values);
  * not the instance name, the callbacks or the CasADi work memory.  Serialized, it is these bytes: a
