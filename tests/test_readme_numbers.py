@@ -18,6 +18,9 @@ SCHEMES = {
     "paper (oracle)": "paper",
     "LQR-I baseline": "lqr",
     "SMC baseline (no observer)": "smc",
+    "observer-LQR ablation": "observer-lqr",
+    "LQG": "lqg",
+    "ADRC": "adrc",
 }
 
 
@@ -42,6 +45,8 @@ def _close(printed: str, value: float, scale: float = 1.0) -> bool:
 
 CASE2 = _table("| scheme | θ_m [rad] | θ_l [rad] | û_s | d̂_s |")
 RIG = _table("| scheme | θ_m [rad] | θ_l [rad] | u_tv [V/s] | time at 12 V |")
+#: every baseline on case2-consistent, both presets: θ_m, θ_l RMS, max |u| and u_tv per preset ("lost" cells)
+VERDICT = _table("| scheme | classic θ_m [rad] | classic θ_l [rad] | classic max abs u [V] |")
 
 
 @pytest.fixture(scope="module")
@@ -56,6 +61,8 @@ def runs():
 def test_tables_are_found():
     assert [r[0] for r in CASE2] == ["implementable", "paper (oracle)", "LQR-I baseline", "SMC baseline (no observer)"]
     assert len(RIG) == 4 and all(len(r) == 5 for r in CASE2 + RIG)
+    assert {SCHEMES[r[0]] for r in VERDICT} == {"implementable", "observer-lqr", "lqg", "adrc", "lqr", "smc"}
+    assert all(len(r) == 9 for r in VERDICT)
     assert not _close("0.105", 0.1056) and _close("0.105", 0.1054)  # the comparison can fail
 
 
@@ -76,3 +83,26 @@ def test_rig_table_equals_the_metrics(runs, row):
     assert _close(row[1], m["theta_m_rms"]) and _close(row[2], m["theta_l_rms"]), (row, m)
     assert _close(row[3], m["u_tv"]), (row, m["u_tv"])
     assert _close(row[4], m["sat_fraction"], 100.0), (row, m["sat_fraction"])
+
+
+@pytest.fixture(scope="module")
+def both_presets():
+    schemes = {SCHEMES[r[0]] for r in VERDICT}
+    return {
+        (s, p): sj.simulate("case2-consistent", p, s, compiled=True).metrics
+        for s in schemes
+        for p in ("classic", "printed")
+    }
+
+
+@pytest.mark.parametrize("row", VERDICT, ids=[r[0] for r in VERDICT])
+def test_every_baseline_table_equals_the_metrics(both_presets, row):
+    """θ_m, θ_l RMS, max |u|, u_tv per preset; a lost run is printed as "lost" (and only a lost run)."""
+    for k, pname in enumerate(("classic", "printed")):
+        m = both_presets[SCHEMES[row[0]], pname]
+        cells = row[1 + 4 * k : 5 + 4 * k]
+        if m["status"] != "ok":
+            assert cells[:2] == ["lost", "lost"], (row, pname, m["status_reason"])
+        else:
+            assert _close(cells[0], m["theta_m_rms"]) and _close(cells[1], m["theta_l_rms"]), (row, pname, m)
+        assert _close(cells[2], m["u_max"]) and _close(cells[3], m["u_tv"]), (row, pname, m["u_max"], m["u_tv"])

@@ -52,8 +52,10 @@ def test_reproduce_end_to_end(tmp_path, capsys):
     """Exit 0; every stage's data, figures and report; the report's verdicts are the issue's acceptance
     (implementable beats both baselines on both angles on every scenario and preset, the rig scenarios included)
     and it reports the held-out check."""
+    from sfjm_sym.analysis.held_out import HELD_OUT_SCHEMES
     from sfjm_sym.report.reproduce import BASELINES, PRESET_ORDER, SCENARIOS, SCHEME_ORDER, reproduce
 
+    assert set(BASELINES) < set(HELD_OUT_SCHEMES)
     assert reproduce(tmp_path) == 0
     report = (tmp_path / "report.md").read_text()
     for section in (
@@ -84,10 +86,13 @@ def test_reproduce_end_to_end(tmp_path, capsys):
         for c in row[:2]:
             assert c.strip() == "beats on θ_m and θ_l" or c.strip() in ("lqr lost", "smc lost"), row
         assert not any("implementable lost" in c for c in row), row
+        # the expert baselines (issue 13's acceptance) are never lost on any built-in scenario and preset
+        assert not any(f"{b} lost" in c or f"{b} diverged" in c for c in row for b in BASELINES[2:]), row
     summary = json.loads((tmp_path / "summary.json").read_text())
     assert summary["stages"]["c"]["result"]["sil_max_abs_diff"] == {"angles": 0.0, "u": 0.0}
     assert summary["stages"]["fmu"]["result"]["closed_loop_vs_python_max_abs"] == 0.0
-    assert len(summary["stages"]["held_out"]["result"]["rows"]) == 3 * 3 * 2
+    assert len(summary["stages"]["held_out"]["result"]["rows"]) == 3 * len(HELD_OUT_SCHEMES) * 2  # every baseline
+    assert "Every scheme at the held-out frequencies" in report
     assert (tmp_path / "held_out" / "held_out.png").stat().st_size > 10_000
     figs = list((tmp_path / "figures").rglob("*.png"))
     n_case1 = sum(s.startswith("case1") for s in SCENARIOS)

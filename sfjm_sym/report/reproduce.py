@@ -284,7 +284,34 @@ def _held_out_lines(res: dict[str, Any]) -> list[str]:
             f"{best['theta_m_rms'][0]:.4g} ({best['theta_m_rms'][1]}); "
             f"{best['theta_l_rms'][0]:.4g} ({best['theta_l_rms'][1]}) | {', '.join(verdict) or '–'} |"
         )
-    return lines + [""]
+    return lines + ["", *_held_out_table(res["rows"]), ""]
+
+
+def _held_out_table(rows: list[dict[str, Any]]) -> list[str]:
+    """Every scheme's held-out RMS θ_m / θ_l (or its status when lost or diverged), per preset and frequency."""
+    import math
+
+    schemes = list(dict.fromkeys(r["scheme"] for r in rows))
+    keys = list(dict.fromkeys((r["preset"], r["omega"]) for r in rows))
+    cell = {(r["preset"], r["omega"], r["scheme"]): r for r in rows}
+    lines = [
+        "Every scheme at the held-out frequencies, RMS θ_m / θ_l [rad]:",
+        "",
+        "| preset | frequency | " + " | ".join(schemes) + " |",
+        "|---|---|" + "---|" * len(schemes),
+    ]
+    for pname, omega in keys:
+        vals = []
+        for s in schemes:
+            r = cell.get((pname, omega, s))
+            if r is None:
+                vals.append("–")
+            elif r["status"] != "ok":
+                vals.append(r["status"])
+            else:
+                vals.append(f"{r['theta_m_rms']:.3g} / {r['theta_l_rms']:.3g}")
+        lines.append(f"| {pname} | {omega / math.pi:.1f}π | " + " | ".join(vals) + " |")
+    return lines
 
 
 def _table(rows: dict[str, Any], schemes: tuple[str, ...]) -> list[str]:
@@ -548,8 +575,8 @@ def _report(out: Path, summary: dict[str, Any], schemes: tuple[str, ...]) -> str
         div = [k for k, r in rows.items() if r["status"] != "ok"]
         if div:
             lines += [
-                "Runs that were lost (left the workspace; not drawn in the figures), diverged (stopped with the time "
-                "and signal named) or failed (e.g. a design error):",
+                "Runs that were lost (left the workspace; drawn clipped in the figures, labelled with the time), "
+                "diverged (stopped with the time and signal named) or failed (e.g. a design error):",
                 "",
             ]
             lines += [f"- `{k}` ({rows[k]['status']}): {rows[k]['error']}" for k in div] + [""]

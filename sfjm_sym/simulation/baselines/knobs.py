@@ -16,8 +16,8 @@ __all__ = ["BASELINE_KNOBS", "baseline_knobs", "fill_knobs"]
 #: (docs/baselines.md).
 BASELINE_KNOBS: dict[str, dict[str, dict[str, float]]] = {
     "adrc": {
-        "classic": {"omega_o": 0.05, "omega_c": 7.671},
-        "printed": {"omega_o": 0.05, "omega_c": 5.027},
+        "classic": {"omega_o": 5.286e-07, "omega_c": 12.30},
+        "printed": {"omega_o": 0.04669, "omega_c": 5.134},
     },
     "lqg": {
         "classic": {"q_theta_m": 0.005679, "q_theta_l": 1.617e04, "q_int": 1.315e06, "q_x": 1.031e-19, "q_d": 0.007773},
