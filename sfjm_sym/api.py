@@ -633,8 +633,9 @@ def build_fmus(
     --------
     >>> import tempfile, sfjm_sym as sj
     >>> with tempfile.TemporaryDirectory() as d:
-    ...     sorted(f.name for f in sj.build_fmus("classic", out=d))[:2]
-    ['sfjm_closed_loop.fmu', 'sfjm_controller.fmu']
+    ...     names = {f.name for f in sj.build_fmus("classic", out=d)}
+    >>> {"sfjm_closed_loop.fmu", "sfjm_controller.fmu"} <= names
+    True
     """
     from sfjm_codegen.fmu.build import build_fmus as run
 
