@@ -135,10 +135,10 @@ def main() -> int:
     print(f"single-process ideal: {ideal:.1f} runs/s")
     for w, e, eff in ((1, e1, eff1), (2, e2, eff2)):
         print(
-            f"engine {w} worker(s): {e['runs_per_s']:.1f} runs/s steady (batch {e['batch']}), efficiency {eff:.3f}; "
-            f"start-up (cluster + kernel build) {e['startup_s']:.1f} s, wall {e['wall_s']:.1f} s for {a.runs} runs"
+            f"engine {w} worker(s): {e['runs_per_s']:.1f} runs/s steady (batch {e['batch']}), efficiency {eff:.3f}, "
+            f"task overhead {100 * e['overhead']:.1f} % of the workers' time (target < 5 %); start-up (cluster + "
+            f"kernel build) {e['startup_s']:.1f} s, wall {e['wall_s']:.1f} s for {a.runs} runs"
         )
-    print(f"task overhead (1 worker against the kernel alone): {100 * (1 - eff1):.1f} % (target < 5 %)")
     print(f"targets: >= 400 runs/s on 2 cores (got {e2['runs_per_s']:.0f}), efficiency >= 0.9 (got {eff2:.2f})")
     if a.full:
         big = _spec(10_000)

@@ -100,7 +100,7 @@ def _kernel(spec: CampaignSpec, scheme: str) -> Kernel:
     return _KERNELS[key]
 
 
-def run_batch(spec: CampaignSpec, start: int, stop: int) -> dict[str, list[Any]]:
+def run_batch(spec: CampaignSpec, start: int, stop: int) -> dict[str, Any]:
     """The rows of the runs ``start .. stop - 1`` (the task a worker runs).
 
     Parameters
@@ -112,12 +112,25 @@ def run_batch(spec: CampaignSpec, start: int, stop: int) -> dict[str, list[Any]]
 
     Returns
     -------
-    dict of str to list
-        The batch's columns (:func:`sfjm_sym.campaign.table.batch_columns`).
+    dict
+        ``columns``: the batch's columns (:func:`sfjm_sym.campaign.table.batch_columns`); ``build_s``: the
+        time spent building kernels (the first task on a worker), ``compute_s``: the rest of the task.
+
+    Examples
+    --------
+    >>> from sfjm_sym.campaign.spec import load_spec, spec_from_dict
+    >>> s = load_spec("robustness-classic")
+    >>> s = spec_from_dict({**s.data, "schemes": ["lqr"], "base": {**s.data["base"], "t_end": 0.05}})
+    >>> b = run_batch(s, 3, 5)
+    >>> b["columns"]["run"], b["columns"]["scheme"]
+    ([3, 4], ['lqr', 'lqr'])
     """
+    t0 = time.perf_counter()
+    kernels = {s: _kernel(spec, s) for s in spec.schemes}
+    t1 = time.perf_counter()
     draws = [draw_run(spec, i) for i in range(start, stop)]
-    results = {s: _kernel(spec, s).run(draws) for s in spec.schemes}
-    return batch_columns(spec, draws, results)
+    cols = batch_columns(spec, draws, {s: k.run(draws) for s, k in kernels.items()})
+    return {"columns": cols, "build_s": t1 - t0, "compute_s": time.perf_counter() - t1}
 
 
 def _versions() -> dict[str, str]:
@@ -285,7 +298,10 @@ def run_campaign(
     Returns
     -------
     dict
-        ``batches``, ``batch_size``, ``workers``, ``ran`` (runs computed now), ``wall_s``, ``runs_per_s``.
+        ``batches``, ``batch_size``, ``workers``, ``ran`` (runs computed now), ``wall_s``, ``runs_per_s``,
+        ``build_s`` and ``compute_s`` (the tasks' kernel builds and the rest of their time, summed over the
+        workers), ``first_batch_s`` (wall time to the first result), ``tasks`` ((batch, completion time,
+        compute time) per task, s).
     """
     if workers is not None and scheduler is not None:
         raise CampaignError("give --workers (the embedded cluster) or --scheduler (an existing one), not both")
@@ -320,16 +336,22 @@ def run_campaign(
             return client.submit(run_batch, spec_f, b * batch, stop, key=key, pure=False)
 
         ac = as_completed([submit(b) for b in itertools.islice(pending, window)])
-        ran = 0
+        ran, build_s, compute_s, t_first = 0, 0.0, 0.0, math.nan
+        tasks: list[tuple[int, float, float]] = []
         for fut in ac:
             b = batch_of[fut.key]
             try:
-                cols = fut.result()
+                task = fut.result()
             except SfjmError:
                 raise
             except Exception as exc:  # a task that failed on the cluster (after its retries)
                 raise CampaignError(f"batch {b} failed on the cluster: {type(exc).__name__}: {exc}") from None
-            rows = _write_batch(bdir / f"batch-{b:06d}.parquet", spec, cols)
+            rows = _write_batch(bdir / f"batch-{b:06d}.parquet", spec, task["columns"])
+            build_s += task["build_s"]
+            compute_s += task["compute_s"]
+            if math.isnan(t_first):
+                t_first = time.perf_counter() - t0
+            tasks.append((b, time.perf_counter() - t0, task["compute_s"]))
             fut.release()
             n_runs = rows // len(spec.schemes)
             ran += n_runs
@@ -352,6 +374,10 @@ def run_campaign(
         "ran": ran,
         "wall_s": wall,
         "runs_per_s": ran / wall if wall > 0 else math.nan,
+        "build_s": build_s,
+        "compute_s": compute_s,
+        "first_batch_s": t_first,
+        "tasks": tasks,
     }
 
 
