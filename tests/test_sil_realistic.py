@@ -329,37 +329,39 @@ def test_controller_fmu_warns_and_holds_on_a_bad_input(tmp_path):
     fmu.freeInstance()
 
 
-def test_controller_fmu_u_max_is_read_only(tmp_path):
+@pytest.fixture(scope="module")
+def built_fmus(tmp_path_factory):
+    """The registry's FMUs, built once for this module."""
     pytest.importorskip("fmpy")
+    from sfjm_codegen.fmu.build import build_fmus
+
+    out = tmp_path_factory.mktemp("fmu")
+    build_fmus(out, embedded_set())
+    return out
+
+
+def test_controller_fmu_u_max_is_checked(built_fmus):
+    """u_max is a tunable parameter of the controller FMU; a non-positive one is refused with its value."""
     from fmpy.fmi1 import FMICallException
     from helpers import Log, load_cs
 
-    from sfjm_codegen.fmu.build import build_fmus
-
-    out = tmp_path / "fmu"
-    build_fmus(out, embedded_set())
     log = Log()
-    fmu, vr = load_cs(out / "sfjm_controller.fmu", log)
-    fmu.setReal([vr["u_max"]], [5.0])
+    fmu, vr = load_cs(built_fmus / "sfjm_controller.fmu", log)
+    fmu.setReal([vr["u_max"]], [-1.0])
     fmu.setupExperiment(startTime=0.0)
     fmu.enterInitializationMode()
     with pytest.raises(FMICallException):
         fmu.exitInitializationMode()
-    assert "compiled into the controller" in log.errors()[-1]
+    assert "controller gain u_max = -1 must be > 0" in log.errors()[-1]
     fmu.freeInstance()
 
 
-def test_cs_fmu_start_time_must_be_a_sample_instant(tmp_path):
-    pytest.importorskip("fmpy")
+def test_cs_fmu_start_time_must_be_a_sample_instant(built_fmus):
     from fmpy.fmi1 import FMICallException
     from helpers import Log, load_cs
 
-    from sfjm_codegen.fmu.build import build_fmus
-
-    out = tmp_path / "fmu"
-    build_fmus(out, embedded_set())
     log = Log()
-    fmu, _ = load_cs(out / "sfjm_plant.fmu", log)
+    fmu, _ = load_cs(built_fmus / "sfjm_plant.fmu", log)
     with pytest.raises(FMICallException):
         fmu.setupExperiment(startTime=0.0005)
     assert "not a multiple of the fixed step" in log.errors()[-1]
