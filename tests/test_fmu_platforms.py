@@ -14,6 +14,7 @@ import shutil
 import subprocess
 import time
 import zipfile
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import numpy as np
@@ -71,12 +72,17 @@ def built_cross(tmp_path_factory, zig_cache) -> dict:
     )
     assert FMI2 in plain and fmi3, sorted(plain)
     (root / "cross").mkdir()
-    cross, binaries, seconds = {}, {}, {}
-    for name in (FMI2, fmi3[0]):
-        cross[name] = shutil.copy(plain[name], root / "cross" / plain[name].name)
+    cross = {n: shutil.copy(plain[n], root / "cross" / plain[n].name) for n in (FMI2, fmi3[0])}
+
+    def build(name: str) -> tuple[list, float]:
         t0 = time.perf_counter()
-        binaries[name] = add_platform_binaries(cross[name], cache_dir=zig_cache)
-        seconds[name] = time.perf_counter() - t0
+        return add_platform_binaries(cross[name], cache_dir=zig_cache), time.perf_counter() - t0
+
+    # both at once: the second FMU's compilations overlap the first's mingw-w64 runtime build (zig locks its cache)
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        done = dict(zip(cross, pool.map(build, cross)))
+    binaries = {n: b for n, (b, _) in done.items()}
+    seconds = {n: s for n, (_, s) in done.items()}
     print(f"add_platform_binaries: {', '.join(f'{n} {s:.1f} s' for n, s in seconds.items())}")
     for name, bins in binaries.items():
         print(name, ", ".join(f"{b.folder} {b.size} B" for b in bins))
