@@ -461,7 +461,7 @@ def campaign(
     (8, True)
     """
     from sfjm_sym.campaign.engine import read_table, run_campaign
-    from sfjm_sym.campaign.replay import export_worst
+    from sfjm_sym.campaign.replay import export_worst, no_nan
     from sfjm_sym.campaign.results import write_results
     from sfjm_sym.campaign.spec import load_spec
 
@@ -481,7 +481,8 @@ def campaign(
         sobol=sobol,
     )
     entries = export_worst(s, table, out, k=worst)
-    return {**summary, "engine": info, "out": str(out), "table": str(out / "runs.parquet"), "replay": entries}
+    out_info = {"engine": info, "out": str(out), "table": str(out / "runs.parquet"), "replay": entries}
+    return {**summary, **no_nan(out_info)}
 
 
 # ----------------------------------------------------------------------------------- structure checks

@@ -323,7 +323,8 @@ def cmd_campaign(ns: argparse.Namespace) -> int:
         progress=True,
     )
     if ns.json:
-        _out(json.dumps(to_jsonable(s), indent=2, default=str))
+        engine = {k: v for k, v in s["engine"].items() if k != "tasks"}  # per-task times: in the API result only
+        _out(json.dumps(to_jsonable({**s, "engine": engine}), indent=2, default=str))
     else:
         _print_campaign(s)
     return 0

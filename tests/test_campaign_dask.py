@@ -170,3 +170,21 @@ def test_no_worker_processes_are_left() -> None:
     while multiprocessing.active_children() and time.time() < deadline:
         time.sleep(0.2)
     assert multiprocessing.active_children() == []
+
+
+def test_cli_json_is_strict_json(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """`sfjm campaign SPEC --json` prints the summary as JSON without NaN (null where undefined)."""
+    import json
+
+    from sfjm_sym.campaign.replay import to_toml
+    from sfjm_sym.cli import main
+
+    spec = tmp_path / "c.toml"
+    spec.write_text(to_toml(small_spec(schemes=["lqr"])))
+    assert main(["campaign", str(spec), "--runs", "8", "--workers", "1", "--out", str(tmp_path / "o"), "--json"]) == 0
+
+    def no_nan(text: str) -> None:
+        raise AssertionError(f"{text} in the JSON")
+
+    s = json.loads(capsys.readouterr().out, parse_constant=no_nan)
+    assert s["runs"] == 8 and set(s["schemes"]) == {"lqr"} and s["replay"][0]["command"].startswith("sfjm simulate")

@@ -27,7 +27,7 @@ from sfjm_sym.campaign.spec import METRICS, CampaignSpec
 from sfjm_sym.core.jsonutil import to_jsonable
 from sfjm_sym.model.params import PARAM_NAMES, Params
 
-__all__ = ["export_run", "export_worst", "to_toml"]
+__all__ = ["export_run", "export_worst", "no_nan", "to_toml"]
 
 
 def _value(v: Any) -> str:
@@ -154,14 +154,30 @@ def _command(spec: CampaignSpec, scheme: str, sc_path: Path, p_path: Path) -> st
     return " ".join(shlex.quote(c) for c in cmd) + " --json"
 
 
-def _no_nan(v: Any) -> Any:
-    """NaN as null (JSON has no NaN)."""
+def no_nan(v: Any) -> Any:
+    """``v`` with every NaN float replaced by None (JSON has no NaN).
+
+    Parameters
+    ----------
+    v : object
+        Nested dicts and lists.
+
+    Returns
+    -------
+    object
+        The same structure.
+
+    Examples
+    --------
+    >>> no_nan({"a": [1.0, float("nan")]})
+    {'a': [1.0, None]}
+    """
     if isinstance(v, float) and math.isnan(v):
         return None
     if isinstance(v, dict):
-        return {k: _no_nan(x) for k, x in v.items()}
+        return {k: no_nan(x) for k, x in v.items()}
     if isinstance(v, list):
-        return [_no_nan(x) for x in v]
+        return [no_nan(x) for x in v]
     return v
 
 
@@ -199,5 +215,5 @@ def export_worst(spec: CampaignSpec, table: Any, out: Path, k: int = 3) -> list[
             expected.update({m: cols[f"m.{m}"][i] for m in METRICS})
             entries.append(export_run(spec, int(run), scheme, out / "worst", expected))
     (out / "worst").mkdir(parents=True, exist_ok=True)
-    (out / "worst" / "index.json").write_text(json.dumps(_no_nan(to_jsonable(entries)), indent=2))
+    (out / "worst" / "index.json").write_text(json.dumps(no_nan(to_jsonable(entries)), indent=2))
     return entries
