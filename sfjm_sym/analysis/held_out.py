@@ -67,19 +67,21 @@ def case1_at(omega: float) -> Scenario:
     )
 
 
-#: every scheme compared at the held-out frequencies: the implementable scheme and every baseline
+#: every scheme the report compares at the held-out frequencies: the implementable scheme and every baseline
 HELD_OUT_SCHEMES = ("implementable", "lqr", "smc", "observer-lqr", "lqg", "adrc")
 
 
 def held_out_runs(
     presets: Sequence[str] = ("printed", "classic"),
-    schemes: Sequence[str] = HELD_OUT_SCHEMES,
+    schemes: Sequence[str] = ("implementable", "lqr", "smc"),
     frequencies: Sequence[float] = HELD_OUT_FREQUENCIES,
     *,
     compiled: bool = True,
     progress: Callable[[str], None] | None = None,
 ) -> list[dict[str, Any]]:
     """RMS θ_m, θ_l of each scheme on :func:`case1_at` each frequency, for each preset (one row per run).
+
+    ``sfjm reproduce`` passes :data:`HELD_OUT_SCHEMES` (every baseline); the default is the paper's two baselines.
 
     A run that diverges (:class:`~sfjm_sym.simulation.simulate.SimulationError`) is a result, not an abort: its row has
     ``status = "diverged"``, the error, and NaN RMS; a run that leaves the workspace has ``status = "lost"`` and
