@@ -168,7 +168,7 @@ def test_saturating_controller_fmu_equals_python(saturating):
     from sfjm_sym.core.layout import R, Y
 
     es, out, ref = saturating["es"], saturating["out"], saturating["ref"]
-    build_fmus(out / "fmu", es)
+    build_fmus(out / "fmu", es, platforms=())
     fmu, vr = load_cs(out / "fmu" / "sfjm_controller.fmu")
     rf = es.functions["sfjm_sil_ref"]
     y_vr, r_vr = [vr[n] for n in Y.fmu_names], [vr[n] for n in R.fmu_names]
@@ -293,7 +293,7 @@ def test_controller_fmu_warns_and_holds_on_a_bad_input(tmp_path):
 
     es = embedded_set()
     out = tmp_path / "fmu"
-    build_fmus(out, es)
+    build_fmus(out, es, platforms=())
     log = Log()
     fmu, vr = load_cs(out / "sfjm_controller.fmu", log)
     y_vr, r_vr, z_vr = [vr[n] for n in Y.fmu_names], [vr[n] for n in R.fmu_names], [vr[n] for n in Z.fmu_names]
@@ -336,7 +336,7 @@ def built_fmus(tmp_path_factory):
     from sfjm_codegen.fmu.build import build_fmus
 
     out = tmp_path_factory.mktemp("fmu")
-    build_fmus(out, embedded_set())
+    build_fmus(out, embedded_set(), platforms=())
     return out
 
 

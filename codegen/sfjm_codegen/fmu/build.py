@@ -7,6 +7,7 @@ archives both go there), never site-packages.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -67,8 +68,19 @@ def build_all(sources: str | Path, archives: str | Path, es: Any = None) -> list
     return out
 
 
-def build_fmus(out: str | Path | None = None, es: Any = None, command: str = "sfjm fmu") -> list[BuiltFmu]:
-    """Build all FMUs of ``es``: sources and archives into ``out``.
+def build_fmus(
+    out: str | Path | None = None,
+    es: Any = None,
+    command: str = "sfjm fmu",
+    platforms: Sequence[str] | None = None,
+) -> list[BuiltFmu]:
+    """Build all FMUs of ``es``: sources and archives into ``out``, and the SSP package of the loop.
+
+    Every archive gets a binary per platform in ``platforms``, cross-compiled from its ``sources/``
+    by :func:`sfjm_codegen.fmu.platforms.add_platform_binaries` (docs/fmu-platforms.md); with no
+    platform it keeps the host compiler's binary.  ``sfjm_closed_loop.ssp``
+    (:func:`sfjm_codegen.fmu.ssp.write_ssp`, docs/ssp.md) wires the plant, controller and reference
+    FMUs next to them.
 
     Parameters
     ----------
@@ -79,6 +91,9 @@ def build_fmus(out: str | Path | None = None, es: Any = None, command: str = "sf
         From :func:`sfjm_codegen.build.registry_for`; None: the default build.
     command : str
         Named in error messages.
+    platforms : sequence of str or None
+        FMI 3 platform tuples from :data:`~sfjm_codegen.fmu.platforms.ALL_PLATFORMS`; None: all of them;
+        empty: the host compiler's binary only.
 
     Returns
     -------
@@ -90,7 +105,9 @@ def build_fmus(out: str | Path | None = None, es: Any = None, command: str = "sf
     CodegenError
         Bad ``out``, a non-default build without ``out``, no ``out`` in an installed copy.
     BuildError
-        The C compiler failed (its output in the message).
+        The C compiler failed (its output in the message), or a cross build did.
+    PlatformError
+        An unknown platform.
     """
     from fmpy import read_model_description
 
@@ -102,8 +119,16 @@ def build_fmus(out: str | Path | None = None, es: Any = None, command: str = "sf
         archives = sources.parent.parent / "build" / "fmu"
     else:
         sources = archives = output_dir(sources, command)
+    from .platforms import ALL_PLATFORMS, add_platform_binaries
+    from .ssp import write_ssp
+
+    targets = ALL_PLATFORMS if platforms is None else tuple(platforms)
+    fmus = build_all(sources, archives, es)
+    for f in fmus if targets else ():
+        add_platform_binaries(f, targets)
+    write_ssp(archives, *(archives / f"{n}.fmu" for n in ("sfjm_plant", "sfjm_controller", "sfjm_reference")))
     built = []
-    for f in build_all(sources, archives, es):
+    for f in fmus:
         md = read_model_description(str(f))
         params = [v for v in md.modelVariables if v.causality == "parameter"]
         built.append(
