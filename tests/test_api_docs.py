@@ -101,6 +101,8 @@ DOCTESTED = [
     "sfjm_sym.simulation.sampled_loop",
     "sfjm_sym.model.params",
     "sfjm_codegen.build",
+    "sfjm_codegen.fmu.platforms",
+    "sfjm_codegen.fmu.ssp",
 ]
 
 
