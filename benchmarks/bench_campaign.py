@@ -60,12 +60,11 @@ def kernel_times(spec, repeat: int, numpy_steps: int) -> dict[str, float]:
         k.run(draws)
         per_run.append((time.perf_counter() - t0) / len(draws))
     inits = [k.initial(d) for d in draws[:RUNS_PER_CALL]]
-    X0 = np.stack([x for x, _ in inits])
-    noise = np.stack([n for _, n in inits])
+    X0, C, noise = (np.stack([it[j] for it in inits]) for j in range(3))
     call = []
     for _ in range(repeat):
         t0 = time.perf_counter()
-        k._call(X0, noise)
+        k._call(X0, C, noise)
         call.append((time.perf_counter() - t0) / RUNS_PER_CALL)
     # the single-run command on the replay files of run 0
     with tempfile.TemporaryDirectory() as d:
@@ -76,11 +75,11 @@ def kernel_times(spec, repeat: int, numpy_steps: int) -> dict[str, float]:
         single = time.perf_counter() - t0
     # the same sample stepped in Python (numpy calls), extrapolated
     step = numpy_step(k.step)
-    x, nz = k.initial(draws[0])
+    x, c, nz = k.initial(draws[0])
     X = x.copy()
     t0 = time.perf_counter()
     for i in range(numpy_steps):
-        X = np.asarray(step(X, nz[i], k._tab[i])[0], dtype=float).ravel()
+        X = np.asarray(step(X, nz[i], k._tab[i], c)[0], dtype=float).ravel()
     py = (time.perf_counter() - t0) / numpy_steps * (k.n + 1)
     return {
         "build_s": build,

@@ -209,10 +209,10 @@ class Kernel:
             cs.if_else(cs.logic_and(a["exit_l"] < 0, out_l), g.x[1], a["exit_l_val"]),
             max_abs,
         )
-        X = cs.vertcat(g.S, C, A)
-        step = cs.Function("sfjm_campaign_step", [X, g.noise, tab], [cs.vertcat(g.S_next, C, A_next)])
+        X = cs.vertcat(g.S, A)
+        step = cs.Function("sfjm_campaign_step", [X, g.noise, tab, C], [cs.vertcat(g.S_next, A_next)])
         self.step = step  #: one sample (SX), for the benchmarks
-        self._nS, self._nC = g.S.numel(), C.numel()
+        self._nS = g.S.numel()
         # samples 0..n, as the logged trajectory of simulate_sampled
         if compiled:
             from sfjm_sym.campaign.native import NativeFold
@@ -267,8 +267,8 @@ class Kernel:
         c.append([d.t0])
         return np.concatenate(c)
 
-    def initial(self, d: RunDraw) -> tuple[np.ndarray, np.ndarray]:
-        """The loop's initial state and the noise of run ``d`` (``(X0, noise (n+1, 4))``).
+    def initial(self, d: RunDraw) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The loop's initial state, constants and noise of run ``d`` (``(X0, C, noise (n+1, 4))``).
 
         Parameters
         ----------
@@ -277,8 +277,8 @@ class Kernel:
 
         Returns
         -------
-        (ndarray, ndarray)
-            X0 and the noise samples.
+        (ndarray, ndarray, ndarray)
+            X0, the run's constants (plant, fault windows) and the noise samples.
         """
         meas = self.scenario.measurement
         noise = replace(meas, seed=d.noise_seed).noise_samples(self.n + 1)
@@ -300,7 +300,7 @@ class Kernel:
         A0 = np.zeros(len(_ACC))
         for key in ("exit_m", "exit_l"):
             A0[_ACC.index(key)] = -1.0
-        return np.concatenate([S0, C, A0]), noise
+        return np.concatenate([S0, A0]), C, noise
 
     def run(self, draws: list[RunDraw]) -> list[RunResult]:
         """Run ``draws`` (any number; cut into calls of :data:`RUNS_PER_CALL`).
@@ -325,19 +325,23 @@ class Kernel:
         for c in range(0, len(todo), RUNS_PER_CALL):
             idx = todo[c : c + RUNS_PER_CALL]
             inits = [self.initial(draws[i]) for i in idx]
-            X0 = np.stack([x for x, _ in inits])
-            noise = np.stack([nz for _, nz in inits])
-            XN = self._call(X0, noise)
+            X0, C, noise = (np.stack([it[j] for it in inits]) for j in range(3))
+            XN = self._call(X0, C, noise)
             for row, i in enumerate(idx):
-                results[i] = self._result(XN[row, self._nS + self._nC :])
+                results[i] = self._result(XN[row, self._nS :])
         return [r for r in results if r is not None]
 
-    def _call(self, X0: np.ndarray, noise: np.ndarray) -> np.ndarray:
-        """Final loop states (R, nX) of the runs X0 (R, nX) with their noise (R, n+1, 4)."""
+    def _call(self, X0: np.ndarray, C: np.ndarray, noise: np.ndarray) -> np.ndarray:
+        """Final loop states (R, nX) of runs X0 (R, nX) with their constants (R, nC) and noise (R, n+1, 4)."""
         if self._native is not None:
-            return self._native(X0, noise, self._tab)
-        tab = self._tab.T
-        return np.stack([np.array(self._fold(x, nz.T, tab).full()).ravel() for x, nz in zip(X0, noise)])
+            return self._native(X0, noise, self._tab, C)
+        tab, n1 = self._tab.T, self.n + 1
+        return np.stack(
+            [
+                np.array(self._fold(x, nz.T, tab, np.tile(c.reshape(-1, 1), (1, n1))).full()).ravel()
+                for x, c, nz in zip(X0, C, noise)
+            ]
+        )
 
     def _failed(self, status: str, reason: str) -> RunResult:
         return RunResult(status=status, reason=reason, **dict.fromkeys(METRICS, math.nan))

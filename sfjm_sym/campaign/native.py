@@ -32,10 +32,11 @@ _DRIVER = r"""
 #include <string.h>
 
 /* Runs n_runs trajectories of n_steps samples: x0 (n_runs x n_x), noise (n_runs x n_steps x n_noise),
-   tab (n_steps x n_tab, shared), xn (n_runs x n_x), all C-contiguous.  Returns 0, or -1 (no memory),
-   or 1 + the run whose step failed. */
-CASADI_SYMBOL_EXPORT int sfjm_campaign_fold(int n_runs, int n_steps, int n_x, int n_noise, int n_tab,
-                                            const double* x0, const double* noise, const double* tab, double* xn) {
+   tab (n_steps x n_tab, shared), c (n_runs x n_c, constant over the steps), xn (n_runs x n_x), all
+   C-contiguous.  Returns 0, or -1 (no memory), or 1 + the run whose step failed. */
+CASADI_SYMBOL_EXPORT int sfjm_campaign_fold(int n_runs, int n_steps, int n_x, int n_noise, int n_tab, int n_c,
+                                            const double* x0, const double* noise, const double* tab,
+                                            const double* c, double* xn) {
   casadi_int sz_arg, sz_res, sz_iw, sz_w;
   int r, k, status = 0;
   const casadi_real** arg;
@@ -43,7 +44,7 @@ CASADI_SYMBOL_EXPORT int sfjm_campaign_fold(int n_runs, int n_steps, int n_x, in
   casadi_int* iw;
   casadi_real *w, *a, *b, *t;
   if (STEP_WORK(&sz_arg, &sz_res, &sz_iw, &sz_w)) return -1;
-  arg = (const casadi_real**)malloc(sizeof(casadi_real*) * (size_t)(sz_arg > 3 ? sz_arg : 3));
+  arg = (const casadi_real**)malloc(sizeof(casadi_real*) * (size_t)(sz_arg > 4 ? sz_arg : 4));
   res = (casadi_real**)malloc(sizeof(casadi_real*) * (size_t)(sz_res > 1 ? sz_res : 1));
   iw = (casadi_int*)malloc(sizeof(casadi_int) * (size_t)(sz_iw > 1 ? sz_iw : 1));
   w = (casadi_real*)malloc(sizeof(casadi_real) * (size_t)(sz_w > 1 ? sz_w : 1));
@@ -56,6 +57,7 @@ CASADI_SYMBOL_EXPORT int sfjm_campaign_fold(int n_runs, int n_steps, int n_x, in
       arg[0] = a;
       arg[1] = noise + ((size_t)r * n_steps + k) * n_noise;
       arg[2] = tab + (size_t)k * n_tab;
+      arg[3] = c + (size_t)r * n_c;
       res[0] = b;
       if (STEP(arg, res, iw, w, 0)) { status = 1 + r; break; }
       t = a; a = b; b = t;
@@ -75,23 +77,24 @@ def _compiler() -> str:
 
 
 class NativeFold:
-    """``step`` (a CasADi SX function ``(X, noise, tab) -> X_next``) folded in C over runs and steps.
+    """``step`` (a CasADi SX function ``(X, noise, tab, c) -> X_next``) folded in C over runs and steps.
 
     Parameters
     ----------
     step : casadi.Function
-        The sample: inputs the state (n_x), the noise sample and the table row; output the next state.
+        The sample: inputs the state (n_x), the noise sample, the table row and the run's constants;
+        output the next state.
 
     Examples
     --------
-    >>> x, e, c = cs.SX.sym("x", 2), cs.SX.sym("e", 1), cs.SX.sym("c", 1)
-    >>> f = NativeFold(cs.Function("sfjm_campaign_step", [x, e, c], [cs.vertcat(x[0] + e, x[1] * c)]))
-    >>> f(np.array([[0.0, 1.0]]), np.ones((1, 3, 1)), np.full((3, 1), 2.0)).tolist()
-    [[3.0, 8.0]]
+    >>> x, e, r, c = cs.SX.sym("x", 2), cs.SX.sym("e", 1), cs.SX.sym("r", 1), cs.SX.sym("c", 1)
+    >>> f = NativeFold(cs.Function("sfjm_campaign_step", [x, e, r, c], [cs.vertcat(x[0] + e, x[1] * r + c)]))
+    >>> f(np.array([[0.0, 1.0]]), np.ones((1, 3, 1)), np.full((3, 1), 2.0), np.array([[0.5]])).tolist()
+    [[3.0, 11.5]]
     """
 
     def __init__(self, step: cs.Function) -> None:
-        self.n_x, self.n_noise, self.n_tab = (step.nnz_in(i) for i in range(3))
+        self.n_x, self.n_noise, self.n_tab, self.n_c = (step.nnz_in(i) for i in range(4))
         name = step.name()
         with tempfile.TemporaryDirectory() as tmp:
             cg = cs.CodeGenerator(f"{name}.c", {"with_header": False})
@@ -124,10 +127,10 @@ class NativeFold:
         self._lib = ctypes.CDLL(str(lib))
         self._f = self._lib.sfjm_campaign_fold
         self._f.restype = ctypes.c_int
-        self._f.argtypes = [ctypes.c_int] * 5 + [ctypes.c_void_p] * 4
+        self._f.argtypes = [ctypes.c_int] * 6 + [ctypes.c_void_p] * 5
 
-    def __call__(self, x0: np.ndarray, noise: np.ndarray, tab: np.ndarray) -> np.ndarray:
-        """Fold every run: ``x0`` (R, n_x), ``noise`` (R, N, n_noise), ``tab`` (N, n_tab) -> final states (R, n_x).
+    def __call__(self, x0: np.ndarray, noise: np.ndarray, tab: np.ndarray, c: np.ndarray) -> np.ndarray:
+        """Fold every run: ``x0`` (R, n_x), ``noise`` (R, N, n_noise), ``tab`` (N, n_tab), ``c`` (R, n_c) -> (R, n_x).
 
         Parameters
         ----------
@@ -137,6 +140,8 @@ class NativeFold:
             Per-run, per-step noise.
         tab : ndarray
             The table, one row a step (shared by the runs).
+        c : ndarray
+            Per-run constants.
 
         Returns
         -------
@@ -146,12 +151,14 @@ class NativeFold:
         x0 = np.ascontiguousarray(x0, dtype=float)
         noise = np.ascontiguousarray(noise, dtype=float)
         tab = np.ascontiguousarray(tab, dtype=float)
+        c = np.ascontiguousarray(c, dtype=float)
         R, N = noise.shape[0], noise.shape[1]
-        if x0.shape != (R, self.n_x) or noise.shape[2] != self.n_noise or tab.shape != (N, self.n_tab):
-            raise SfjmError(f"campaign kernel: inconsistent shapes {x0.shape}, {noise.shape}, {tab.shape}")
+        shapes_ok = x0.shape == (R, self.n_x) and noise.shape[2] == self.n_noise and c.shape == (R, self.n_c)
+        if not shapes_ok or tab.shape != (N, self.n_tab):
+            raise SfjmError(f"campaign kernel: inconsistent shapes {x0.shape}, {noise.shape}, {tab.shape}, {c.shape}")
         xn = np.empty_like(x0)
         status = self._f(
-            R, N, self.n_x, self.n_noise, self.n_tab, x0.ctypes.data, noise.ctypes.data, tab.ctypes.data, xn.ctypes.data
+            R, N, self.n_x, self.n_noise, self.n_tab, self.n_c, *(a.ctypes.data for a in (x0, noise, tab, c, xn))
         )
         if status != 0:
             raise SfjmError(f"campaign kernel: the C loop failed (status {status})")
