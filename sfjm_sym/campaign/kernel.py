@@ -69,6 +69,23 @@ _ACC = (
 )
 
 
+_TABLES: dict[tuple[str, float, float], np.ndarray] = {}
+
+
+def _table(key: str, sc: Any, params: Any, dt: float, n: int) -> np.ndarray:
+    """The references and base signals at the n + 1 samples (one row a sample), shared by the schemes of a spec."""
+    k = (key, sc.t_end, dt)
+    if k not in _TABLES:
+        kk = cs.SX.sym("k")
+        r = sc.reference_expr(kk * dt, params, order=1)  # the same expressions as simulate_sampled's
+        w = (sc.exo_expr(kk * dt), sc.exo_expr(kk * dt + dt / 2), sc.exo_expr((kk + 1) * dt))
+        tabf = cs.Function("tab", [kk], [cs.vertcat(r[0], r[1], *w)])
+        tab = np.array(tabf.map(n + 1)(np.arange(n + 1, dtype=float).reshape(1, -1)).full()).T
+        _TABLES.clear()  # one spec at a time per worker: the table of a long horizon is large
+        _TABLES[k] = np.ascontiguousarray(tab)
+    return _TABLES[k]
+
+
 class RunResult(dict):
     """One run's ``status`` (ok / lost / error), ``reason`` and metrics (:data:`~sfjm_sym.campaign.spec.METRICS`)."""
 
@@ -221,17 +238,7 @@ class Kernel:
         else:
             self._native, self._fold = None, step.fold(n + 1)
 
-        # the table of the base scenario (numbers: the same expressions as simulate_sampled's)
-        kk = cs.SX.sym("k")
-        r = sc.reference_expr(kk * dt, params, order=1)
-        tabf = cs.Function(
-            "tab",
-            [kk],
-            [cs.vertcat(r[0], r[1], sc.exo_expr(kk * dt), sc.exo_expr(kk * dt + dt / 2), sc.exo_expr((kk + 1) * dt))],
-        )
-        self._tab = np.ascontiguousarray(
-            np.array(tabf.map(n + 1)(np.arange(n + 1, dtype=float).reshape(1, -1)).full()).T
-        )  # one row a sample
+        self._tab = _table(spec.hash, sc, params, dt, n)
 
         # the first measurement and the controller's initial state, as initial_loop_state computes them
         noise0, prev = cs.SX.sym("noise", len(layout.Y)), cs.SX.sym("prev", 2)
