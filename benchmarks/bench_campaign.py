@@ -91,25 +91,21 @@ def kernel_times(spec, repeat: int, numpy_steps: int) -> dict[str, float]:
 
 
 def engine_rate(spec, workers: int) -> dict[str, float]:
-    stamps: list[float] = []
-    batch = spec.runs // (4 * workers)
+    batch = spec.runs // (8 * workers)
     batch = max(RUNS_PER_CALL, RUNS_PER_CALL * (batch // RUNS_PER_CALL))
     with tempfile.TemporaryDirectory() as d:
         t0 = time.perf_counter()
-        info = run_campaign(
-            spec,
-            Path(d) / "c",
-            workers=workers,
-            batch_size=batch,
-            progress=False,
-            on_batch=lambda b: stamps.append(time.perf_counter()),
-        )
+        info = run_campaign(spec, Path(d) / "c", workers=workers, batch_size=batch, progress=False)
         wall = time.perf_counter() - t0
-    # steady rate: the batches after the first one back from every worker
-    first = sorted(stamps)[workers - 1]
-    later = [s for s in stamps if s > first]
-    rate = len(later) * batch / (later[-1] - first) if len(later) >= 2 else info["runs_per_s"]
-    return {"wall_s": wall, "startup_s": first - t0, "runs_per_s": rate, "batch": batch}
+    # steady state: the tasks after the first one back from every worker (cluster start and kernel build excluded)
+    tasks = sorted(info["tasks"], key=lambda t: t[1])
+    first = tasks[workers - 1][1]
+    later = [t for t in tasks if t[1] > first]
+    span = later[-1][1] - first
+    rate = len(later) * batch / span
+    # task overhead: the share of the workers' steady wall time not spent computing a task
+    overhead = 1 - sum(t[2] for t in later) / (workers * span)
+    return {"wall_s": wall, "startup_s": first, "runs_per_s": rate, "batch": batch, "overhead": overhead}
 
 
 def main() -> int:
