@@ -91,21 +91,38 @@ def kernel_times(spec, repeat: int, numpy_steps: int) -> dict[str, float]:
 
 
 def engine_rate(spec, workers: int) -> dict[str, float]:
+    """Steady runs/s and task overhead from the workers' own clocks (one machine: time.time() is shared)."""
     batch = spec.runs // (8 * workers)
     batch = max(RUNS_PER_CALL, RUNS_PER_CALL * (batch // RUNS_PER_CALL))
     with tempfile.TemporaryDirectory() as d:
         t0 = time.perf_counter()
         info = run_campaign(spec, Path(d) / "c", workers=workers, batch_size=batch, progress=False)
         wall = time.perf_counter() - t0
-    # steady state: the tasks after the first one back from every worker (cluster start and kernel build excluded)
-    tasks = sorted(info["tasks"], key=lambda t: t[1])
-    first = tasks[workers - 1][1]
-    later = [t for t in tasks if t[1] > first]
-    span = later[-1][1] - first
-    rate = len(later) * batch / span
-    # task overhead: the share of the workers' steady wall time not spent computing a task
-    overhead = 1 - sum(t[2] for t in later) / (workers * span)
-    return {"wall_s": wall, "startup_s": first, "runs_per_s": rate, "batch": batch, "overhead": overhead}
+    by_worker: dict[int, list[dict]] = {}
+    for t in info["tasks"]:
+        by_worker.setdefault(t["worker"], []).append(t)
+    busy = idle = runs = 0.0
+    ends, starts = [], []
+    for tasks in by_worker.values():
+        tasks.sort(key=lambda t: t["span"][0])
+        steady = tasks[1:]  # after the worker's first task (its kernel build)
+        for prev, t in zip(tasks, steady):
+            idle += t["span"][0] - prev["span"][1]  # waiting for the next task: scheduling, transfer
+            busy += t["span"][1] - t["span"][0]
+            runs += t["runs"]
+        if steady:
+            starts.append(tasks[0]["span"][1])
+            ends.append(steady[-1]["span"][1])
+    span = max(ends) - min(starts)
+    per_run_ms = 1e3 * busy / runs  # a worker's time per run inside its tasks
+    return {
+        "wall_s": wall,
+        "runs_per_s": runs / span,
+        "batch": batch,
+        "overhead": idle / (idle + busy),
+        "per_run_ms": per_run_ms,
+        "startup_s": info["first_batch_s"],
+    }
 
 
 def main() -> int:
@@ -130,9 +147,10 @@ def main() -> int:
     print(f"single-process ideal: {ideal:.1f} runs/s")
     for w, e, eff in ((1, e1, eff1), (2, e2, eff2)):
         print(
-            f"engine {w} worker(s): {e['runs_per_s']:.1f} runs/s steady (batch {e['batch']}), efficiency {eff:.3f}, "
-            f"task overhead {100 * e['overhead']:.1f} % of the workers' time (target < 5 %); start-up (cluster + "
-            f"kernel build) {e['startup_s']:.1f} s, wall {e['wall_s']:.1f} s for {a.runs} runs"
+            f"engine {w} worker(s): {e['runs_per_s']:.1f} runs/s steady (batch {e['batch']}), efficiency {eff:.3f}; "
+            f"task overhead {100 * e['overhead']:.1f} % of the workers' time (target < 5 %); a worker's time per run "
+            f"{e['per_run_ms']:.2f} ms (in-process {k['kernel_ms']:.2f}); first result after {e['startup_s']:.1f} s "
+            f"(cluster + kernel build), wall {e['wall_s']:.1f} s for {a.runs} runs"
         )
     print(f"targets: >= 400 runs/s on 2 cores (got {e2['runs_per_s']:.0f}), efficiency >= 0.9 (got {eff2:.2f})")
     if a.full:

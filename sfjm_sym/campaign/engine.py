@@ -114,7 +114,8 @@ def run_batch(spec: CampaignSpec, start: int, stop: int) -> dict[str, Any]:
     -------
     dict
         ``columns``: the batch's columns (:func:`sfjm_sym.campaign.table.batch_columns`); ``build_s``: the
-        time spent building kernels (the first task on a worker), ``compute_s``: the rest of the task.
+        time spent building kernels (the first task on a worker), ``compute_s``: the rest of the task;
+        ``worker``: the process id, ``span``: the task's start and end (``time.time()``, s).
 
     Examples
     --------
@@ -125,12 +126,20 @@ def run_batch(spec: CampaignSpec, start: int, stop: int) -> dict[str, Any]:
     >>> b["columns"]["run"], b["columns"]["scheme"]
     ([3, 4], ['lqr', 'lqr'])
     """
+    w0 = time.time()
     t0 = time.perf_counter()
     kernels = {s: _kernel(spec, s) for s in spec.schemes}
     t1 = time.perf_counter()
     draws = [draw_run(spec, i) for i in range(start, stop)]
     cols = batch_columns(spec, draws, {s: k.run(draws) for s, k in kernels.items()})
-    return {"columns": cols, "build_s": t1 - t0, "compute_s": time.perf_counter() - t1}
+    t2 = time.perf_counter()
+    return {
+        "columns": cols,
+        "build_s": t1 - t0,
+        "compute_s": t2 - t1,
+        "worker": os.getpid(),
+        "span": (w0, w0 + t2 - t0),
+    }
 
 
 def _versions() -> dict[str, str]:
@@ -300,8 +309,8 @@ def run_campaign(
     dict
         ``batches``, ``batch_size``, ``workers``, ``ran`` (runs computed now), ``wall_s``, ``runs_per_s``,
         ``build_s`` and ``compute_s`` (the tasks' kernel builds and the rest of their time, summed over the
-        workers), ``first_batch_s`` (wall time to the first result), ``tasks`` ((batch, completion time,
-        compute time) per task, s).
+        workers), ``first_batch_s`` (wall time to the first result), ``tasks`` (per task: batch, runs,
+        build_s, compute_s, worker, span; see :func:`run_batch`).
     """
     if workers is not None and scheduler is not None:
         raise CampaignError("give --workers (the embedded cluster) or --scheduler (an existing one), not both")
@@ -337,7 +346,11 @@ def run_campaign(
 
         ac = as_completed([submit(b) for b in itertools.islice(pending, window)])
         ran, build_s, compute_s, t_first = 0, 0.0, 0.0, math.nan
-        tasks: list[tuple[int, float, float]] = []
+        tasks: list[dict[str, Any]] = []
+
+        def n_runs_of(b: int) -> int:
+            return min((b + 1) * batch, spec.runs) - b * batch
+
         for fut in ac:
             b = batch_of[fut.key]
             try:
@@ -351,7 +364,9 @@ def run_campaign(
             compute_s += task["compute_s"]
             if math.isnan(t_first):
                 t_first = time.perf_counter() - t0
-            tasks.append((b, time.perf_counter() - t0, task["compute_s"]))
+            tasks.append(
+                {"batch": b, "runs": n_runs_of(b), **{k: task[k] for k in ("build_s", "compute_s", "worker", "span")}}
+            )
             fut.release()
             n_runs = rows // len(spec.schemes)
             ran += n_runs
