@@ -48,6 +48,7 @@ __all__ = [
     "controller_state_derivative",
     "robustness_ratios",
     "sliding_mode_law",
+    "surface_row",
     "surface_weights",
     "zero_dynamics_check",
     "zero_dynamics_coefficients",
@@ -159,8 +160,19 @@ def _coefficients(v: Any) -> tuple[float, float, float]:
     return (a2, a1, a0)
 
 
+def _symbolic(v: Any) -> bool:
+    """True for a CasADi symbol or expression, or a sequence holding one (the FMUs' tunable parameters)."""
+    if isinstance(v, (cs.SX, cs.MX)):
+        return True
+    return isinstance(v, (tuple, list)) and any(isinstance(e, (cs.SX, cs.MX)) for e in v)
+
+
 def zero_dynamics_coefficients(design: float | Sequence[float]) -> tuple[float, float, float]:
-    """(a2, a1, a0) of s³ + a2 s² + a1 s + a0: of (s + ω)³ for a number ω, else the given triple."""
+    """(a2, a1, a0) of s³ + a2 s² + a1 s + a0: of (s + ω)³ for a number ω, else the given triple
+    (CasADi symbols as they are: a tunable surface)."""
+    if _symbolic(design):
+        sym: Any = design
+        return (sym[0], sym[1], sym[2])
     if is_number(design):
         w = finite_number(design, "omega", positive=True, error=ParameterError)
         return (3 * w, 3 * w**2, w**3)
@@ -174,7 +186,7 @@ def robustness_ratios(params: Params, coefficients: Sequence[float]) -> tuple[fl
     return a0 / (a2 * params.c_g), a1 * a2 / a0
 
 
-def zero_dynamics_gains(params: Params, design: float | Sequence[float]) -> np.ndarray:
+def zero_dynamics_gains(params: Params, design: float | Sequence[float]) -> Any:
     """Surface weights λ_x on e = x̂ − x_r (state order θ_m, θ_l, w_m, w_l), λ on w_m = 1.
 
     With s = λ_θm e_θm + λ_θl e_θl + e_wm + λ_wl e_wl = 0 and the link equation
@@ -196,12 +208,27 @@ def zero_dynamics_gains(params: Params, design: float | Sequence[float]) -> np.n
     design : float or 3 floats
         ω of (s + ω)³ (then the conditions read ω² > 3 c_g), or (a2, a1, a0).
 
+    Returns
+    -------
+    ndarray (4,) or SX (4, 1)
+        λ; an SX column when ``design`` holds CasADi symbols (the tunable surface of an FMU: the same arithmetic,
+        not checked here: the FMU checks the Routh-Hurwitz conditions on the values set).
+
     Raises
     ------
     ParameterError
         If some cos θ_l ∈ [−1, 1] makes the zero dynamics unstable.
+
+    Examples
+    --------
+    >>> from sfjm_sym.model.params import preset
+    >>> zero_dynamics_gains(preset("classic"), (52.2, 363.0, 1755.0)).round(4).tolist()
+    [52.2, 37.8, 1.0, 17.6154]
     """
     a2, a1, a0 = zero_dynamics_coefficients(design)
+    a41 = params.a41
+    if _symbolic(design):
+        return cs.vertcat(a2, (a0 - a2 * a41) / a41, 1.0, (a1 - a41) / a41)
     cg3 = 3 * params.c_g
     if is_number(design) and float(design) ** 2 <= cg3:
         raise ParameterError(
@@ -224,15 +251,38 @@ def zero_dynamics_gains(params: Params, design: float | Sequence[float]) -> np.n
             f"it needs a0 > a2 c_g and a1 a2 > a0 (e.g. a tuning file with [controller] omega = "
             f"{1.5 * np.sqrt(cg3):.3g}, i.e. (s + omega)^3 with omega^2 > 3 c_g)"
         )
-    a41 = params.a41
     return np.array([a2, (a0 - a2 * a41) / a41, 1.0, (a1 - a41) / a41])
 
 
-def surface_weights(params: Params, cfg: ControllerConfig) -> np.ndarray:
-    """λ of (48) for ``cfg``: :func:`zero_dynamics_gains` of ``cfg.zero_dynamics``, else of (s + ω)³."""
+def surface_weights(params: Params, cfg: ControllerConfig) -> Any:
+    """λ of (48) for ``cfg``: :func:`zero_dynamics_gains` of ``cfg.zero_dynamics``, else of (s + ω)³
+    (an SX column when ``cfg.zero_dynamics`` holds CasADi symbols)."""
     if cfg.zero_dynamics is not None:
         return zero_dynamics_gains(params, cfg.zero_dynamics)
     return zero_dynamics_gains(params, DEFAULT_OMEGA if cfg.omega is None else cfg.omega)
+
+
+def surface_row(lam_x: Any) -> Any:
+    """λ as a 1×4 row for ``λ @ e``: a DM of the numbers, or the SX row of symbolic weights.
+
+    Parameters
+    ----------
+    lam_x : array_like (4,) or SX (4, 1)
+        Surface weights (:func:`surface_weights`).
+
+    Returns
+    -------
+    DM or SX (1, 4)
+        The row.
+
+    Examples
+    --------
+    >>> surface_row([1.0, 2.0, 1.0, 3.0]).shape
+    (1, 4)
+    """
+    if isinstance(lam_x, (cs.SX, cs.MX)):
+        return cs.reshape(lam_x, 1, lam_x.numel())
+    return cs.DM(np.asarray(lam_x, dtype=float)).T
 
 
 def zero_dynamics_check(params: Params, lam_x: np.ndarray, n: int = 201) -> dict[str, float]:
@@ -292,8 +342,8 @@ def sliding_mode_law(
 
     Parameters
     ----------
-    lam_x : array (4,)
-        Surface weights on e (from :func:`zero_dynamics_gains`).
+    lam_x : array (4,) or SX (4, 1)
+        Surface weights on e (from :func:`zero_dynamics_gains`; symbols for a tunable surface).
     e : SX (4,)
         x̂ − x_r.
     edot_model0 : SX (4,)
@@ -305,7 +355,7 @@ def sliding_mode_law(
     cstate : SX (4,)
         Controller states [∫s̃, u_n, k̂_ξ, φ] (φ: surface offset of E21, identically 0 when it is off).
     """
-    lam = cs.DM(np.asarray(lam_x, dtype=float)).T
+    lam = surface_row(lam_x)
     I_s, u_n, phi = cstate[0], cstate[1], cstate[3]
     c = cfg.surface_offset_rate
     s = lam @ e - phi  # (48), shifted by φ (E21)
@@ -347,11 +397,20 @@ def controller_state0(lam_x: np.ndarray, cfg: ControllerConfig, e0: Any) -> Any:
     """Initial controller state [∫s̃, u_n, k̂_ξ, φ](0) for the initial tracking error e0 = x̂(0) − x_r(0).
 
     ∫s̃ = 0, u_n(0) and k̂_ξ(0) from ``cfg`` (E16); φ(0) = λ·e0 when the surface offset is on
-    (so that s̃(0) = 0, E21), else 0.  ``e0`` may be numeric (returns an array) or SX (returns SX).
+    (so that s̃(0) = 0, E21), else 0.  ``e0`` may be numeric (returns an array) or SX (returns SX); with SX
+    symbols in ``lam_x`` or ``cfg.surface_offset_rate`` (a tunable surface) the rule "on" is ``c > 0`` in the graph.
     """
+    c = cfg.surface_offset_rate
+    if _symbolic(c) or isinstance(lam_x, (cs.SX, cs.MX)):
+        phi0 = surface_row(lam_x) @ e0
+        if _symbolic(c):
+            phi0 = cs.if_else(c > 0, phi0, 0)
+        elif not c > 0:
+            phi0 = 0
+        return cs.vertcat(0, cfg.u_n0, cfg.k_xi0, phi0)
     lam = np.asarray(lam_x, dtype=float)
     if isinstance(e0, (cs.SX, cs.MX)):
-        phi0 = cs.DM(lam).T @ e0 if cfg.surface_offset_rate > 0 else 0
+        phi0 = cs.DM(lam).T @ e0 if c > 0 else 0
         return cs.vertcat(0, cfg.u_n0, cfg.k_xi0, phi0)
     phi0_num = float(lam @ np.asarray(e0, dtype=float)) if cfg.surface_offset_rate > 0 else 0.0
     return np.array([0.0, cfg.u_n0, cfg.k_xi0, phi0_num])

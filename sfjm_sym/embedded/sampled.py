@@ -205,7 +205,7 @@ def closed_loop_sample(
 
 
 def closed_loop_initial_state(
-    init: cs.Function,
+    init: cs.Function | Callable[..., Any],
     plant: cs.Function | Callable[..., Any],
     t: cs.SX,
     x: cs.SX,

@@ -19,7 +19,7 @@ observer is quantified by :func:`sfjm_sym.observers.zero_limit.zero_limit`, and 
 behaviour on Case 2 by :func:`sfjm_sym.observers.open_loop.open_loop_run`.
 
 The CasADi right-hand side :func:`implementable_observer_function` embeds the gains L
-as **numeric constants**; ``p`` stays a symbolic input.
+as **numeric constants** (or takes them as SX symbols, for the FMUs' tunable gain); ``p`` stays a symbolic input.
 """
 
 from __future__ import annotations
@@ -30,6 +30,7 @@ from typing import Any
 import casadi as cs
 import numpy as np
 
+from sfjm_sym.core.errors import ParameterError
 from sfjm_sym.core.validation import finite_array
 from sfjm_sym.model.params import Params
 from sfjm_sym.model.plant import default_model
@@ -69,9 +70,10 @@ def implementable_observer_function(params_or_gain: Any) -> cs.Function:
 
     Parameters
     ----------
-    params_or_gain : ImplDesign or array_like (8, 4)
+    params_or_gain : ImplDesign or array_like (8, 4) or SX (8, 4)
         The gain L, or a design with an attribute ``L`` (e.g. an
-        :class:`~sfjm_sym.synthesis.implementable.ImplDesign`), embedded as numeric constants.  ``p``
+        :class:`~sfjm_sym.synthesis.implementable.ImplDesign`), embedded as numeric constants (or an SX matrix of
+        symbols: a tunable gain, the same graph with its entries as free variables of the expressions).  ``p``
         (PARAM_NAMES order) is symbolic, so A_X, B_X and the gravity term −c_g sin θ̂_l follow the
         parameter vector passed at run time.
 
@@ -79,9 +81,12 @@ def implementable_observer_function(params_or_gain: Any) -> cs.Function:
     -----
     ``w_hat = [v̂, d̂_l, û_s, d̂_s]``; d_m and u_f are not separately identifiable (E6).
     """
-    L = finite_array(
-        getattr(params_or_gain, "L", params_or_gain), "implementable observer gain L", (8, 4), kind="matrix"
-    )
+    L = getattr(params_or_gain, "L", params_or_gain)
+    if isinstance(L, cs.SX):  # a tunable gain (the FMUs): the same graph with L's entries as symbols
+        if L.shape != (8, 4):
+            raise ParameterError(f"implementable observer gain L is an SX of shape {L.shape}; valid: (8, 4)")
+    else:
+        L = finite_array(L, "implementable observer gain L", (8, 4), kind="matrix")
     model = default_model()
     t = cs.SX.sym("t")
     xh = cs.SX.sym("xhat", 8)
@@ -93,7 +98,7 @@ def implementable_observer_function(params_or_gain: Any) -> cs.Function:
     w_full = model.exo_from_virtual(w4)
     xdot = model.rhs_expr(x, u, w_full, p)  # contains −c_g sin θ̂_l (the known gravity)
     yhat = model.output_expr(x, w_full)
-    Ld = cs.DM(L)
+    Ld = L if isinstance(L, cs.SX) else cs.DM(L)
     innov = Ld @ (y - yhat)
     rhs = cs.vertcat(xdot, cs.DM.zeros(4, 1)) + innov
     return cs.Function(
@@ -102,4 +107,5 @@ def implementable_observer_function(params_or_gain: Any) -> cs.Function:
         [rhs, x, w4],
         ["t", "xhat", "y", "u", "p"],
         ["xhat_dot", "x_hat", "w_hat"],
+        {"allow_free": True} if isinstance(L, cs.SX) else {},  # symbolic L: free in the graph, for SX calls only
     )

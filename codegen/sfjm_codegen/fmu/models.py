@@ -27,6 +27,13 @@ from dataclasses import dataclass
 import casadi as cs
 import numpy as np
 
+from sfjm_sym.control.sliding_mode import (
+    DEFAULT_OMEGA,
+    controller_state_derivative,
+    surface_row,
+    surface_weights,
+    zero_dynamics_coefficients,
+)
 from sfjm_sym.core.integrators import rk4_step
 from sfjm_sym.core.layout import P, R, SignalVector, U, W, X, Y, Z, rate_unit
 from sfjm_sym.embedded.registry import PLAUSIBLE, EmbeddedSet, embedded_set
@@ -43,7 +50,7 @@ from sfjm_sym.simulation.observer_schemes import ImplementableScheme
 from .spec import FmiKind, FmuSpec, SpecError, Var, vr_macro
 from .switches import AmplitudeParam, SwitchTable, amplitude_table, check_against_registry, exo_gated, switch_table
 
-__all__ = ["GAINS", "all_specs", "der_name", "in_name", "signal_vars", "start_name"]
+__all__ = ["GAINS", "SURFACE", "all_specs", "der_name", "in_name", "observer_gain_names", "signal_vars", "start_name"]
 
 #: the controller gains exposed as tunable parameters (ControllerConfig fields; u_max when finite):
 #: name -> (rule, description)
@@ -57,6 +64,17 @@ GAINS: dict[str, tuple[str, str]] = {
     "rho": (">= 0", "rho of (57): deadzone of the adaptation"),
     "eps": ("> 0", "boundary layer of the switching function tanh(sigma/eps) of (52) (Remark 15)"),
     "u_max": ("> 0", "actuator limit: u is clipped to [-u_max, u_max] with anti-windup"),
+}
+
+#: the sliding surface's parameters exposed as tunable parameters: the coefficients (a2, a1, a0) of the zero
+#: dynamics s^3 + a2 s^2 + a1 s + a0 of s = 0 (ControllerConfig.zero_dynamics, which set the weights
+#: lambda = [a2, (a0 - a2 a41)/a41, 1, (a1 - a41)/a41] of (48), E16) and the surface-offset rate c (E21):
+#: name -> (rule, description); a0 > a2 c_g and a1 a2 > a0 are checked as well (Routh-Hurwitz)
+SURFACE: dict[str, tuple[str, str]] = {
+    "zero_dynamics_a2": ("> 0", "a2 of the zero dynamics s^3 + a2 s^2 + a1 s + a0 of s = 0; lambda_theta_m = a2"),
+    "zero_dynamics_a1": ("> 0", "a1 of the zero dynamics of s = 0; lambda_w_l = (a1 - a41)/a41"),
+    "zero_dynamics_a0": ("> 0", "a0 of the zero dynamics of s = 0; lambda_theta_l = (a0 - a2 a41)/a41"),
+    "surface_offset_rate": (">= 0", "c of the surface offset phi(t) = s(0) exp(-c t) (E21); 0: the printed (48)"),
 }
 
 NX = len(X)  #: plant states (θ_m, θ_l, w_m, w_l); also the number of outputs y
@@ -375,17 +393,83 @@ class _Scenario:
         return out
 
 
-def _symbolic_scheme(es: EmbeddedSet) -> tuple[ImplementableScheme, cs.SX, list[str], np.ndarray]:
-    """The registry's scheme with the :data:`GAINS` of its configuration replaced by SX symbols ``g``:
-    ``(scheme, g, names, defaults)``.  The configuration is copied field by field (no validation runs on
-    symbols); the law, the observer and the integration are the library's."""
-    cfg = copy.copy(es.scheme.config)
+def observer_gain_names(rows: int = 8, cols: int = NX) -> list[str]:
+    """Names ``L_<row>_<col>`` (1-based, row-major) of the implementable observer gain's entries.
+
+    Parameters
+    ----------
+    rows, cols : int
+        Shape of L (8 estimates x̂, v̂, d̂_l, û_s, d̂_s by 4 measured outputs y).
+
+    Returns
+    -------
+    list of str
+        ``["L_1_1", "L_1_2", ...]``.
+
+    Examples
+    --------
+    >>> observer_gain_names()[:2], observer_gain_names()[-1]
+    (['L_1_1', 'L_1_2'], 'L_8_4')
+    """
+    return [f"L_{i + 1}_{j + 1}" for i in range(rows) for j in range(cols)]
+
+
+class _TunableScheme(ImplementableScheme):
+    """:class:`ImplementableScheme` whose surface weights may be SX symbols: ``_dz`` takes λ's row from
+    :func:`surface_row` (``ImplementableScheme._dz`` converts it with ``cs.DM``, which needs numbers); the same
+    arithmetic, so at the default values it is the registry's graph bit for bit (checked)."""
+
+    def _dz(self, t: cs.SX, y: cs.SX, parts: tuple, u: cs.SX) -> cs.SX:
+        obs, p, xh, cst, law = parts
+        if u is law.u:
+            return super()._dz(t, y, parts, u)
+        dxh = obs(t, xh, y, u, p)[0]
+        lam = surface_row(surface_weights(self.params, self.config))
+        sigma = law.sigma + self.config.beta2 * (lam @ (dxh[:4] - obs(t, xh, y, law.u, p)[0][:4]))
+        return cs.vertcat(dxh, controller_state_derivative(law.s, sigma, cst, self.config, law.windup))
+
+
+@dataclass(frozen=True)
+class _Tunable:
+    """The registry's scheme with its tunable values as SX symbols: the :data:`GAINS` ``g`` and the design ``q``
+    (the :data:`SURFACE` coefficients, then L row-major), their names and default values."""
+
+    scheme: ImplementableScheme
+    g: cs.SX
+    names: list[str]
+    defaults: np.ndarray
+    q: cs.SX
+    q_names: list[str]
+    q_defaults: np.ndarray
+
+
+def _symbolic_scheme(es: EmbeddedSet) -> _Tunable:
+    """The registry's scheme with the :data:`GAINS` of its configuration, the :data:`SURFACE` coefficients and
+    the observer gain L replaced by SX symbols.  The configuration is copied field by field (no validation runs
+    on symbols); the law, the observer and the integration are the library's."""
+    base = es.scheme
+    cfg = copy.copy(base.config)
     names = [n for n in GAINS if getattr(cfg, n) is not None]
     defaults = np.array([float(getattr(cfg, n)) for n in names])
     g = cs.SX.sym("g", len(names))
     for i, n in enumerate(names):
         object.__setattr__(cfg, n, g[i])
-    return dataclasses.replace(es.scheme, config=cfg), g, names, defaults
+    design = cfg.zero_dynamics if cfg.zero_dynamics is not None else (cfg.omega or DEFAULT_OMEGA)
+    coeffs = [float(a) for a in zero_dynamics_coefficients(design)]  # the numbers surface_weights uses
+    L0 = np.asarray(base.L, dtype=float)
+    q_names = [*SURFACE, *observer_gain_names(*L0.shape)]
+    q_defaults = np.array([*coeffs, float(cfg.surface_offset_rate), *L0.ravel()])
+    q = cs.SX.sym("q", len(q_names))
+    object.__setattr__(cfg, "zero_dynamics", (q[0], q[1], q[2]))
+    object.__setattr__(cfg, "omega", None)
+    object.__setattr__(cfg, "surface_offset_rate", q[3])
+    n0 = len(SURFACE)
+    L = cs.vertcat(
+        *[cs.horzcat(*[q[n0 + i * L0.shape[1] + j] for j in range(L0.shape[1])]) for i in range(L0.shape[0])]
+    )
+    fields_ = {f.name: getattr(base, f.name) for f in dataclasses.fields(base)}
+    scheme = _TunableScheme(**{**fields_, "config": cfg, "L": L})
+    return _Tunable(scheme, g, names, defaults, q, q_names, q_defaults)
 
 
 def _gain_params(names: list[str], defaults: np.ndarray) -> list[Var]:
@@ -407,28 +491,74 @@ def _gain_params(names: list[str], defaults: np.ndarray) -> list[Var]:
     return out
 
 
-def _controller_function(es: EmbeddedSet) -> tuple[cs.Function, list[str], np.ndarray]:
-    """``sfjm_fmu_ctrl_step(t, z, y, r, g) -> (u, z_next)`` with the gains g symbolic; checked against the
-    registry's ``sfjm_ctrl_step`` at the default gains on random samples (<= 1e-13 relative)."""
-    scheme, g, names, defaults = _symbolic_scheme(es)
-    t, z, y, r, u, z_next = controller_step_expr(scheme, es.dt)
-    f = cs.Function("sfjm_fmu_ctrl_step", [t, z, y, r, g], [u, z_next], ["t", "z", "y", "r", "g"], ["u", "z_next"])
+def _controller_function(es: EmbeddedSet) -> tuple[cs.Function, cs.Function, _Tunable]:
+    """``sfjm_fmu_ctrl_step(t, z, y, r, g, q) -> (u, z_next)`` and ``sfjm_fmu_ctrl_init(y0, r0, q) -> z0`` with the
+    gains g and the design q (surface, L) symbolic; checked against the registry's ``sfjm_ctrl_step`` and
+    ``sfjm_ctrl_init`` at the default values on random samples (<= 1e-13 relative)."""
+    tun = _symbolic_scheme(es)
+    t, z, y, r, u, z_next = controller_step_expr(tun.scheme, es.dt)
+    g, q = tun.g, tun.q
+    f = cs.Function(
+        "sfjm_fmu_ctrl_step", [t, z, y, r, g, q], [u, z_next], ["t", "z", "y", "r", "g", "q"], ["u", "z_next"]
+    )
+    y0, r0 = cs.SX.sym("y0", NX), cs.SX.sym("r0", es.nr)
+    init = cs.Function(
+        "sfjm_fmu_ctrl_init", [y0, r0, q], [tun.scheme.initial_state(y0, r0[:NX])], ["y0", "r0", "q"], ["z0"]
+    )
     rng = np.random.default_rng(0)
-    ref = es.functions["sfjm_ctrl_step"]
+    ref, ref_init = es.functions["sfjm_ctrl_step"], es.functions["sfjm_ctrl_init"]
     for _ in range(20):
         args = (rng.uniform(0, 20), rng.normal(size=es.nz) * 0.3, rng.normal(size=NX) * 0.3, rng.normal(size=es.nr))
-        a, b = f(*args, defaults), ref(*args)
-        for p_, q_ in zip(a, b, strict=True):
+        pairs = zip(
+            [*f(*args, tun.defaults, tun.q_defaults), init(args[2], args[3], tun.q_defaults)],
+            [*ref(*args), ref_init(args[2], args[3])],
+            strict=True,
+        )
+        for p_, q_ in pairs:
             d = np.max(np.abs(np.array(p_) - np.array(q_)))
             if d > 1e-13 * max(1.0, float(np.max(np.abs(np.array(q_))))):
-                raise SpecError(f"controller with symbolic gains differs from sfjm_ctrl_step by {d:g}")
-    return f, names, defaults
+                raise SpecError(f"controller with symbolic gains, surface and L differs from the registry's by {d:g}")
+    return f, init, tun
 
 
-def _gain_checks_c(names: list[str]) -> str:
+def _design_params(tun: _Tunable) -> list[Var]:
+    """The :data:`SURFACE` coefficients and the observer gain's entries as tunable parameters."""
+    out = []
+    for n, v in zip(tun.q_names, tun.q_defaults, strict=True):
+        if n in SURFACE:
+            rule, what = SURFACE[n]
+            desc = f"sliding surface: {what} (must be {rule}); a change applies from the next sample"
+            out.append(Var(n, "parameter", "tunable", desc, None, float(v), min=0.0, nominal=float(v) or 1.0))
+            continue
+        i, j = (int(k) - 1 for k in n.split("_")[1:])
+        desc = (
+            f"implementable observer gain L[{i + 1},{j + 1}]: weight of the output error of {Y.fmu_names[j]} in "
+            f"d/dt {Z.fmu_names[i]} (any finite value: the observer is the one set; a change applies from the "
+            "next sample)"
+        )
+        out.append(Var(n, "parameter", "tunable", desc, None, float(v), nominal=abs(float(v)) or 1.0))
+    return out
+
+
+def _gain_checks_c(names: list[str], c_g: float) -> str:
+    """``check_gains``: the :data:`GAINS` rules, the :data:`SURFACE` rules and the Routh-Hurwitz conditions of the
+    zero dynamics for every cos(theta_l) (a0 > a2 c_g, a1 a2 > a0, with the design model's c_g)."""
+    a2, a1, a0 = (f"m->v[{vr_macro(n)}]" for n in list(SURFACE)[:3])
+    hurwitz = (
+        f'    if (!({a0} > {a2} * {c_g!r})) {{ logError(m, "sliding surface: zero_dynamics_a0 = %g must be > '
+        f"zero_dynamics_a2 c_g = %g (a2 = %g, c_g = {c_g!r}): else the zero dynamics of s = 0 are unstable for some "
+        f'cos(theta_l)", {a0}, {a2} * {c_g!r}, {a2}); return Error; }}\n'
+        f'    if (!({a1} * {a2} > {a0})) {{ logError(m, "sliding surface: zero_dynamics_a1 zero_dynamics_a2 = %g '
+        f'must be > zero_dynamics_a0 = %g (a1 = %g, a2 = %g): else the zero dynamics of s = 0 are unstable", '
+        f"{a1} * {a2}, {a0}, {a1}, {a2}); return Error; }}"
+    )
     return (
         "static Status check_gains(ModelInstance *m) {\n"
         + _rule_checks(names, {n: GAINS[n][0] for n in names}, "controller gain")
+        + "\n"
+        + _rule_checks(list(SURFACE), {n: r for n, (r, _) in SURFACE.items()}, "sliding surface:")
+        + "\n"
+        + hurwitz
         + "\n    return OK;\n}\n"
     )
 
@@ -455,8 +585,11 @@ def plant_cs(es: EmbeddedSet, sc: _Scenario, identifier: str = "sfjm_plant", kin
     )
     model = default_model()
     t0 = k * dt + tau
-    x_sub = rk4_step(  # type: ignore[arg-type]
-        lambda s_, xx: model.rhs_expr(xx, u, sc.w(t0 + s_, cs.if_else(exact, t0, t0 + s_)), sc.p), 0.0, x, h
+    x_sub = rk4_step(
+        lambda s_, xx: model.rhs_expr(xx, u, sc.w(t0 + s_, cs.if_else(exact, t0, t0 + s_)), sc.p),
+        0.0,
+        x,
+        h,  # type: ignore[arg-type]
     )
     y = model.output_expr(x, sc.w(t0))
     blocks = [sc.w_in, sc.T, sc.on, exact, sc.p, sc.A]
@@ -572,9 +705,9 @@ _CONTROLLER_TIMING = (
 def controller_cs(es: EmbeddedSet, identifier: str = "sfjm_controller", kind: FmiKind = "fmi2-cs") -> FmuSpec:
     """The implementable controller as a co-simulation FMU: ``controller_step_expr`` with the gains as tunable
     parameters at each sample, y and r inputs, u and the state z outputs, the input guard of the C."""
-    ctrl, gains, g0 = _controller_function(es)
-    init = es.functions["sfjm_ctrl_init"]
-    z_start = np.array(init(np.zeros(NX), np.zeros(es.nr)).full()).ravel()
+    ctrl, init, tun = _controller_function(es)
+    gains, g0 = tun.names, tun.defaults
+    z_start = np.array(init(np.zeros(NX), np.zeros(es.nr), tun.q_defaults).full()).ravel()
     variables = (
         _guarded(signal_vars(Y, "input", "continuous", "read at the sample instants", 0.0))
         + _guarded(signal_vars(R, "input", "continuous", "r = [x_r; dx_r/dt], read at the sample instants", 0.0))
@@ -615,10 +748,11 @@ def controller_cs(es: EmbeddedSet, identifier: str = "sfjm_controller", kind: Fm
             )
             for s, z in zip(Z, z_start, strict=True)
         ]
+        + _design_params(tun)
     )
     t, z, y, r = (cs.SX.sym("t"), cs.SX.sym("z", es.nz), cs.SX.sym("y", NX), cs.SX.sym("r", es.nr))
-    g = cs.SX.sym("g", len(gains))
-    u = ctrl(t, z, y, r, g)[0]
+    g, q = cs.SX.sym("g", len(gains)), cs.SX.sym("q", len(tun.q_names))
+    u = ctrl(t, z, y, r, g, q)[0]
     # u of (51) depends on r and z only (CasADi: not on y, which enters the observer's derivative); y holds u
     # through the input guard (a rejected entry keeps the last good command), so u depends on y as well
     deps: dict[str, list[str] | None] = {
@@ -629,9 +763,9 @@ def controller_cs(es: EmbeddedSet, identifier: str = "sfjm_controller", kind: Fm
     }
     deps.update({n: [] for n in Z.fmu_names})
     deps["input_status"] = [*Y.fmu_names, *R.fmu_names]
-    vr_g = vr_macro(gains[0])
+    vr_g, vr_q = vr_macro(gains[0]), vr_macro(tun.q_names[0])
     model_c = (
-        _gain_checks_c(gains)
+        _gain_checks_c(gains, es.params.c_g)
         + f"""
 /* the input guard (as sfjm_controller_step of the embedded C): bit i for y entry i, bit {NX} + j for r entry j */
 static int input_bits(ModelInstance *m) {{
@@ -661,8 +795,9 @@ static Status model_initialize(ModelInstance *m) {{
         }}
         m->arg[0] = &m->v[{_VR_Y}];
         m->arg[1] = &m->v[{_VR_R}];
+        m->arg[2] = &m->v[{vr_q}];
         m->res[0] = z0;
-        if (callCasadi(m, sfjm_ctrl_init, "sfjm_ctrl_init") != OK) return Error;
+        if (callCasadi(m, sfjm_fmu_ctrl_init, "sfjm_fmu_ctrl_init") != OK) return Error;
         for (i = 0; i < {es.nz}; i++) m->v[{_VR_Z} + i] = z0[i];
     }} else {{
         for (i = 0; i < {es.nz}; i++) m->v[{_VR_Z} + i] = m->v[{_VR_Z_START} + i];
@@ -680,12 +815,13 @@ static Status model_update(ModelInstance *m) {{
     m->arg[2] = &m->v[{_VR_Y}];
     m->arg[3] = &m->v[{_VR_R}];
     m->arg[4] = &m->v[{vr_g}];
+    m->arg[5] = &m->v[{vr_q}];
     m->res[0] = &m->v[{_VR_U}];
     m->res[1] = NULL;
     return callCasadi(m, sfjm_fmu_ctrl_step, "sfjm_fmu_ctrl_step");
 }}
 
-/* one sample: (u_k, z_k+1) = ctrl(t_k, z_k, y_k, r_k, gains); a rejected input: z and u kept, warning */
+/* one sample: (u_k, z_k+1) = ctrl(t_k, z_k, y_k, r_k, gains, surface and L); a rejected input: z and u kept, warning */
 static Status model_step(ModelInstance *m) {{
     double z_next[{es.nz}];
     int i, bad = input_bits(m);
@@ -704,6 +840,7 @@ static Status model_step(ModelInstance *m) {{
     m->arg[2] = &m->v[{_VR_Y}];
     m->arg[3] = &m->v[{_VR_R}];
     m->arg[4] = &m->v[{vr_g}];
+    m->arg[5] = &m->v[{vr_q}];
     m->res[0] = &m->v[{_VR_U}];
     m->res[1] = z_next;
     if (callCasadi(m, sfjm_fmu_ctrl_step, "sfjm_fmu_ctrl_step") != OK) return Error;
@@ -729,9 +866,9 @@ static Status model_substep(ModelInstance *m, double h) {{
         kind=kind,
         description=(
             "Implementable observer + sliding-mode controller (scheme implementable), sampled at "
-            f"{es.dt!r} s, u clipped at u_max with anti-windup, guarded inputs; the scalar gains are tunable "
-            f"parameters, the observer gain L and the surface weights lambda are compiled in (design hash "
-            f"{es.gains_hash()[:16]})"
+            f"{es.dt!r} s, u clipped at u_max with anti-windup, guarded inputs; the scalar gains, the sliding "
+            "surface (zero-dynamics coefficients, offset rate) and the observer gain L are tunable parameters "
+            f"(defaults: design hash {es.gains_hash()[:16]})"
         ),
         variables=variables,
         functions=[ctrl, init],
@@ -746,8 +883,8 @@ static Status model_substep(ModelInstance *m, double h) {{
 
 
 # ------------------------------------------------------------------ closed loop (FMI 2.0 / 3.0 CS)
-def _ctrl_call(ctrl: cs.Function, g: cs.SX) -> Callable:
-    return lambda t, z, y, r: ctrl(t, z, y, r, g)
+def _ctrl_call(ctrl: cs.Function, g: cs.SX, q: cs.SX) -> Callable:
+    return lambda t, z, y, r: ctrl(t, z, y, r, g, q)
 
 
 def _plant_call(dt: float, p: cs.SX) -> Callable:
@@ -760,19 +897,19 @@ def closed_loop_cs(
     """Plant and controller in one co-simulation FMU: the sampled closed loop of the registry's scenario (ideal
     sensor; docs/fmu.md), one :func:`~sfjm_sym.embedded.sampled.closed_loop_sample` per sample, with the plant
     parameters, switch times, amplitudes and gains as parameters and fault inputs added to the scenario."""
-    ctrl_f, gains, g0 = _controller_function(es)
-    init = es.functions["sfjm_ctrl_init"]
+    ctrl_f, init_f, tun = _controller_function(es)
+    gains, g0 = tun.names, tun.defaults
     dt = es.dt
-    g = cs.SX.sym("g", len(gains))
+    g, q = cs.SX.sym("g", len(gains)), cs.SX.sym("q", len(tun.q_names))
     k, x, z = cs.SX.sym("k"), cs.SX.sym("x", NX), cs.SX.sym("z", es.nz)
     t = k * dt  # k: the integer sample counter (as simulate_sampled)
     refs = es.scenario.reference_expr(t, es.params, order=1)
     r = cs.vertcat(refs[0], refs[1])
     exact = cs.SX.sym("exact")
     w = lambda tt: sc.w(tt, cs.if_else(exact, t, tt), switchable=False)  # noqa: E731
-    ctrl, plant = _ctrl_call(ctrl_f, g), _plant_call(dt, sc.p)
+    ctrl, plant = _ctrl_call(ctrl_f, g, q), _plant_call(dt, sc.p)
     x_next, z_next, u, y = closed_loop_sample(ctrl, plant, dt, k, x, z, w, r)  # as sampled_closed_loop
-    blocks, bnames = [sc.w_in, sc.T, exact, sc.p, sc.A, g], ["w_in", "T", "exact", "p", "A", "g"]
+    blocks, bnames = [sc.w_in, sc.T, exact, sc.p, sc.A, g, q], ["w_in", "T", "exact", "p", "A", "g", "q"]
     step = cs.Function(
         "sfjm_fmu_cl_step", [k, x, z, *blocks], [x_next, z_next], ["k", "x", "z", *bnames], ["x_next", "z_next"]
     )
@@ -808,7 +945,7 @@ def closed_loop_cs(
     z0 = cs.Function(
         "sfjm_fmu_cl_init",
         [k, x, *blocks],
-        [closed_loop_initial_state(init, plant, t, x, w, r)],
+        [closed_loop_initial_state(lambda y0, r0: init_f(y0, r0, q), plant, t, x, w, r)],
         ["k", "x", *bnames],
         ["z0"],
     )
@@ -833,6 +970,7 @@ def closed_loop_cs(
         + _switch_params(sc.table, True)
         + _amp_params(sc.amps)
         + _gain_params(gains, g0)
+        + _design_params(tun)
     )
     inputs = _scalars(w_in_names, sc.w_in)
     deps: dict[str, list[str] | None] = {v.name: [] for v in variables if v.causality == "output"}
@@ -844,11 +982,11 @@ def closed_loop_cs(
         deps[n] = _deps(wt[i], inputs)
     blk = [f"&m->v[{_VR_W_IN}]", f"&m->v[{vr_macro(sc.table.params[0].name)}]", "&m->v[VR_exact_switches]"]
     blk += [f"&m->v[{_VR_P}]", _amp_ptr(sc)]
-    blk.append(f"&m->v[{vr_macro(gains[0])}]")
+    blk += [f"&m->v[{vr_macro(gains[0])}]", f"&m->v[{vr_macro(tun.q_names[0])}]"]
     model_c = (
         _check_switches_c(sc.table, sc.table.params[0].name)
         + _check_plant_c()
-        + _gain_checks_c(gains)
+        + _gain_checks_c(gains, es.params.c_g)
         + f"""
 /* z(0) = sfjm_ctrl_init(y(0), r(0)), y(0) the plant output at the start time and state */
 static Status model_initialize(ModelInstance *m) {{
@@ -926,7 +1064,8 @@ static Status model_substep(ModelInstance *m, double h) {{
         kind=kind,
         description=(
             "SFJM plant + implementable observer/sliding-mode controller, Case 2 built in "
-            f"(scenario {es.scenario.name}; switch times, amplitudes, plant parameters and gains are parameters, "
+            f"(scenario {es.scenario.name}; switch times, amplitudes, plant parameters, gains, the sliding surface "
+            "and the observer gain L are parameters, "
             f"own faults are inputs), sampled at {dt!r} s"
         ),
         variables=variables,
@@ -1182,7 +1321,7 @@ def all_specs(es: EmbeddedSet | None = None) -> list[FmuSpec]:
         reference_cs(es),
         reference_cs(es, "sfjm_reference_fmi3", "fmi3-cs"),
     ]
-    _, _, gain_names, _ = _symbolic_scheme(es)
+    tun = _symbolic_scheme(es)
     blocks = [
         X.fmu_names,
         Y.fmu_names,
@@ -1195,7 +1334,8 @@ def all_specs(es: EmbeddedSet | None = None) -> list[FmuSpec]:
         tuple(der_name(n) for n in X.fmu_names),
         tuple(q.name for q in table.params),
         tuple(a.name for a in amps),
-        tuple(gain_names),
+        tuple(tun.names),
+        tuple(tun.q_names),
     ]
     for spec in specs:
         _check_contiguous(spec, blocks)

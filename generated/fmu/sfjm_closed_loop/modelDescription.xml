@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="sfjm_closed_loop" description="SFJM plant + implementable observer/sliding-mode controller, Case 2 built in (scenario case2-realistic; switch times, amplitudes, plant parameters and gains are parameters, own faults are inputs), sampled at 0.001 s; any communication step: whole samples as the sampled loop; a step that ends between sample instants: the controller's sample when leaving t_k, then RK4 pieces of the plant with u_k held; between sample instants x and z (already z_k+1) move, u, y, the references and w are held at their sample values" author="sfjm-sym authors" version="0.2.0" license="MIT (generated code); FMI headers: 2-clause BSD (Modelica Association)" generationTool="sfjm-sym 0.2.0 sfjm_codegen.fmu (CasADi 3.8.2)" variableNamingConvention="structured" guid="{736d266f-0739-ef7b-1534-e232706d995a}" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="sfjm_closed_loop" description="SFJM plant + implementable observer/sliding-mode controller, Case 2 built in (scenario case2-realistic; switch times, amplitudes, plant parameters, gains, the sliding surface and the observer gain L are parameters, own faults are inputs), sampled at 0.001 s; any communication step: whole samples as the sampled loop; a step that ends between sample instants: the controller's sample when leaving t_k, then RK4 pieces of the plant with u_k held; between sample instants x and z (already z_k+1) move, u, y, the references and w are held at their sample values" author="sfjm-sym authors" version="0.2.0" license="MIT (generated code); FMI headers: 2-clause BSD (Modelica Association)" generationTool="sfjm-sym 0.2.0 sfjm_codegen.fmu (CasADi 3.8.2)" variableNamingConvention="structured" guid="{67634300-56e2-eb0d-92f4-24620766705f}" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="sfjm_closed_loop" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false">
     <SourceFiles>
       <File name="sfjm_closed_loop.c"/>
@@ -369,6 +369,150 @@
     <!-- index 86 -->
     <ScalarVariable name="u_max" valueReference="86" description="controller gain actuator limit: u is clipped to [-u_max, u_max] with anti-windup (must be &gt; 0); a change applies from the next sample" causality="parameter" variability="tunable">
       <Real start="12.0" unit="V" min="0.0" nominal="12.0"/>
+    </ScalarVariable>
+    <!-- index 87 -->
+    <ScalarVariable name="zero_dynamics_a2" valueReference="87" description="sliding surface: a2 of the zero dynamics s^3 + a2 s^2 + a1 s + a0 of s = 0; lambda_theta_m = a2 (must be &gt; 0); a change applies from the next sample" causality="parameter" variability="tunable">
+      <Real start="52.2" min="0.0" nominal="52.2"/>
+    </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable name="zero_dynamics_a1" valueReference="88" description="sliding surface: a1 of the zero dynamics of s = 0; lambda_w_l = (a1 - a41)/a41 (must be &gt; 0); a change applies from the next sample" causality="parameter" variability="tunable">
+      <Real start="363.0" min="0.0" nominal="363.0"/>
+    </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="zero_dynamics_a0" valueReference="89" description="sliding surface: a0 of the zero dynamics of s = 0; lambda_theta_l = (a0 - a2 a41)/a41 (must be &gt; 0); a change applies from the next sample" causality="parameter" variability="tunable">
+      <Real start="1755.0" min="0.0" nominal="1755.0"/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable name="surface_offset_rate" valueReference="90" description="sliding surface: c of the surface offset phi(t) = s(0) exp(-c t) (E21); 0: the printed (48) (must be &gt;= 0); a change applies from the next sample" causality="parameter" variability="tunable">
+      <Real start="6.0" min="0.0" nominal="6.0"/>
+    </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="L_1_1" valueReference="91" description="implementable observer gain L[1,1]: weight of the output error of y_theta_m in d/dt z_theta_m_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="2.0368268912748406" nominal="2.0368268912748406"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="L_1_2" valueReference="92" description="implementable observer gain L[1,2]: weight of the output error of y_theta_l in d/dt z_theta_m_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="1.3212526098821507" nominal="1.3212526098821507"/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="L_1_3" valueReference="93" description="implementable observer gain L[1,3]: weight of the output error of y_w_m in d/dt z_theta_m_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="1.194206411403643" nominal="1.194206411403643"/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable name="L_1_4" valueReference="94" description="implementable observer gain L[1,4]: weight of the output error of y_w_l in d/dt z_theta_m_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="0.1487104080724584" nominal="0.1487104080724584"/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="L_2_1" valueReference="95" description="implementable observer gain L[2,1]: weight of the output error of y_theta_m in d/dt z_theta_l_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="0.6401995675141318" nominal="0.6401995675141318"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable name="L_2_2" valueReference="96" description="implementable observer gain L[2,2]: weight of the output error of y_theta_l in d/dt z_theta_l_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="0.6037675335724095" nominal="0.6037675335724095"/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="L_2_3" valueReference="97" description="implementable observer gain L[2,3]: weight of the output error of y_w_m in d/dt z_theta_l_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="1.1554430959513595" nominal="1.1554430959513595"/>
+    </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable name="L_2_4" valueReference="98" description="implementable observer gain L[2,4]: weight of the output error of y_w_l in d/dt z_theta_l_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="-0.5755716647468994" nominal="0.5755716647468994"/>
+    </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable name="L_3_1" valueReference="99" description="implementable observer gain L[3,1]: weight of the output error of y_theta_m in d/dt z_w_m_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="-0.6596266182146505" nominal="0.6596266182146505"/>
+    </ScalarVariable>
+    <!-- index 100 -->
+    <ScalarVariable name="L_3_2" valueReference="100" description="implementable observer gain L[3,2]: weight of the output error of y_theta_l in d/dt z_w_m_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="5.2036356763719365" nominal="5.2036356763719365"/>
+    </ScalarVariable>
+    <!-- index 101 -->
+    <ScalarVariable name="L_3_3" valueReference="101" description="implementable observer gain L[3,3]: weight of the output error of y_w_m in d/dt z_w_m_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="22.706081775951155" nominal="22.706081775951155"/>
+    </ScalarVariable>
+    <!-- index 102 -->
+    <ScalarVariable name="L_3_4" valueReference="102" description="implementable observer gain L[3,4]: weight of the output error of y_w_l in d/dt z_w_m_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="0.1741518317704983" nominal="0.1741518317704983"/>
+    </ScalarVariable>
+    <!-- index 103 -->
+    <ScalarVariable name="L_4_1" valueReference="103" description="implementable observer gain L[4,1]: weight of the output error of y_theta_m in d/dt z_w_l_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="3.8934816253447284" nominal="3.8934816253447284"/>
+    </ScalarVariable>
+    <!-- index 104 -->
+    <ScalarVariable name="L_4_2" valueReference="104" description="implementable observer gain L[4,2]: weight of the output error of y_theta_l in d/dt z_w_l_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="4.238312599105731" nominal="4.238312599105731"/>
+    </ScalarVariable>
+    <!-- index 105 -->
+    <ScalarVariable name="L_4_3" valueReference="105" description="implementable observer gain L[4,3]: weight of the output error of y_w_m in d/dt z_w_l_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="9.036248081631625" nominal="9.036248081631625"/>
+    </ScalarVariable>
+    <!-- index 106 -->
+    <ScalarVariable name="L_4_4" valueReference="106" description="implementable observer gain L[4,4]: weight of the output error of y_w_l in d/dt z_w_l_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="0.6990117949100803" nominal="0.6990117949100803"/>
+    </ScalarVariable>
+    <!-- index 107 -->
+    <ScalarVariable name="L_5_1" valueReference="107" description="implementable observer gain L[5,1]: weight of the output error of y_theta_m in d/dt z_v_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="56.18689182140033" nominal="56.18689182140033"/>
+    </ScalarVariable>
+    <!-- index 108 -->
+    <ScalarVariable name="L_5_2" valueReference="108" description="implementable observer gain L[5,2]: weight of the output error of y_theta_l in d/dt z_v_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="97.83483511698712" nominal="97.83483511698712"/>
+    </ScalarVariable>
+    <!-- index 109 -->
+    <ScalarVariable name="L_5_3" valueReference="109" description="implementable observer gain L[5,3]: weight of the output error of y_w_m in d/dt z_v_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="291.1362599974841" nominal="291.1362599974841"/>
+    </ScalarVariable>
+    <!-- index 110 -->
+    <ScalarVariable name="L_5_4" valueReference="110" description="implementable observer gain L[5,4]: weight of the output error of y_w_l in d/dt z_v_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="33.939756379202336" nominal="33.939756379202336"/>
+    </ScalarVariable>
+    <!-- index 111 -->
+    <ScalarVariable name="L_6_1" valueReference="111" description="implementable observer gain L[6,1]: weight of the output error of y_theta_m in d/dt z_d_l_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="-39.13204634600914" nominal="39.13204634600914"/>
+    </ScalarVariable>
+    <!-- index 112 -->
+    <ScalarVariable name="L_6_2" valueReference="112" description="implementable observer gain L[6,2]: weight of the output error of y_theta_l in d/dt z_d_l_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="-18.316359319758416" nominal="18.316359319758416"/>
+    </ScalarVariable>
+    <!-- index 113 -->
+    <ScalarVariable name="L_6_3" valueReference="113" description="implementable observer gain L[6,3]: weight of the output error of y_w_m in d/dt z_d_l_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="5.286219497348054" nominal="5.286219497348054"/>
+    </ScalarVariable>
+    <!-- index 114 -->
+    <ScalarVariable name="L_6_4" valueReference="114" description="implementable observer gain L[6,4]: weight of the output error of y_w_l in d/dt z_d_l_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="-1.920624711495966" nominal="1.920624711495966"/>
+    </ScalarVariable>
+    <!-- index 115 -->
+    <ScalarVariable name="L_7_1" valueReference="115" description="implementable observer gain L[7,1]: weight of the output error of y_theta_m in d/dt z_u_s_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="92.91044281161032" nominal="92.91044281161032"/>
+    </ScalarVariable>
+    <!-- index 116 -->
+    <ScalarVariable name="L_7_2" valueReference="116" description="implementable observer gain L[7,2]: weight of the output error of y_theta_l in d/dt z_u_s_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="-186.50193866558868" nominal="186.50193866558868"/>
+    </ScalarVariable>
+    <!-- index 117 -->
+    <ScalarVariable name="L_7_3" valueReference="117" description="implementable observer gain L[7,3]: weight of the output error of y_w_m in d/dt z_u_s_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="44.60138837618691" nominal="44.60138837618691"/>
+    </ScalarVariable>
+    <!-- index 118 -->
+    <ScalarVariable name="L_7_4" valueReference="118" description="implementable observer gain L[7,4]: weight of the output error of y_w_l in d/dt z_u_s_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="-0.2648955205973617" nominal="0.2648955205973617"/>
+    </ScalarVariable>
+    <!-- index 119 -->
+    <ScalarVariable name="L_8_1" valueReference="119" description="implementable observer gain L[8,1]: weight of the output error of y_theta_m in d/dt z_d_s_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="-4.009666737869638" nominal="4.009666737869638"/>
+    </ScalarVariable>
+    <!-- index 120 -->
+    <ScalarVariable name="L_8_2" valueReference="120" description="implementable observer gain L[8,2]: weight of the output error of y_theta_l in d/dt z_d_s_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="-4.284093222657898" nominal="4.284093222657898"/>
+    </ScalarVariable>
+    <!-- index 121 -->
+    <ScalarVariable name="L_8_3" valueReference="121" description="implementable observer gain L[8,3]: weight of the output error of y_w_m in d/dt z_d_s_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="-8.9945440101598" nominal="8.9945440101598"/>
+    </ScalarVariable>
+    <!-- index 122 -->
+    <ScalarVariable name="L_8_4" valueReference="122" description="implementable observer gain L[8,4]: weight of the output error of y_w_l in d/dt z_d_s_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="94.76366987050325" nominal="94.76366987050325"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="sfjm_controller" description="Implementable observer + sliding-mode controller (scheme implementable), sampled at 0.001 s, u clipped at u_max with anti-windup, guarded inputs; the scalar gains are tunable parameters, the observer gain L and the surface weights lambda are compiled in (design hash 7a775b9717199f12); sampled at t_k = k dt (integer sample counter k): any communication step; the sample k runs when a step leaves t_k (with the y, r inputs set at t_k), u and z are held between sample instants" author="sfjm-sym authors" version="0.2.0" license="MIT (generated code); FMI headers: 2-clause BSD (Modelica Association)" generationTool="sfjm-sym 0.2.0 sfjm_codegen.fmu (CasADi 3.8.2)" variableNamingConvention="structured" guid="{c7a190cd-49d8-6648-ee52-10471a788cce}" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="sfjm_controller" description="Implementable observer + sliding-mode controller (scheme implementable), sampled at 0.001 s, u clipped at u_max with anti-windup, guarded inputs; the scalar gains, the sliding surface (zero-dynamics coefficients, offset rate) and the observer gain L are tunable parameters (defaults: design hash 7a775b9717199f12); sampled at t_k = k dt (integer sample counter k): any communication step; the sample k runs when a step leaves t_k (with the y, r inputs set at t_k), u and z are held between sample instants" author="sfjm-sym authors" version="0.2.0" license="MIT (generated code); FMI headers: 2-clause BSD (Modelica Association)" generationTool="sfjm-sym 0.2.0 sfjm_codegen.fmu (CasADi 3.8.2)" variableNamingConvention="structured" guid="{f0584f90-c901-7679-773b-a5747b614ee8}" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="sfjm_controller" canHandleVariableCommunicationStepSize="true" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false">
     <SourceFiles>
       <File name="sfjm_controller.c"/>
@@ -211,6 +211,150 @@
     <!-- index 48 -->
     <ScalarVariable name="z_phi_start" valueReference="48" description="start value of z_phi, the sliding-surface offset phi = s(0) exp(-c t) (erratum E21), if init_from_y = false" causality="parameter" variability="fixed">
       <Real start="0.0" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="zero_dynamics_a2" valueReference="49" description="sliding surface: a2 of the zero dynamics s^3 + a2 s^2 + a1 s + a0 of s = 0; lambda_theta_m = a2 (must be &gt; 0); a change applies from the next sample" causality="parameter" variability="tunable">
+      <Real start="52.2" min="0.0" nominal="52.2"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="zero_dynamics_a1" valueReference="50" description="sliding surface: a1 of the zero dynamics of s = 0; lambda_w_l = (a1 - a41)/a41 (must be &gt; 0); a change applies from the next sample" causality="parameter" variability="tunable">
+      <Real start="363.0" min="0.0" nominal="363.0"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="zero_dynamics_a0" valueReference="51" description="sliding surface: a0 of the zero dynamics of s = 0; lambda_theta_l = (a0 - a2 a41)/a41 (must be &gt; 0); a change applies from the next sample" causality="parameter" variability="tunable">
+      <Real start="1755.0" min="0.0" nominal="1755.0"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="surface_offset_rate" valueReference="52" description="sliding surface: c of the surface offset phi(t) = s(0) exp(-c t) (E21); 0: the printed (48) (must be &gt;= 0); a change applies from the next sample" causality="parameter" variability="tunable">
+      <Real start="6.0" min="0.0" nominal="6.0"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="L_1_1" valueReference="53" description="implementable observer gain L[1,1]: weight of the output error of y_theta_m in d/dt z_theta_m_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="2.0368268912748406" nominal="2.0368268912748406"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="L_1_2" valueReference="54" description="implementable observer gain L[1,2]: weight of the output error of y_theta_l in d/dt z_theta_m_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="1.3212526098821507" nominal="1.3212526098821507"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="L_1_3" valueReference="55" description="implementable observer gain L[1,3]: weight of the output error of y_w_m in d/dt z_theta_m_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="1.194206411403643" nominal="1.194206411403643"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="L_1_4" valueReference="56" description="implementable observer gain L[1,4]: weight of the output error of y_w_l in d/dt z_theta_m_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="0.1487104080724584" nominal="0.1487104080724584"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="L_2_1" valueReference="57" description="implementable observer gain L[2,1]: weight of the output error of y_theta_m in d/dt z_theta_l_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="0.6401995675141318" nominal="0.6401995675141318"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="L_2_2" valueReference="58" description="implementable observer gain L[2,2]: weight of the output error of y_theta_l in d/dt z_theta_l_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="0.6037675335724095" nominal="0.6037675335724095"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="L_2_3" valueReference="59" description="implementable observer gain L[2,3]: weight of the output error of y_w_m in d/dt z_theta_l_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="1.1554430959513595" nominal="1.1554430959513595"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="L_2_4" valueReference="60" description="implementable observer gain L[2,4]: weight of the output error of y_w_l in d/dt z_theta_l_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="-0.5755716647468994" nominal="0.5755716647468994"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="L_3_1" valueReference="61" description="implementable observer gain L[3,1]: weight of the output error of y_theta_m in d/dt z_w_m_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="-0.6596266182146505" nominal="0.6596266182146505"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="L_3_2" valueReference="62" description="implementable observer gain L[3,2]: weight of the output error of y_theta_l in d/dt z_w_m_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="5.2036356763719365" nominal="5.2036356763719365"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="L_3_3" valueReference="63" description="implementable observer gain L[3,3]: weight of the output error of y_w_m in d/dt z_w_m_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="22.706081775951155" nominal="22.706081775951155"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="L_3_4" valueReference="64" description="implementable observer gain L[3,4]: weight of the output error of y_w_l in d/dt z_w_m_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="0.1741518317704983" nominal="0.1741518317704983"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="L_4_1" valueReference="65" description="implementable observer gain L[4,1]: weight of the output error of y_theta_m in d/dt z_w_l_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="3.8934816253447284" nominal="3.8934816253447284"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="L_4_2" valueReference="66" description="implementable observer gain L[4,2]: weight of the output error of y_theta_l in d/dt z_w_l_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="4.238312599105731" nominal="4.238312599105731"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="L_4_3" valueReference="67" description="implementable observer gain L[4,3]: weight of the output error of y_w_m in d/dt z_w_l_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="9.036248081631625" nominal="9.036248081631625"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="L_4_4" valueReference="68" description="implementable observer gain L[4,4]: weight of the output error of y_w_l in d/dt z_w_l_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="0.6990117949100803" nominal="0.6990117949100803"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="L_5_1" valueReference="69" description="implementable observer gain L[5,1]: weight of the output error of y_theta_m in d/dt z_v_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="56.18689182140033" nominal="56.18689182140033"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="L_5_2" valueReference="70" description="implementable observer gain L[5,2]: weight of the output error of y_theta_l in d/dt z_v_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="97.83483511698712" nominal="97.83483511698712"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="L_5_3" valueReference="71" description="implementable observer gain L[5,3]: weight of the output error of y_w_m in d/dt z_v_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="291.1362599974841" nominal="291.1362599974841"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="L_5_4" valueReference="72" description="implementable observer gain L[5,4]: weight of the output error of y_w_l in d/dt z_v_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="33.939756379202336" nominal="33.939756379202336"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="L_6_1" valueReference="73" description="implementable observer gain L[6,1]: weight of the output error of y_theta_m in d/dt z_d_l_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="-39.13204634600914" nominal="39.13204634600914"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="L_6_2" valueReference="74" description="implementable observer gain L[6,2]: weight of the output error of y_theta_l in d/dt z_d_l_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="-18.316359319758416" nominal="18.316359319758416"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="L_6_3" valueReference="75" description="implementable observer gain L[6,3]: weight of the output error of y_w_m in d/dt z_d_l_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="5.286219497348054" nominal="5.286219497348054"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="L_6_4" valueReference="76" description="implementable observer gain L[6,4]: weight of the output error of y_w_l in d/dt z_d_l_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="-1.920624711495966" nominal="1.920624711495966"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="L_7_1" valueReference="77" description="implementable observer gain L[7,1]: weight of the output error of y_theta_m in d/dt z_u_s_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="92.91044281161032" nominal="92.91044281161032"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="L_7_2" valueReference="78" description="implementable observer gain L[7,2]: weight of the output error of y_theta_l in d/dt z_u_s_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="-186.50193866558868" nominal="186.50193866558868"/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="L_7_3" valueReference="79" description="implementable observer gain L[7,3]: weight of the output error of y_w_m in d/dt z_u_s_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="44.60138837618691" nominal="44.60138837618691"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="L_7_4" valueReference="80" description="implementable observer gain L[7,4]: weight of the output error of y_w_l in d/dt z_u_s_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="-0.2648955205973617" nominal="0.2648955205973617"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="L_8_1" valueReference="81" description="implementable observer gain L[8,1]: weight of the output error of y_theta_m in d/dt z_d_s_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="-4.009666737869638" nominal="4.009666737869638"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="L_8_2" valueReference="82" description="implementable observer gain L[8,2]: weight of the output error of y_theta_l in d/dt z_d_s_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="-4.284093222657898" nominal="4.284093222657898"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="L_8_3" valueReference="83" description="implementable observer gain L[8,3]: weight of the output error of y_w_m in d/dt z_d_s_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="-8.9945440101598" nominal="8.9945440101598"/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable name="L_8_4" valueReference="84" description="implementable observer gain L[8,4]: weight of the output error of y_w_l in d/dt z_d_s_hat (any finite value: the observer is the one set; a change applies from the next sample)" causality="parameter" variability="tunable">
+      <Real start="94.76366987050325" nominal="94.76366987050325"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -7,9 +7,9 @@
 #define casadi_int long long int
 
 #define MODEL_IDENTIFIER "sfjm_closed_loop"
-#define INSTANTIATION_TOKEN "{736d266f-0739-ef7b-1534-e232706d995a}"
-#define N_VR 87
-#define SZ_ARG 11
+#define INSTANTIATION_TOKEN "{67634300-56e2-eb0d-92f4-24620766705f}"
+#define N_VR 123
+#define SZ_ARG 12
 #define SZ_RES 4
 #define SZ_IW 0
 #define SZ_W 112
@@ -105,6 +105,42 @@
 #define VR_rho 84  /* rho */
 #define VR_eps 85  /* eps */
 #define VR_u_max 86  /* u_max */
+#define VR_zero_dynamics_a2 87  /* zero_dynamics_a2 */
+#define VR_zero_dynamics_a1 88  /* zero_dynamics_a1 */
+#define VR_zero_dynamics_a0 89  /* zero_dynamics_a0 */
+#define VR_surface_offset_rate 90  /* surface_offset_rate */
+#define VR_L_1_1 91  /* L_1_1 */
+#define VR_L_1_2 92  /* L_1_2 */
+#define VR_L_1_3 93  /* L_1_3 */
+#define VR_L_1_4 94  /* L_1_4 */
+#define VR_L_2_1 95  /* L_2_1 */
+#define VR_L_2_2 96  /* L_2_2 */
+#define VR_L_2_3 97  /* L_2_3 */
+#define VR_L_2_4 98  /* L_2_4 */
+#define VR_L_3_1 99  /* L_3_1 */
+#define VR_L_3_2 100  /* L_3_2 */
+#define VR_L_3_3 101  /* L_3_3 */
+#define VR_L_3_4 102  /* L_3_4 */
+#define VR_L_4_1 103  /* L_4_1 */
+#define VR_L_4_2 104  /* L_4_2 */
+#define VR_L_4_3 105  /* L_4_3 */
+#define VR_L_4_4 106  /* L_4_4 */
+#define VR_L_5_1 107  /* L_5_1 */
+#define VR_L_5_2 108  /* L_5_2 */
+#define VR_L_5_3 109  /* L_5_3 */
+#define VR_L_5_4 110  /* L_5_4 */
+#define VR_L_6_1 111  /* L_6_1 */
+#define VR_L_6_2 112  /* L_6_2 */
+#define VR_L_6_3 113  /* L_6_3 */
+#define VR_L_6_4 114  /* L_6_4 */
+#define VR_L_7_1 115  /* L_7_1 */
+#define VR_L_7_2 116  /* L_7_2 */
+#define VR_L_7_3 117  /* L_7_3 */
+#define VR_L_7_4 118  /* L_7_4 */
+#define VR_L_8_1 119  /* L_8_1 */
+#define VR_L_8_2 120  /* L_8_2 */
+#define VR_L_8_3 121  /* L_8_3 */
+#define VR_L_8_4 122  /* L_8_4 */
 
 /* variable table indexed by value reference: name, type, settable-in states, start, kind, guard (> 0: plausibility bound of a guarded input) */
 #define VAR_TABLE { \
@@ -195,6 +231,42 @@
     {"rho", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.05, "parameter, tunable", 0.0}, \
     {"eps", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.1, "parameter, tunable", 0.0}, \
     {"u_max", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 12.0, "parameter, tunable", 0.0}, \
+    {"zero_dynamics_a2", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 52.2, "parameter, tunable", 0.0}, \
+    {"zero_dynamics_a1", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 363.0, "parameter, tunable", 0.0}, \
+    {"zero_dynamics_a0", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 1755.0, "parameter, tunable", 0.0}, \
+    {"surface_offset_rate", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 6.0, "parameter, tunable", 0.0}, \
+    {"L_1_1", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 2.0368268912748406, "parameter, tunable", 0.0}, \
+    {"L_1_2", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 1.3212526098821507, "parameter, tunable", 0.0}, \
+    {"L_1_3", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 1.194206411403643, "parameter, tunable", 0.0}, \
+    {"L_1_4", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.1487104080724584, "parameter, tunable", 0.0}, \
+    {"L_2_1", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.6401995675141318, "parameter, tunable", 0.0}, \
+    {"L_2_2", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.6037675335724095, "parameter, tunable", 0.0}, \
+    {"L_2_3", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 1.1554430959513595, "parameter, tunable", 0.0}, \
+    {"L_2_4", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, -0.5755716647468994, "parameter, tunable", 0.0}, \
+    {"L_3_1", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, -0.6596266182146505, "parameter, tunable", 0.0}, \
+    {"L_3_2", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 5.2036356763719365, "parameter, tunable", 0.0}, \
+    {"L_3_3", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 22.706081775951155, "parameter, tunable", 0.0}, \
+    {"L_3_4", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.1741518317704983, "parameter, tunable", 0.0}, \
+    {"L_4_1", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 3.8934816253447284, "parameter, tunable", 0.0}, \
+    {"L_4_2", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 4.238312599105731, "parameter, tunable", 0.0}, \
+    {"L_4_3", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 9.036248081631625, "parameter, tunable", 0.0}, \
+    {"L_4_4", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.6990117949100803, "parameter, tunable", 0.0}, \
+    {"L_5_1", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 56.18689182140033, "parameter, tunable", 0.0}, \
+    {"L_5_2", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 97.83483511698712, "parameter, tunable", 0.0}, \
+    {"L_5_3", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 291.1362599974841, "parameter, tunable", 0.0}, \
+    {"L_5_4", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 33.939756379202336, "parameter, tunable", 0.0}, \
+    {"L_6_1", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, -39.13204634600914, "parameter, tunable", 0.0}, \
+    {"L_6_2", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, -18.316359319758416, "parameter, tunable", 0.0}, \
+    {"L_6_3", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 5.286219497348054, "parameter, tunable", 0.0}, \
+    {"L_6_4", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, -1.920624711495966, "parameter, tunable", 0.0}, \
+    {"L_7_1", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 92.91044281161032, "parameter, tunable", 0.0}, \
+    {"L_7_2", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, -186.50193866558868, "parameter, tunable", 0.0}, \
+    {"L_7_3", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 44.60138837618691, "parameter, tunable", 0.0}, \
+    {"L_7_4", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, -0.2648955205973617, "parameter, tunable", 0.0}, \
+    {"L_8_1", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, -4.009666737869638, "parameter, tunable", 0.0}, \
+    {"L_8_2", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, -4.284093222657898, "parameter, tunable", 0.0}, \
+    {"L_8_3", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, -8.9945440101598, "parameter, tunable", 0.0}, \
+    {"L_8_4", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 94.76366987050325, "parameter, tunable", 0.0}, \
 }
 
 #endif

@@ -43,6 +43,7 @@ extern "C" {
 #define casadi_s3 CASADI_PREFIX(s3)
 #define casadi_s4 CASADI_PREFIX(s4)
 #define casadi_s5 CASADI_PREFIX(s5)
+#define casadi_s6 CASADI_PREFIX(s6)
 #define casadi_sign CASADI_PREFIX(sign)
 
 casadi_real casadi_fmax(casadi_real x, casadi_real y) {
@@ -89,8 +90,9 @@ static const casadi_int casadi_s2[3] = {12, 1, 1};
 static const casadi_int casadi_s3[3] = {8, 1, 1};
 static const casadi_int casadi_s4[3] = {15, 1, 1};
 static const casadi_int casadi_s5[3] = {9, 1, 1};
+static const casadi_int casadi_s6[3] = {36, 1, 1};
 
-/* sfjm_fmu_cl_step:(k,x[4],z[12],w_in[8],T[12],exact,p[8],A[15],g[9])->(x_next[4],z_next[12]) */
+/* sfjm_fmu_cl_step:(k,x[4],z[12],w_in[8],T[12],exact,p[8],A[15],g[9],q[36])->(x_next[4],z_next[12]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -148,7 +150,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a026=(-a025);
   a027=arg[2]? arg[2][9] : 0;
   a028=arg[8]? arg[8][0] : 0;
-  a029=5.2200000000000003e+01;
+  a029=arg[9]? arg[9][0] : 0;
   a030=arg[2]? arg[2][0] : 0;
   a031=(a005<=a009);
   a032=8.;
@@ -268,7 +270,10 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a041=(a031+a041);
   a045=(a030-a041);
   a045=(a029*a045);
-  a046=3.7799999999999997e+01;
+  a046=arg[9]? arg[9][2] : 0;
+  a047=(a042*a029);
+  a046=(a046-a047);
+  a046=(a046/a042);
   a047=arg[2]? arg[2][1] : 0;
   a048=(a047-a031);
   a048=(a046*a048);
@@ -374,7 +379,9 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a051=(a049+a051);
   a052=(a048-a051);
   a045=(a045+a052);
-  a052=1.7615384615384617e+01;
+  a052=arg[9]? arg[9][1] : 0;
+  a052=(a052-a042);
+  a052=(a052/a042);
   a039=arg[2]? arg[2][3] : 0;
   a043=(a039-a049);
   a043=(a052*a043);
@@ -460,7 +467,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a033=(a063-a034);
   a035=(a052*a033);
   a060=(a060+a035);
-  a035=6.;
+  a035=arg[9]? arg[9][3] : 0;
   a037=(a035*a043);
   a060=(a060+a037);
   a060=(a058*a060);
@@ -868,7 +875,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a001=(a060*a044);
   a064=(a064+a001);
   a064=(a064+a066);
-  a098=-6.5962661821465052e-01;
+  a098=arg[9]? arg[9][12] : 0;
   a085=arg[4]? arg[4][8] : 0;
   a009=(a006?a009:0);
   a006=(!a006);
@@ -894,7 +901,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a004=(a030+a006);
   a004=(a000-a004);
   a078=(a098*a004);
-  a107=5.2036356763719365e+00;
+  a107=arg[9]? arg[9][13] : 0;
   a097=-2.;
   a022=(a097*a085);
   a021=(a021+a022);
@@ -903,7 +910,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a022=(a021-a022);
   a038=(a107*a022);
   a078=(a078+a038);
-  a038=2.2706081775951155e+01;
+  a038=arg[9]? arg[9][14] : 0;
   a110=5.0000000000000000e-01;
   a085=(a110*a085);
   a002=(a002+a085);
@@ -912,7 +919,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a085=(a002-a085);
   a108=(a038*a085);
   a078=(a078+a108);
-  a108=1.7415183177049831e-01;
+  a108=arg[9]? arg[9][15] : 0;
   a102=(a005<=a009);
   a103=arg[4]? arg[4][10] : 0;
   a010=(a009<a103);
@@ -945,29 +952,29 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a064=(a064+a078);
   a064=(a003*a064);
   a064=(a048+a064);
-  a009=2.0368268912748406e+00;
+  a009=arg[9]? arg[9][4] : 0;
   a103=(a009*a004);
-  a073=1.3212526098821507e+00;
+  a073=arg[9]? arg[9][5] : 0;
   a012=(a073*a022);
   a103=(a103+a012);
-  a012=1.1942064114036430e+00;
+  a012=arg[9]? arg[9][6] : 0;
   a008=(a012*a085);
   a103=(a103+a008);
-  a008=1.4871040807245839e-01;
+  a008=arg[9]? arg[9][7] : 0;
   a106=(a008*a010);
   a103=(a103+a106);
   a106=(a048+a103);
   a106=(a003*a106);
   a106=(a030+a106);
-  a011=9.2910442811610324e+01;
+  a011=arg[9]? arg[9][28] : 0;
   a096=(a011*a004);
-  a105=-1.8650193866558868e+02;
+  a105=arg[9]? arg[9][29] : 0;
   a099=(a105*a022);
   a096=(a096+a099);
-  a099=4.4601388376186911e+01;
+  a099=arg[9]? arg[9][30] : 0;
   a104=(a099*a085);
   a096=(a096+a104);
-  a104=-2.6489552059736171e-01;
+  a104=arg[9]? arg[9][31] : 0;
   a087=(a104*a010);
   a096=(a096+a087);
   a096=(a003*a096);
@@ -975,15 +982,15 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a087=(a106+a096);
   a000=(a000-a087);
   a009=(a009*a000);
-  a087=6.4019956751413176e-01;
+  a087=arg[9]? arg[9][8] : 0;
   a100=(a087*a004);
-  a101=6.0376753357240953e-01;
+  a101=arg[9]? arg[9][9] : 0;
   a089=(a101*a022);
   a100=(a100+a089);
-  a089=1.1554430959513595e+00;
+  a089=arg[9]? arg[9][10] : 0;
   a019=(a089*a085);
   a100=(a100+a019);
-  a019=-5.7557166474689936e-01;
+  a019=arg[9]? arg[9][11] : 0;
   a017=(a019*a010);
   a100=(a100+a017);
   a017=(a039+a100);
@@ -999,29 +1006,29 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a002=(a002-a110);
   a012=(a012*a002);
   a009=(a009+a012);
-  a012=3.8934816253447284e+00;
+  a012=arg[9]? arg[9][16] : 0;
   a110=(a012*a004);
-  a096=4.2383125991057309e+00;
+  a096=arg[9]? arg[9][17] : 0;
   a073=(a096*a022);
   a110=(a110+a073);
-  a073=9.0362480816316246e+00;
+  a073=arg[9]? arg[9][18] : 0;
   a097=(a073*a085);
   a110=(a110+a097);
-  a097=6.9901179491008025e-01;
+  a097=arg[9]? arg[9][19] : 0;
   a016=(a097*a010);
   a110=(a110+a016);
   a063=(a063+a110);
   a063=(a003*a063);
   a063=(a039+a063);
-  a016=-4.0096667378696376e+00;
+  a016=arg[9]? arg[9][32] : 0;
   a079=(a016*a004);
-  a082=-4.2840932226578978e+00;
+  a082=arg[9]? arg[9][33] : 0;
   a084=(a082*a022);
   a079=(a079+a084);
-  a084=-8.9945440101597995e+00;
+  a084=arg[9]? arg[9][34] : 0;
   a070=(a084*a085);
   a079=(a079+a070);
-  a070=9.4763669870503250e+01;
+  a070=arg[9]? arg[9][35] : 0;
   a083=(a070*a010);
   a079=(a079+a083);
   a079=(a003*a079);
@@ -1050,15 +1057,15 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a065=(a065*a064);
   a062=(a062-a065);
   a001=(a062+a001);
-  a065=5.6186891821400330e+01;
+  a065=arg[9]? arg[9][20] : 0;
   a019=(a065*a004);
-  a089=9.7834835116987122e+01;
+  a089=arg[9]? arg[9][21] : 0;
   a101=(a089*a022);
   a019=(a019+a101);
-  a101=2.9113625999748410e+02;
+  a101=arg[9]? arg[9][22] : 0;
   a030=(a101*a085);
   a019=(a019+a030);
-  a030=3.3939756379202336e+01;
+  a030=arg[9]? arg[9][23] : 0;
   a008=(a030*a010);
   a019=(a019+a008);
   a019=(a003*a019);
@@ -1075,15 +1082,15 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a108=(a007*a001);
   a048=(a048+a108);
   if (res[1]!=0) res[1][2]=a048;
-  a048=-3.9132046346009140e+01;
+  a048=arg[9]? arg[9][24] : 0;
   a004=(a048*a004);
-  a108=-1.8316359319758416e+01;
+  a108=arg[9]? arg[9][25] : 0;
   a022=(a108*a022);
   a004=(a004+a022);
-  a022=5.2862194973480543e+00;
+  a022=arg[9]? arg[9][26] : 0;
   a085=(a022*a085);
   a004=(a004+a085);
-  a085=-1.9206247114959660e+00;
+  a085=arg[9]? arg[9][27] : 0;
   a010=(a085*a010);
   a004=(a004+a010);
   a004=(a003*a004);
@@ -1170,17 +1177,17 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a059=tanh(a059);
   a070=(a070*a059);
   a059=arg[8]? arg[8][3] : 0;
-  a037=(a059*a053);
-  a070=(a070+a037);
-  a037=(a054*a070);
-  a037=(a037/a067);
-  a037=(-a037);
-  a037=(a005<a037);
-  a037=(!a037);
+  a033=(a059*a053);
+  a070=(a070+a033);
+  a033=(a054*a070);
+  a033=(a033/a067);
+  a033=(-a033);
+  a033=(a005<a033);
+  a033=(!a033);
   a070=(a003*a070);
   a070=(-a070);
-  a037=(a037?a070:0);
-  a037=(a027+a037);
+  a033=(a033?a070:0);
+  a033=(a027+a033);
   a106=(a106-a041);
   a106=(a029*a106);
   a017=(a017-a031);
@@ -1191,12 +1198,11 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a017=(a063-a049);
   a017=(a052*a017);
   a106=(a106+a017);
-  a017=-3.0000000000000001e-03;
-  a017=(a017*a043);
-  a017=(a043+a017);
-  a106=(a106-a017);
+  a037=(a003*a037);
+  a037=(a043-a037);
+  a106=(a106-a037);
   a028=(a028*a106);
-  a037=(a037-a028);
+  a033=(a033-a028);
   a067=(a055/a067);
   a067=(a054*a067);
   a067=(a067*a045);
@@ -1207,7 +1213,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a067=(a067?a045:0);
   a067=(a056+a067);
   a067=(a055*a067);
-  a037=(a037-a067);
+  a033=(a033-a067);
   a064=(a064-a051);
   a051=(a029*a064);
   a063=(a063-a049);
@@ -1219,21 +1225,21 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a004=(a004-a034);
   a034=(a052*a004);
   a051=(a051+a034);
-  a035=(a035*a017);
+  a035=(a035*a037);
   a051=(a051+a035);
   a051=(a058*a051);
-  a037=(a037-a051);
+  a033=(a033-a051);
   a051=(a062+a060);
   a051=(a051+a019);
   a051=(a051-a049);
   a049=(a058*a051);
-  a037=(a037/a049);
-  a026=casadi_fmax(a026,a037);
+  a033=(a033/a049);
+  a026=casadi_fmax(a026,a033);
   a025=casadi_fmin(a025,a026);
-  a037=(a037-a025);
-  a037=casadi_sign(a037);
+  a033=(a033-a025);
+  a033=casadi_sign(a033);
   a055=(a055/a049);
-  a055=(a037*a055);
+  a055=(a033*a055);
   a055=(a055*a106);
   a055=(-a055);
   a055=(a005<a055);
@@ -1282,7 +1288,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a054=(a054*a057);
   a059=(a059*a028);
   a054=(a054+a059);
-  a059=(a037*a054);
+  a059=(a033*a054);
   a059=(a059/a049);
   a059=(-a059);
   a059=(a005<a059);
@@ -1292,19 +1298,18 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a059=(a059?a054:0);
   a027=(a027+a059);
   if (res[1]!=0) res[1][9]=a027;
-  a037=(a037!=a005);
-  a037=(!a037);
+  a033=(a033!=a005);
+  a033=(!a033);
   a028=casadi_fabs(a028);
   a056=(a056<a028);
   a106=(a106*a028);
-  a007=(a007*a106);
-  a056=(a056?a007:0);
-  a037=(a037?a056:0);
-  a102=(a102+a037);
+  a106=(a007*a106);
+  a056=(a056?a106:0);
+  a033=(a033?a056:0);
+  a102=(a102+a033);
   if (res[1]!=0) res[1][10]=a102;
-  a102=-6.0000000000000001e-03;
-  a102=(a102*a017);
-  a043=(a043+a102);
+  a007=(a007*a035);
+  a043=(a043-a007);
   if (res[1]!=0) res[1][11]=a043;
   return 0;
 }
@@ -1326,7 +1331,7 @@ void sfjm_fmu_cl_step_incref(void) {
 void sfjm_fmu_cl_step_decref(void) {
 }
 
-casadi_int sfjm_fmu_cl_step_n_in(void) { return 9;}
+casadi_int sfjm_fmu_cl_step_n_in(void) { return 10;}
 
 casadi_int sfjm_fmu_cl_step_n_out(void) { return 2;}
 
@@ -1347,6 +1352,7 @@ const char* sfjm_fmu_cl_step_name_in(casadi_int i) {
     case 6: return "p";
     case 7: return "A";
     case 8: return "g";
+    case 9: return "q";
     default: return 0;
   }
 }
@@ -1370,6 +1376,7 @@ const casadi_int* sfjm_fmu_cl_step_sparsity_in(casadi_int i) {
     case 6: return casadi_s3;
     case 7: return casadi_s4;
     case 8: return casadi_s5;
+    case 9: return casadi_s6;
     default: return 0;
   }
 }
@@ -1383,7 +1390,7 @@ const casadi_int* sfjm_fmu_cl_step_sparsity_out(casadi_int i) {
 }
 
 int sfjm_fmu_cl_step_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 9;
+  if (sz_arg) *sz_arg = 10;
   if (sz_res) *sz_res = 2;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
@@ -1391,14 +1398,14 @@ int sfjm_fmu_cl_step_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz
 }
 
 int sfjm_fmu_cl_step_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 9*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 10*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 2*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
   return 0;
 }
 
-/* sfjm_fmu_cl_outputs:(k,x[4],z[12],w_in[8],T[12],exact,p[8],A[15],g[9])->(u,y[4],x_ref[4],w[8]) */
+/* sfjm_fmu_cl_outputs:(k,x[4],z[12],w_in[8],T[12],exact,p[8],A[15],g[9],q[36])->(u,y[4],x_ref[4],w[8]) */
 static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -1407,7 +1414,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a01=(-a00);
   a02=arg[2]? arg[2][9] : 0;
   a03=arg[8]? arg[8][0] : 0;
-  a04=5.2200000000000003e+01;
+  a04=arg[9]? arg[9][0] : 0;
   a05=arg[2]? arg[2][0] : 0;
   a06=0.;
   a07=1.0000000000000000e-03;
@@ -1531,7 +1538,10 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a20=(a10+a20);
   a24=(a05-a20);
   a24=(a04*a24);
-  a25=3.7799999999999997e+01;
+  a25=arg[9]? arg[9][2] : 0;
+  a26=(a21*a04);
+  a25=(a25-a26);
+  a25=(a25/a21);
   a26=arg[2]? arg[2][1] : 0;
   a27=(a26-a10);
   a27=(a25*a27);
@@ -1637,7 +1647,9 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a30=(a28+a30);
   a31=(a27-a30);
   a24=(a24+a31);
-  a31=1.7615384615384617e+01;
+  a31=arg[9]? arg[9][1] : 0;
+  a31=(a31-a21);
+  a31=(a31/a21);
   a18=arg[2]? arg[2][3] : 0;
   a22=(a18-a28);
   a22=(a31*a22);
@@ -1723,7 +1735,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a29=(a29-a13);
   a31=(a31*a29);
   a04=(a04+a31);
-  a31=6.;
+  a31=arg[9]? arg[9][3] : 0;
   a31=(a31*a22);
   a04=(a04+a31);
   a04=(a03*a04);
@@ -1960,7 +1972,7 @@ void sfjm_fmu_cl_outputs_incref(void) {
 void sfjm_fmu_cl_outputs_decref(void) {
 }
 
-casadi_int sfjm_fmu_cl_outputs_n_in(void) { return 9;}
+casadi_int sfjm_fmu_cl_outputs_n_in(void) { return 10;}
 
 casadi_int sfjm_fmu_cl_outputs_n_out(void) { return 4;}
 
@@ -1981,6 +1993,7 @@ const char* sfjm_fmu_cl_outputs_name_in(casadi_int i) {
     case 6: return "p";
     case 7: return "A";
     case 8: return "g";
+    case 9: return "q";
     default: return 0;
   }
 }
@@ -2006,6 +2019,7 @@ const casadi_int* sfjm_fmu_cl_outputs_sparsity_in(casadi_int i) {
     case 6: return casadi_s3;
     case 7: return casadi_s4;
     case 8: return casadi_s5;
+    case 9: return casadi_s6;
     default: return 0;
   }
 }
@@ -2021,7 +2035,7 @@ const casadi_int* sfjm_fmu_cl_outputs_sparsity_out(casadi_int i) {
 }
 
 int sfjm_fmu_cl_outputs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 9;
+  if (sz_arg) *sz_arg = 10;
   if (sz_res) *sz_res = 4;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
@@ -2029,17 +2043,17 @@ int sfjm_fmu_cl_outputs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int 
 }
 
 int sfjm_fmu_cl_outputs_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 9*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 10*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 4*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
   return 0;
 }
 
-/* sfjm_fmu_cl_init:(k,x[4],w_in[8],T[12],exact,p[8],A[15],g[9])->(z0[12]) */
+/* sfjm_fmu_cl_init:(k,x[4],w_in[8],T[12],exact,p[8],A[15],g[9],q[36])->(z0[12]) */
 static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
-  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21;
   a00=arg[1]? arg[1][0] : 0;
   a01=arg[3]? arg[3][8] : 0;
   a02=arg[4]? arg[4][0] : 0;
@@ -2113,233 +2127,241 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][8]=a01;
   if (res[0]!=0) res[0][9]=a01;
   if (res[0]!=0) res[0][10]=a01;
-  a08=5.2200000000000003e+01;
-  a10=(a01<=a03);
-  a05=8.;
-  a09=(a03<a05);
-  a10=(a10&&a09);
-  a09=5.9999999999999998e-01;
-  a11=sin(a03);
-  a11=(a09*a11);
-  a10=(a10?a11:0);
-  a11=(a05<=a03);
-  a04=11.;
-  a12=(a03<a04);
-  a11=(a11&&a12);
-  a12=7.8540623485437936e+02;
-  a13=(a03-a05);
-  a14=3.;
-  a13=(a13/a14);
-  a12=(a12*a13);
-  a15=-5.1479554599206167e+03;
-  a12=(a12+a15);
-  a12=(a12*a13);
-  a15=1.4179696191941224e+04;
-  a12=(a12+a15);
-  a12=(a12*a13);
-  a15=-2.1046268626728473e+04;
-  a12=(a12+a15);
-  a12=(a12*a13);
-  a15=1.7795619675806280e+04;
-  a12=(a12+a15);
-  a12=(a12*a13);
-  a15=-8.1536236292786662e+03;
-  a12=(a12+a15);
-  a12=(a12*a13);
-  a15=1.5886466828398000e+03;
-  a12=(a12+a15);
-  a12=(a12*a13);
-  a15=-6.0103513482370441e-01;
-  a12=(a12+a15);
-  a12=(a12*a13);
-  a15=-1.7678254107746544e-01;
-  a12=(a12+a15);
-  a12=(a12*a13);
-  a15=2.0034504494123477e+00;
-  a12=(a12+a15);
-  a12=(a12*a13);
-  a15=3.9285009128325649e-01;
-  a12=(a12+a15);
-  a12=(a12*a13);
-  a16=-2.6712672658831305e+00;
-  a12=(a12+a16);
-  a12=(a12*a13);
-  a16=-2.6190006085550432e-01;
-  a12=(a12+a16);
-  a12=(a12*a13);
-  a13=5.9361494797402903e-01;
-  a12=(a12+a13);
-  a11=(a11?a12:0);
-  a10=(a10+a11);
-  a11=(a04<=a03);
-  a12=8.0000000000000004e-01;
-  a11=(a11?a12:0);
-  a10=(a10+a11);
-  a11=(a01<=a03);
-  a12=(a03<a05);
-  a11=(a11&&a12);
-  a12=-5.9999999999999998e-01;
-  a13=sin(a03);
-  a13=(a12*a13);
-  a11=(a11?a13:0);
-  a13=(a05<=a03);
-  a16=(a03<a04);
-  a13=(a13&&a16);
-  a16=1.3613708070809242e+04;
-  a17=(a03-a05);
-  a17=(a17/a14);
-  a16=(a16*a17);
-  a18=-7.5503346745502378e+04;
-  a16=(a16+a18);
-  a16=(a16*a17);
-  a18=1.7330739790150383e+05;
-  a16=(a16+a18);
-  a16=(a16*a17);
-  a18=-2.1046268626728476e+05;
-  a16=(a16+a18);
-  a16=(a16*a17);
-  a18=1.4236495740645024e+05;
-  a16=(a16+a18);
-  a16=(a16*a17);
-  a18=-5.0733658137733924e+04;
-  a16=(a16+a18);
-  a16=(a16*a17);
-  a18=7.4136845199190657e+03;
-  a16=(a16+a18);
-  a16=(a16*a17);
-  a18=-2.0034504494123482e+00;
-  a16=(a16+a18);
-  a16=(a16*a17);
-  a18=-3.9285009128325660e-01;
-  a16=(a16+a18);
-  a16=(a16*a17);
-  a19=2.6712672658831305e+00;
-  a16=(a16+a19);
-  a16=(a16*a17);
-  a20=2.6190006085550432e-01;
-  a16=(a16+a20);
-  a16=(a16*a17);
-  a17=-5.9361494797402903e-01;
-  a16=(a16+a17);
-  a13=(a13?a16:0);
-  a11=(a11+a13);
-  a13=3.3300000000000001e+00;
-  a16=sin(a10);
-  a16=(a13*a16);
-  a11=(a11+a16);
-  a16=1.9500000000000000e+01;
-  a11=(a11/a16);
-  a11=(a10+a11);
-  a00=(a00-a11);
-  a08=(a08*a00);
-  a00=3.7799999999999997e+01;
-  a02=(a02-a10);
-  a00=(a00*a02);
-  a08=(a08+a00);
-  a00=(a01<=a03);
-  a02=(a03<a05);
-  a00=(a00&&a02);
+  a08=arg[8]? arg[8][3] : 0;
+  a08=(a01<a08);
+  a10=arg[8]? arg[8][0] : 0;
+  a05=(a01<=a03);
+  a09=8.;
+  a11=(a03<a09);
+  a05=(a05&&a11);
+  a11=5.9999999999999998e-01;
+  a04=sin(a03);
+  a04=(a11*a04);
+  a05=(a05?a04:0);
+  a04=(a09<=a03);
+  a12=11.;
+  a13=(a03<a12);
+  a04=(a04&&a13);
+  a13=7.8540623485437936e+02;
+  a14=(a03-a09);
+  a15=3.;
+  a14=(a14/a15);
+  a13=(a13*a14);
+  a16=-5.1479554599206167e+03;
+  a13=(a13+a16);
+  a13=(a13*a14);
+  a16=1.4179696191941224e+04;
+  a13=(a13+a16);
+  a13=(a13*a14);
+  a16=-2.1046268626728473e+04;
+  a13=(a13+a16);
+  a13=(a13*a14);
+  a16=1.7795619675806280e+04;
+  a13=(a13+a16);
+  a13=(a13*a14);
+  a16=-8.1536236292786662e+03;
+  a13=(a13+a16);
+  a13=(a13*a14);
+  a16=1.5886466828398000e+03;
+  a13=(a13+a16);
+  a13=(a13*a14);
+  a16=-6.0103513482370441e-01;
+  a13=(a13+a16);
+  a13=(a13*a14);
+  a16=-1.7678254107746544e-01;
+  a13=(a13+a16);
+  a13=(a13*a14);
+  a16=2.0034504494123477e+00;
+  a13=(a13+a16);
+  a13=(a13*a14);
+  a16=3.9285009128325649e-01;
+  a13=(a13+a16);
+  a13=(a13*a14);
+  a17=-2.6712672658831305e+00;
+  a13=(a13+a17);
+  a13=(a13*a14);
+  a17=-2.6190006085550432e-01;
+  a13=(a13+a17);
+  a13=(a13*a14);
+  a14=5.9361494797402903e-01;
+  a13=(a13+a14);
+  a04=(a04?a13:0);
+  a05=(a05+a04);
+  a04=(a12<=a03);
+  a13=8.0000000000000004e-01;
+  a04=(a04?a13:0);
+  a05=(a05+a04);
+  a04=(a01<=a03);
+  a13=(a03<a09);
+  a04=(a04&&a13);
+  a13=-5.9999999999999998e-01;
+  a14=sin(a03);
+  a14=(a13*a14);
+  a04=(a04?a14:0);
+  a14=(a09<=a03);
+  a17=(a03<a12);
+  a14=(a14&&a17);
+  a17=1.3613708070809242e+04;
+  a18=(a03-a09);
+  a18=(a18/a15);
+  a17=(a17*a18);
+  a19=-7.5503346745502378e+04;
+  a17=(a17+a19);
+  a17=(a17*a18);
+  a19=1.7330739790150383e+05;
+  a17=(a17+a19);
+  a17=(a17*a18);
+  a19=-2.1046268626728476e+05;
+  a17=(a17+a19);
+  a17=(a17*a18);
+  a19=1.4236495740645024e+05;
+  a17=(a17+a19);
+  a17=(a17*a18);
+  a19=-5.0733658137733924e+04;
+  a17=(a17+a19);
+  a17=(a17*a18);
+  a19=7.4136845199190657e+03;
+  a17=(a17+a19);
+  a17=(a17*a18);
+  a19=-2.0034504494123482e+00;
+  a17=(a17+a19);
+  a17=(a17*a18);
+  a19=-3.9285009128325660e-01;
+  a17=(a17+a19);
+  a17=(a17*a18);
+  a20=2.6712672658831305e+00;
+  a17=(a17+a20);
+  a17=(a17*a18);
+  a21=2.6190006085550432e-01;
+  a17=(a17+a21);
+  a17=(a17*a18);
+  a18=-5.9361494797402903e-01;
+  a17=(a17+a18);
+  a14=(a14?a17:0);
+  a04=(a04+a14);
+  a14=3.3300000000000001e+00;
+  a17=sin(a05);
+  a17=(a14*a17);
+  a04=(a04+a17);
+  a17=1.9500000000000000e+01;
+  a04=(a04/a17);
+  a04=(a05+a04);
+  a00=(a00-a04);
+  a00=(a10*a00);
+  a04=arg[8]? arg[8][2] : 0;
+  a10=(a17*a10);
+  a04=(a04-a10);
+  a04=(a04/a17);
+  a02=(a02-a05);
+  a04=(a04*a02);
+  a00=(a00+a04);
+  a04=(a01<=a03);
+  a02=(a03<a09);
+  a04=(a04&&a02);
   a02=cos(a03);
-  a09=(a09*a02);
-  a00=(a00?a09:0);
-  a09=(a05<=a03);
-  a02=(a03<a04);
-  a09=(a09&&a02);
+  a11=(a11*a02);
+  a04=(a04?a11:0);
+  a11=(a09<=a03);
+  a02=(a03<a12);
+  a11=(a11&&a02);
   a02=3.4034270177023104e+03;
-  a11=(a03-a05);
-  a11=(a11/a14);
-  a02=(a02*a11);
-  a16=-2.0591821839682467e+04;
+  a10=(a03-a09);
+  a10=(a10/a15);
+  a02=(a02*a10);
+  a18=-2.0591821839682467e+04;
+  a02=(a02+a18);
+  a02=(a02*a10);
+  a18=5.1992219370451152e+04;
+  a02=(a02+a18);
+  a02=(a02*a10);
+  a18=-7.0154228755761578e+04;
+  a02=(a02+a18);
+  a02=(a02*a10);
+  a18=5.3386859027418839e+04;
+  a02=(a02+a18);
+  a02=(a02*a10);
+  a18=-2.1742996344743111e+04;
+  a02=(a02+a18);
+  a02=(a02*a10);
+  a18=3.7068422599595328e+03;
+  a02=(a02+a18);
+  a02=(a02*a10);
+  a18=-1.2020702696474088e+00;
+  a02=(a02+a18);
+  a02=(a02*a10);
+  a18=-2.9463756846244243e-01;
+  a02=(a02+a18);
+  a02=(a02*a10);
+  a02=(a02+a20);
+  a02=(a02*a10);
   a02=(a02+a16);
-  a02=(a02*a11);
-  a16=5.1992219370451152e+04;
+  a02=(a02*a10);
+  a16=-1.7808448439220870e+00;
   a02=(a02+a16);
-  a02=(a02*a11);
-  a16=-7.0154228755761578e+04;
-  a02=(a02+a16);
-  a02=(a02*a11);
-  a16=5.3386859027418839e+04;
-  a02=(a02+a16);
-  a02=(a02*a11);
-  a16=-2.1742996344743111e+04;
-  a02=(a02+a16);
-  a02=(a02*a11);
-  a16=3.7068422599595328e+03;
-  a02=(a02+a16);
-  a02=(a02*a11);
-  a16=-1.2020702696474088e+00;
-  a02=(a02+a16);
-  a02=(a02*a11);
-  a16=-2.9463756846244243e-01;
-  a02=(a02+a16);
-  a02=(a02*a11);
-  a02=(a02+a19);
-  a02=(a02*a11);
-  a02=(a02+a15);
-  a02=(a02*a11);
-  a15=-1.7808448439220870e+00;
-  a02=(a02+a15);
-  a02=(a02*a11);
-  a11=-8.7300020285168103e-02;
-  a02=(a02+a11);
-  a09=(a09?a02:0);
-  a00=(a00+a09);
-  a09=5.1282051282051280e-02;
+  a02=(a02*a10);
+  a10=-8.7300020285168103e-02;
+  a02=(a02+a10);
+  a11=(a11?a02:0);
+  a04=(a04+a11);
+  a11=5.1282051282051280e-02;
   a01=(a01<=a03);
-  a02=(a03<a05);
+  a02=(a03<a09);
   a01=(a01&&a02);
   a02=cos(a03);
-  a12=(a12*a02);
-  a01=(a01?a12:0);
-  a12=(a05<=a03);
-  a04=(a03<a04);
-  a12=(a12&&a04);
-  a04=4.9916929592967215e+04;
-  a03=(a03-a05);
-  a03=(a03/a14);
-  a04=(a04*a03);
-  a14=-2.5167782248500793e+05;
-  a04=(a04+a14);
-  a04=(a04*a03);
-  a14=5.1992219370451150e+05;
-  a04=(a04+a14);
-  a04=(a04*a03);
-  a14=-5.6123383004609274e+05;
-  a04=(a04+a14);
-  a04=(a04*a03);
-  a14=3.3218490061505052e+05;
-  a04=(a04+a14);
-  a04=(a04*a03);
-  a14=-1.0146731627546785e+05;
-  a04=(a04+a14);
-  a04=(a04*a03);
-  a14=1.2356140866531778e+04;
-  a04=(a04+a14);
-  a04=(a04*a03);
-  a14=-2.6712672658831309e+00;
-  a04=(a04+a14);
-  a04=(a04*a03);
-  a04=(a04+a18);
-  a04=(a04*a03);
-  a18=1.7808448439220870e+00;
-  a04=(a04+a18);
-  a04=(a04*a03);
+  a13=(a13*a02);
+  a01=(a01?a13:0);
+  a13=(a09<=a03);
+  a12=(a03<a12);
+  a13=(a13&&a12);
+  a12=4.9916929592967215e+04;
+  a03=(a03-a09);
+  a03=(a03/a15);
+  a12=(a12*a03);
+  a15=-2.5167782248500793e+05;
+  a12=(a12+a15);
+  a12=(a12*a03);
+  a15=5.1992219370451150e+05;
+  a12=(a12+a15);
+  a12=(a12*a03);
+  a15=-5.6123383004609274e+05;
+  a12=(a12+a15);
+  a12=(a12*a03);
+  a15=3.3218490061505052e+05;
+  a12=(a12+a15);
+  a12=(a12*a03);
+  a15=-1.0146731627546785e+05;
+  a12=(a12+a15);
+  a12=(a12*a03);
+  a15=1.2356140866531778e+04;
+  a12=(a12+a15);
+  a12=(a12*a03);
+  a15=-2.6712672658831309e+00;
+  a12=(a12+a15);
+  a12=(a12*a03);
+  a12=(a12+a19);
+  a12=(a12*a03);
+  a19=1.7808448439220870e+00;
+  a12=(a12+a19);
+  a12=(a12*a03);
   a03=8.7300020285168103e-02;
-  a04=(a04+a03);
-  a12=(a12?a04:0);
-  a01=(a01+a12);
-  a10=cos(a10);
-  a10=(a10*a00);
-  a13=(a13*a10);
+  a12=(a12+a03);
+  a13=(a13?a12:0);
   a01=(a01+a13);
-  a09=(a09*a01);
-  a09=(a00+a09);
-  a06=(a06-a09);
-  a08=(a08+a06);
-  a06=1.7615384615384617e+01;
-  a07=(a07-a00);
+  a05=cos(a05);
+  a05=(a05*a04);
+  a14=(a14*a05);
+  a01=(a01+a14);
+  a11=(a11*a01);
+  a11=(a04+a11);
+  a06=(a06-a11);
+  a00=(a00+a06);
+  a06=arg[8]? arg[8][1] : 0;
+  a06=(a06-a17);
+  a06=(a06/a17);
+  a07=(a07-a04);
   a06=(a06*a07);
-  a08=(a08+a06);
+  a00=(a00+a06);
+  a08=(a08?a00:0);
   if (res[0]!=0) res[0][11]=a08;
   return 0;
 }
@@ -2361,7 +2383,7 @@ void sfjm_fmu_cl_init_incref(void) {
 void sfjm_fmu_cl_init_decref(void) {
 }
 
-casadi_int sfjm_fmu_cl_init_n_in(void) { return 8;}
+casadi_int sfjm_fmu_cl_init_n_in(void) { return 9;}
 
 casadi_int sfjm_fmu_cl_init_n_out(void) { return 1;}
 
@@ -2381,6 +2403,7 @@ const char* sfjm_fmu_cl_init_name_in(casadi_int i) {
     case 5: return "p";
     case 6: return "A";
     case 7: return "g";
+    case 8: return "q";
     default: return 0;
   }
 }
@@ -2402,6 +2425,7 @@ const casadi_int* sfjm_fmu_cl_init_sparsity_in(casadi_int i) {
     case 5: return casadi_s3;
     case 6: return casadi_s4;
     case 7: return casadi_s5;
+    case 8: return casadi_s6;
     default: return 0;
   }
 }
@@ -2414,7 +2438,7 @@ const casadi_int* sfjm_fmu_cl_init_sparsity_out(casadi_int i) {
 }
 
 int sfjm_fmu_cl_init_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 8;
+  if (sz_arg) *sz_arg = 9;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
@@ -2422,14 +2446,14 @@ int sfjm_fmu_cl_init_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz
 }
 
 int sfjm_fmu_cl_init_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 8*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 9*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
   return 0;
 }
 
-/* sfjm_fmu_cl_sample:(k,x[4],z[12],w_in[8],T[12],exact,p[8],A[15],g[9])->(u,z_next[12]) */
+/* sfjm_fmu_cl_sample:(k,x[4],z[12],w_in[8],T[12],exact,p[8],A[15],g[9],q[36])->(u,z_next[12]) */
 static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -2443,7 +2467,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a01=(-a00);
   a02=arg[2]? arg[2][9] : 0;
   a03=arg[8]? arg[8][0] : 0;
-  a04=5.2200000000000003e+01;
+  a04=arg[9]? arg[9][0] : 0;
   a05=arg[2]? arg[2][0] : 0;
   a06=0.;
   a07=1.0000000000000000e-03;
@@ -2567,7 +2591,10 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a20=(a10+a20);
   a24=(a05-a20);
   a24=(a04*a24);
-  a25=3.7799999999999997e+01;
+  a25=arg[9]? arg[9][2] : 0;
+  a26=(a21*a04);
+  a25=(a25-a26);
+  a25=(a25/a21);
   a26=arg[2]? arg[2][1] : 0;
   a27=(a26-a10);
   a27=(a25*a27);
@@ -2673,7 +2700,9 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a30=(a28+a30);
   a31=(a27-a30);
   a24=(a24+a31);
-  a31=1.7615384615384617e+01;
+  a31=arg[9]? arg[9][1] : 0;
+  a31=(a31-a21);
+  a31=(a31/a21);
   a18=arg[2]? arg[2][3] : 0;
   a22=(a18-a28);
   a22=(a31*a22);
@@ -2759,7 +2788,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a12=(a42-a13);
   a14=(a31*a12);
   a39=(a39+a14);
-  a14=6.;
+  a14=arg[9]? arg[9][3] : 0;
   a16=(a14*a22);
   a39=(a39+a16);
   a39=(a37*a39);
@@ -2777,7 +2806,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a48=(a39*a23);
   a43=(a43+a48);
   a43=(a43+a45);
-  a49=-6.5962661821465052e-01;
+  a49=arg[9]? arg[9][12] : 0;
   a50=arg[1]? arg[1][0] : 0;
   a51=arg[4]? arg[4][8] : 0;
   a52=arg[5]? arg[5][0] : 0;
@@ -2806,7 +2835,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a54=(a05+a52);
   a54=(a50-a54);
   a55=(a49*a54);
-  a56=5.2036356763719365e+00;
+  a56=arg[9]? arg[9][13] : 0;
   a57=arg[1]? arg[1][1] : 0;
   a58=-2.;
   a59=(a58*a51);
@@ -2816,7 +2845,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a59=(a57-a59);
   a60=(a56*a59);
   a55=(a55+a60);
-  a60=2.2706081775951155e+01;
+  a60=arg[9]? arg[9][14] : 0;
   a61=arg[1]? arg[1][2] : 0;
   a62=5.0000000000000000e-01;
   a51=(a62*a51);
@@ -2826,7 +2855,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a51=(a61-a51);
   a63=(a60*a51);
   a55=(a55+a63);
-  a63=1.7415183177049831e-01;
+  a63=arg[9]? arg[9][15] : 0;
   a64=arg[1]? arg[1][3] : 0;
   a65=(a06<=a53);
   a66=arg[4]? arg[4][10] : 0;
@@ -2861,29 +2890,29 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a43=(a43+a55);
   a43=(a17*a43);
   a43=(a27+a43);
-  a53=2.0368268912748406e+00;
+  a53=arg[9]? arg[9][4] : 0;
   a66=(a53*a54);
-  a68=1.3212526098821507e+00;
+  a68=arg[9]? arg[9][5] : 0;
   a09=(a68*a59);
   a66=(a66+a09);
-  a09=1.1942064114036430e+00;
+  a09=arg[9]? arg[9][6] : 0;
   a08=(a09*a51);
   a66=(a66+a08);
-  a08=1.4871040807245839e-01;
+  a08=arg[9]? arg[9][7] : 0;
   a69=(a08*a67);
   a66=(a66+a69);
   a69=(a27+a66);
   a69=(a17*a69);
   a69=(a05+a69);
-  a70=9.2910442811610324e+01;
+  a70=arg[9]? arg[9][28] : 0;
   a71=(a70*a54);
-  a72=-1.8650193866558868e+02;
+  a72=arg[9]? arg[9][29] : 0;
   a73=(a72*a59);
   a71=(a71+a73);
-  a73=4.4601388376186911e+01;
+  a73=arg[9]? arg[9][30] : 0;
   a74=(a73*a51);
   a71=(a71+a74);
-  a74=-2.6489552059736171e-01;
+  a74=arg[9]? arg[9][31] : 0;
   a75=(a74*a67);
   a71=(a71+a75);
   a71=(a17*a71);
@@ -2891,15 +2920,15 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a75=(a69+a71);
   a50=(a50-a75);
   a53=(a53*a50);
-  a75=6.4019956751413176e-01;
+  a75=arg[9]? arg[9][8] : 0;
   a76=(a75*a54);
-  a77=6.0376753357240953e-01;
+  a77=arg[9]? arg[9][9] : 0;
   a78=(a77*a59);
   a76=(a76+a78);
-  a78=1.1554430959513595e+00;
+  a78=arg[9]? arg[9][10] : 0;
   a79=(a78*a51);
   a76=(a76+a79);
-  a79=-5.7557166474689936e-01;
+  a79=arg[9]? arg[9][11] : 0;
   a80=(a79*a67);
   a76=(a76+a80);
   a80=(a18+a76);
@@ -2915,29 +2944,29 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a61=(a61-a62);
   a09=(a09*a61);
   a53=(a53+a09);
-  a09=3.8934816253447284e+00;
+  a09=arg[9]? arg[9][16] : 0;
   a62=(a09*a54);
-  a71=4.2383125991057309e+00;
+  a71=arg[9]? arg[9][17] : 0;
   a68=(a71*a59);
   a62=(a62+a68);
-  a68=9.0362480816316246e+00;
+  a68=arg[9]? arg[9][18] : 0;
   a58=(a68*a51);
   a62=(a62+a58);
-  a58=6.9901179491008025e-01;
+  a58=arg[9]? arg[9][19] : 0;
   a81=(a58*a67);
   a62=(a62+a81);
   a42=(a42+a62);
   a42=(a17*a42);
   a42=(a18+a42);
-  a81=-4.0096667378696376e+00;
+  a81=arg[9]? arg[9][32] : 0;
   a82=(a81*a54);
-  a83=-4.2840932226578978e+00;
+  a83=arg[9]? arg[9][33] : 0;
   a84=(a83*a59);
   a82=(a82+a84);
-  a84=-8.9945440101597995e+00;
+  a84=arg[9]? arg[9][34] : 0;
   a85=(a84*a51);
   a82=(a82+a85);
-  a85=9.4763669870503250e+01;
+  a85=arg[9]? arg[9][35] : 0;
   a86=(a85*a67);
   a82=(a82+a86);
   a82=(a17*a82);
@@ -2966,15 +2995,15 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a44=(a44*a43);
   a41=(a41-a44);
   a48=(a41+a48);
-  a44=5.6186891821400330e+01;
+  a44=arg[9]? arg[9][20] : 0;
   a79=(a44*a54);
-  a78=9.7834835116987122e+01;
+  a78=arg[9]? arg[9][21] : 0;
   a77=(a78*a59);
   a79=(a79+a77);
-  a77=2.9113625999748410e+02;
+  a77=arg[9]? arg[9][22] : 0;
   a05=(a77*a51);
   a79=(a79+a05);
-  a05=3.3939756379202336e+01;
+  a05=arg[9]? arg[9][23] : 0;
   a08=(a05*a67);
   a79=(a79+a08);
   a79=(a17*a79);
@@ -2991,15 +3020,15 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a63=(a07*a48);
   a27=(a27+a63);
   if (res[1]!=0) res[1][2]=a27;
-  a27=-3.9132046346009140e+01;
+  a27=arg[9]? arg[9][24] : 0;
   a54=(a27*a54);
-  a63=-1.8316359319758416e+01;
+  a63=arg[9]? arg[9][25] : 0;
   a59=(a63*a59);
   a54=(a54+a59);
-  a59=5.2862194973480543e+00;
+  a59=arg[9]? arg[9][26] : 0;
   a51=(a59*a51);
   a54=(a54+a51);
-  a51=-1.9206247114959660e+00;
+  a51=arg[9]? arg[9][27] : 0;
   a67=(a51*a67);
   a54=(a54+a67);
   a54=(a17*a54);
@@ -3086,17 +3115,17 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a38=tanh(a38);
   a85=(a85*a38);
   a38=arg[8]? arg[8][3] : 0;
-  a16=(a38*a32);
-  a85=(a85+a16);
-  a16=(a33*a85);
-  a16=(a16/a46);
-  a16=(-a16);
-  a16=(a06<a16);
-  a16=(!a16);
+  a12=(a38*a32);
+  a85=(a85+a12);
+  a12=(a33*a85);
+  a12=(a12/a46);
+  a12=(-a12);
+  a12=(a06<a12);
+  a12=(!a12);
   a85=(a17*a85);
   a85=(-a85);
-  a16=(a16?a85:0);
-  a16=(a02+a16);
+  a12=(a12?a85:0);
+  a12=(a02+a12);
   a69=(a69-a20);
   a69=(a04*a69);
   a80=(a80-a10);
@@ -3107,12 +3136,11 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a80=(a42-a28);
   a80=(a31*a80);
   a69=(a69+a80);
-  a80=-3.0000000000000001e-03;
-  a80=(a80*a22);
-  a80=(a22+a80);
-  a69=(a69-a80);
+  a16=(a17*a16);
+  a16=(a22-a16);
+  a69=(a69-a16);
   a03=(a03*a69);
-  a16=(a16-a03);
+  a12=(a12-a03);
   a46=(a34/a46);
   a46=(a33*a46);
   a46=(a46*a24);
@@ -3123,7 +3151,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a46=(a46?a24:0);
   a46=(a35+a46);
   a46=(a34*a46);
-  a16=(a16-a46);
+  a12=(a12-a46);
   a43=(a43-a30);
   a30=(a04*a43);
   a42=(a42-a28);
@@ -3135,21 +3163,21 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a54=(a54-a13);
   a13=(a31*a54);
   a30=(a30+a13);
-  a14=(a14*a80);
+  a14=(a14*a16);
   a30=(a30+a14);
   a30=(a37*a30);
-  a16=(a16-a30);
+  a12=(a12-a30);
   a30=(a41+a39);
   a30=(a30+a79);
   a30=(a30-a28);
   a28=(a37*a30);
-  a16=(a16/a28);
-  a01=casadi_fmax(a01,a16);
+  a12=(a12/a28);
+  a01=casadi_fmax(a01,a12);
   a00=casadi_fmin(a00,a01);
-  a16=(a16-a00);
-  a16=casadi_sign(a16);
+  a12=(a12-a00);
+  a12=casadi_sign(a12);
   a34=(a34/a28);
-  a34=(a16*a34);
+  a34=(a12*a34);
   a34=(a34*a69);
   a34=(-a34);
   a34=(a06<a34);
@@ -3198,7 +3226,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a33=(a33*a36);
   a38=(a38*a03);
   a33=(a33+a38);
-  a38=(a16*a33);
+  a38=(a12*a33);
   a38=(a38/a28);
   a38=(-a38);
   a38=(a06<a38);
@@ -3208,19 +3236,18 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a38=(a38?a33:0);
   a02=(a02+a38);
   if (res[1]!=0) res[1][9]=a02;
-  a16=(a16!=a06);
-  a16=(!a16);
+  a12=(a12!=a06);
+  a12=(!a12);
   a03=casadi_fabs(a03);
   a35=(a35<a03);
   a69=(a69*a03);
-  a07=(a07*a69);
-  a35=(a35?a07:0);
-  a16=(a16?a35:0);
-  a65=(a65+a16);
+  a69=(a07*a69);
+  a35=(a35?a69:0);
+  a12=(a12?a35:0);
+  a65=(a65+a12);
   if (res[1]!=0) res[1][10]=a65;
-  a65=-6.0000000000000001e-03;
-  a65=(a65*a80);
-  a22=(a22+a65);
+  a07=(a07*a14);
+  a22=(a22-a07);
   if (res[1]!=0) res[1][11]=a22;
   return 0;
 }
@@ -3242,7 +3269,7 @@ void sfjm_fmu_cl_sample_incref(void) {
 void sfjm_fmu_cl_sample_decref(void) {
 }
 
-casadi_int sfjm_fmu_cl_sample_n_in(void) { return 9;}
+casadi_int sfjm_fmu_cl_sample_n_in(void) { return 10;}
 
 casadi_int sfjm_fmu_cl_sample_n_out(void) { return 2;}
 
@@ -3263,6 +3290,7 @@ const char* sfjm_fmu_cl_sample_name_in(casadi_int i) {
     case 6: return "p";
     case 7: return "A";
     case 8: return "g";
+    case 9: return "q";
     default: return 0;
   }
 }
@@ -3286,6 +3314,7 @@ const casadi_int* sfjm_fmu_cl_sample_sparsity_in(casadi_int i) {
     case 6: return casadi_s3;
     case 7: return casadi_s4;
     case 8: return casadi_s5;
+    case 9: return casadi_s6;
     default: return 0;
   }
 }
@@ -3299,7 +3328,7 @@ const casadi_int* sfjm_fmu_cl_sample_sparsity_out(casadi_int i) {
 }
 
 int sfjm_fmu_cl_sample_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 9;
+  if (sz_arg) *sz_arg = 10;
   if (sz_res) *sz_res = 2;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
@@ -3307,14 +3336,14 @@ int sfjm_fmu_cl_sample_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *
 }
 
 int sfjm_fmu_cl_sample_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 9*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 10*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 2*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
   return 0;
 }
 
-/* sfjm_fmu_cl_piece:(k,tau,h,x[4],u,w_in[8],T[12],exact,p[8],A[15],g[9])->(x_next[4]) */
+/* sfjm_fmu_cl_piece:(k,tau,h,x[4],u,w_in[8],T[12],exact,p[8],A[15],g[9],q[36])->(x_next[4]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -3854,7 +3883,7 @@ void sfjm_fmu_cl_piece_incref(void) {
 void sfjm_fmu_cl_piece_decref(void) {
 }
 
-casadi_int sfjm_fmu_cl_piece_n_in(void) { return 11;}
+casadi_int sfjm_fmu_cl_piece_n_in(void) { return 12;}
 
 casadi_int sfjm_fmu_cl_piece_n_out(void) { return 1;}
 
@@ -3877,6 +3906,7 @@ const char* sfjm_fmu_cl_piece_name_in(casadi_int i) {
     case 8: return "p";
     case 9: return "A";
     case 10: return "g";
+    case 11: return "q";
     default: return 0;
   }
 }
@@ -3901,6 +3931,7 @@ const casadi_int* sfjm_fmu_cl_piece_sparsity_in(casadi_int i) {
     case 8: return casadi_s3;
     case 9: return casadi_s4;
     case 10: return casadi_s5;
+    case 11: return casadi_s6;
     default: return 0;
   }
 }
@@ -3913,7 +3944,7 @@ const casadi_int* sfjm_fmu_cl_piece_sparsity_out(casadi_int i) {
 }
 
 int sfjm_fmu_cl_piece_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 11;
+  if (sz_arg) *sz_arg = 12;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
@@ -3921,7 +3952,7 @@ int sfjm_fmu_cl_piece_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *s
 }
 
 int sfjm_fmu_cl_piece_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 11*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 12*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);

@@ -37,6 +37,12 @@ static Status check_gains(ModelInstance *m) {
     if (!(m->v[VR_rho] >= 0.0)) { logError(m, "controller gain rho = %g must be >= 0", m->v[VR_rho]); return Error; }
     if (!(m->v[VR_eps] > 0.0)) { logError(m, "controller gain eps = %g must be > 0", m->v[VR_eps]); return Error; }
     if (!(m->v[VR_u_max] > 0.0)) { logError(m, "controller gain u_max = %g must be > 0", m->v[VR_u_max]); return Error; }
+    if (!(m->v[VR_zero_dynamics_a2] > 0.0)) { logError(m, "sliding surface: zero_dynamics_a2 = %g must be > 0", m->v[VR_zero_dynamics_a2]); return Error; }
+    if (!(m->v[VR_zero_dynamics_a1] > 0.0)) { logError(m, "sliding surface: zero_dynamics_a1 = %g must be > 0", m->v[VR_zero_dynamics_a1]); return Error; }
+    if (!(m->v[VR_zero_dynamics_a0] > 0.0)) { logError(m, "sliding surface: zero_dynamics_a0 = %g must be > 0", m->v[VR_zero_dynamics_a0]); return Error; }
+    if (!(m->v[VR_surface_offset_rate] >= 0.0)) { logError(m, "sliding surface: surface_offset_rate = %g must be >= 0", m->v[VR_surface_offset_rate]); return Error; }
+    if (!(m->v[VR_zero_dynamics_a0] > m->v[VR_zero_dynamics_a2] * 3.33)) { logError(m, "sliding surface: zero_dynamics_a0 = %g must be > zero_dynamics_a2 c_g = %g (a2 = %g, c_g = 3.33): else the zero dynamics of s = 0 are unstable for some cos(theta_l)", m->v[VR_zero_dynamics_a0], m->v[VR_zero_dynamics_a2] * 3.33, m->v[VR_zero_dynamics_a2]); return Error; }
+    if (!(m->v[VR_zero_dynamics_a1] * m->v[VR_zero_dynamics_a2] > m->v[VR_zero_dynamics_a0])) { logError(m, "sliding surface: zero_dynamics_a1 zero_dynamics_a2 = %g must be > zero_dynamics_a0 = %g (a1 = %g, a2 = %g): else the zero dynamics of s = 0 are unstable", m->v[VR_zero_dynamics_a1] * m->v[VR_zero_dynamics_a2], m->v[VR_zero_dynamics_a0], m->v[VR_zero_dynamics_a1], m->v[VR_zero_dynamics_a2]); return Error; }
     return OK;
 }
 
@@ -51,6 +57,7 @@ static Status model_initialize(ModelInstance *m) {
     m->arg[5] = &m->v[VR_a31];
     m->arg[6] = &m->v[VR_u_f_2_sin];
     m->arg[7] = &m->v[VR_beta1];
+    m->arg[8] = &m->v[VR_zero_dynamics_a2];
     m->res[0] = &m->v[VR_z_theta_m_hat];
     if (callCasadi(m, sfjm_fmu_cl_init, "sfjm_fmu_cl_init") != OK) return Error;
     return OK;
@@ -68,6 +75,7 @@ static Status model_update(ModelInstance *m) {
     m->arg[6] = &m->v[VR_a31];
     m->arg[7] = &m->v[VR_u_f_2_sin];
     m->arg[8] = &m->v[VR_beta1];
+    m->arg[9] = &m->v[VR_zero_dynamics_a2];
     m->res[0] = &m->v[VR_u];
     m->res[1] = &m->v[VR_y_theta_m];
     m->res[2] = &m->v[VR_theta_m_ref];
@@ -89,6 +97,7 @@ static Status model_step(ModelInstance *m) {
     m->arg[6] = &m->v[VR_a31];
     m->arg[7] = &m->v[VR_u_f_2_sin];
     m->arg[8] = &m->v[VR_beta1];
+    m->arg[9] = &m->v[VR_zero_dynamics_a2];
     m->res[0] = x_next;
     m->res[1] = z_next;
     if (callCasadi(m, sfjm_fmu_cl_step, "sfjm_fmu_cl_step") != OK) return Error;
@@ -123,6 +132,7 @@ static Status model_substep(ModelInstance *m, double h) {
     m->arg[6] = &m->v[VR_a31];
     m->arg[7] = &m->v[VR_u_f_2_sin];
     m->arg[8] = &m->v[VR_beta1];
+    m->arg[9] = &m->v[VR_zero_dynamics_a2];
     m->res[0] = &m->v[VR_u];
     m->res[1] = z_next;
     if (callCasadi(m, sfjm_fmu_cl_sample, "sfjm_fmu_cl_sample") != OK) return Error;
@@ -145,6 +155,7 @@ static Status model_substep(ModelInstance *m, double h) {
     m->arg[8] = &m->v[VR_a31];
     m->arg[9] = &m->v[VR_u_f_2_sin];
     m->arg[10] = &m->v[VR_beta1];
+    m->arg[11] = &m->v[VR_zero_dynamics_a2];
     m->res[0] = x_next;
     if (callCasadi(m, sfjm_fmu_cl_piece, "sfjm_fmu_cl_piece") != OK) return Error;
     for (i = 0; i < 4; i++) {

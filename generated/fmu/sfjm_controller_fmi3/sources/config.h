@@ -7,9 +7,9 @@
 #define casadi_int long long int
 
 #define MODEL_IDENTIFIER "sfjm_controller_fmi3"
-#define INSTANTIATION_TOKEN "{93f6ba90-4add-7296-fc35-7142969846c4}"
-#define N_VR 49
-#define SZ_ARG 5
+#define INSTANTIATION_TOKEN "{5ce41645-2280-972b-8455-a1e3ccffbb92}"
+#define N_VR 85
+#define SZ_ARG 6
 #define SZ_RES 2
 #define SZ_IW 0
 #define SZ_W 88
@@ -68,6 +68,42 @@
 #define VR_z_u_n_start 46  /* z_u_n_start */
 #define VR_z_k_xi_hat_start 47  /* z_k_xi_hat_start */
 #define VR_z_phi_start 48  /* z_phi_start */
+#define VR_zero_dynamics_a2 49  /* zero_dynamics_a2 */
+#define VR_zero_dynamics_a1 50  /* zero_dynamics_a1 */
+#define VR_zero_dynamics_a0 51  /* zero_dynamics_a0 */
+#define VR_surface_offset_rate 52  /* surface_offset_rate */
+#define VR_L_1_1 53  /* L_1_1 */
+#define VR_L_1_2 54  /* L_1_2 */
+#define VR_L_1_3 55  /* L_1_3 */
+#define VR_L_1_4 56  /* L_1_4 */
+#define VR_L_2_1 57  /* L_2_1 */
+#define VR_L_2_2 58  /* L_2_2 */
+#define VR_L_2_3 59  /* L_2_3 */
+#define VR_L_2_4 60  /* L_2_4 */
+#define VR_L_3_1 61  /* L_3_1 */
+#define VR_L_3_2 62  /* L_3_2 */
+#define VR_L_3_3 63  /* L_3_3 */
+#define VR_L_3_4 64  /* L_3_4 */
+#define VR_L_4_1 65  /* L_4_1 */
+#define VR_L_4_2 66  /* L_4_2 */
+#define VR_L_4_3 67  /* L_4_3 */
+#define VR_L_4_4 68  /* L_4_4 */
+#define VR_L_5_1 69  /* L_5_1 */
+#define VR_L_5_2 70  /* L_5_2 */
+#define VR_L_5_3 71  /* L_5_3 */
+#define VR_L_5_4 72  /* L_5_4 */
+#define VR_L_6_1 73  /* L_6_1 */
+#define VR_L_6_2 74  /* L_6_2 */
+#define VR_L_6_3 75  /* L_6_3 */
+#define VR_L_6_4 76  /* L_6_4 */
+#define VR_L_7_1 77  /* L_7_1 */
+#define VR_L_7_2 78  /* L_7_2 */
+#define VR_L_7_3 79  /* L_7_3 */
+#define VR_L_7_4 80  /* L_7_4 */
+#define VR_L_8_1 81  /* L_8_1 */
+#define VR_L_8_2 82  /* L_8_2 */
+#define VR_L_8_3 83  /* L_8_3 */
+#define VR_L_8_4 84  /* L_8_4 */
 
 /* variable table indexed by value reference: name, type, settable-in states, start, kind, guard (> 0: plausibility bound of a guarded input) */
 #define VAR_TABLE { \
@@ -120,6 +156,42 @@
     {"z_u_n_start", TYPE_FLOAT64, Instantiated | InitializationMode, 0.0, "parameter, fixed", 0.0}, \
     {"z_k_xi_hat_start", TYPE_FLOAT64, Instantiated | InitializationMode, 0.0, "parameter, fixed", 0.0}, \
     {"z_phi_start", TYPE_FLOAT64, Instantiated | InitializationMode, 0.0, "parameter, fixed", 0.0}, \
+    {"zero_dynamics_a2", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 52.2, "parameter, tunable", 0.0}, \
+    {"zero_dynamics_a1", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 363.0, "parameter, tunable", 0.0}, \
+    {"zero_dynamics_a0", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 1755.0, "parameter, tunable", 0.0}, \
+    {"surface_offset_rate", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 6.0, "parameter, tunable", 0.0}, \
+    {"L_1_1", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 2.0368268912748406, "parameter, tunable", 0.0}, \
+    {"L_1_2", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 1.3212526098821507, "parameter, tunable", 0.0}, \
+    {"L_1_3", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 1.194206411403643, "parameter, tunable", 0.0}, \
+    {"L_1_4", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.1487104080724584, "parameter, tunable", 0.0}, \
+    {"L_2_1", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.6401995675141318, "parameter, tunable", 0.0}, \
+    {"L_2_2", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.6037675335724095, "parameter, tunable", 0.0}, \
+    {"L_2_3", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 1.1554430959513595, "parameter, tunable", 0.0}, \
+    {"L_2_4", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, -0.5755716647468994, "parameter, tunable", 0.0}, \
+    {"L_3_1", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, -0.6596266182146505, "parameter, tunable", 0.0}, \
+    {"L_3_2", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 5.2036356763719365, "parameter, tunable", 0.0}, \
+    {"L_3_3", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 22.706081775951155, "parameter, tunable", 0.0}, \
+    {"L_3_4", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.1741518317704983, "parameter, tunable", 0.0}, \
+    {"L_4_1", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 3.8934816253447284, "parameter, tunable", 0.0}, \
+    {"L_4_2", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 4.238312599105731, "parameter, tunable", 0.0}, \
+    {"L_4_3", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 9.036248081631625, "parameter, tunable", 0.0}, \
+    {"L_4_4", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 0.6990117949100803, "parameter, tunable", 0.0}, \
+    {"L_5_1", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 56.18689182140033, "parameter, tunable", 0.0}, \
+    {"L_5_2", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 97.83483511698712, "parameter, tunable", 0.0}, \
+    {"L_5_3", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 291.1362599974841, "parameter, tunable", 0.0}, \
+    {"L_5_4", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 33.939756379202336, "parameter, tunable", 0.0}, \
+    {"L_6_1", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, -39.13204634600914, "parameter, tunable", 0.0}, \
+    {"L_6_2", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, -18.316359319758416, "parameter, tunable", 0.0}, \
+    {"L_6_3", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 5.286219497348054, "parameter, tunable", 0.0}, \
+    {"L_6_4", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, -1.920624711495966, "parameter, tunable", 0.0}, \
+    {"L_7_1", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 92.91044281161032, "parameter, tunable", 0.0}, \
+    {"L_7_2", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, -186.50193866558868, "parameter, tunable", 0.0}, \
+    {"L_7_3", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 44.60138837618691, "parameter, tunable", 0.0}, \
+    {"L_7_4", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, -0.2648955205973617, "parameter, tunable", 0.0}, \
+    {"L_8_1", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, -4.009666737869638, "parameter, tunable", 0.0}, \
+    {"L_8_2", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, -4.284093222657898, "parameter, tunable", 0.0}, \
+    {"L_8_3", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, -8.9945440101598, "parameter, tunable", 0.0}, \
+    {"L_8_4", TYPE_FLOAT64, Instantiated | InitializationMode | StepComplete, 94.76366987050325, "parameter, tunable", 0.0}, \
 }
 
 #endif

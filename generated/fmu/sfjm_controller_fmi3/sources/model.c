@@ -9,6 +9,12 @@ static Status check_gains(ModelInstance *m) {
     if (!(m->v[VR_rho] >= 0.0)) { logError(m, "controller gain rho = %g must be >= 0", m->v[VR_rho]); return Error; }
     if (!(m->v[VR_eps] > 0.0)) { logError(m, "controller gain eps = %g must be > 0", m->v[VR_eps]); return Error; }
     if (!(m->v[VR_u_max] > 0.0)) { logError(m, "controller gain u_max = %g must be > 0", m->v[VR_u_max]); return Error; }
+    if (!(m->v[VR_zero_dynamics_a2] > 0.0)) { logError(m, "sliding surface: zero_dynamics_a2 = %g must be > 0", m->v[VR_zero_dynamics_a2]); return Error; }
+    if (!(m->v[VR_zero_dynamics_a1] > 0.0)) { logError(m, "sliding surface: zero_dynamics_a1 = %g must be > 0", m->v[VR_zero_dynamics_a1]); return Error; }
+    if (!(m->v[VR_zero_dynamics_a0] > 0.0)) { logError(m, "sliding surface: zero_dynamics_a0 = %g must be > 0", m->v[VR_zero_dynamics_a0]); return Error; }
+    if (!(m->v[VR_surface_offset_rate] >= 0.0)) { logError(m, "sliding surface: surface_offset_rate = %g must be >= 0", m->v[VR_surface_offset_rate]); return Error; }
+    if (!(m->v[VR_zero_dynamics_a0] > m->v[VR_zero_dynamics_a2] * 3.33)) { logError(m, "sliding surface: zero_dynamics_a0 = %g must be > zero_dynamics_a2 c_g = %g (a2 = %g, c_g = 3.33): else the zero dynamics of s = 0 are unstable for some cos(theta_l)", m->v[VR_zero_dynamics_a0], m->v[VR_zero_dynamics_a2] * 3.33, m->v[VR_zero_dynamics_a2]); return Error; }
+    if (!(m->v[VR_zero_dynamics_a1] * m->v[VR_zero_dynamics_a2] > m->v[VR_zero_dynamics_a0])) { logError(m, "sliding surface: zero_dynamics_a1 zero_dynamics_a2 = %g must be > zero_dynamics_a0 = %g (a1 = %g, a2 = %g): else the zero dynamics of s = 0 are unstable", m->v[VR_zero_dynamics_a1] * m->v[VR_zero_dynamics_a2], m->v[VR_zero_dynamics_a0], m->v[VR_zero_dynamics_a1], m->v[VR_zero_dynamics_a2]); return Error; }
     return OK;
 }
 
@@ -40,8 +46,9 @@ static Status model_initialize(ModelInstance *m) {
         }
         m->arg[0] = &m->v[VR_y_theta_m];
         m->arg[1] = &m->v[VR_theta_m_ref];
+        m->arg[2] = &m->v[VR_zero_dynamics_a2];
         m->res[0] = z0;
-        if (callCasadi(m, sfjm_ctrl_init, "sfjm_ctrl_init") != OK) return Error;
+        if (callCasadi(m, sfjm_fmu_ctrl_init, "sfjm_fmu_ctrl_init") != OK) return Error;
         for (i = 0; i < 12; i++) m->v[VR_z_theta_m_hat + i] = z0[i];
     } else {
         for (i = 0; i < 12; i++) m->v[VR_z_theta_m_hat + i] = m->v[VR_z_theta_m_hat_start + i];
@@ -59,12 +66,13 @@ static Status model_update(ModelInstance *m) {
     m->arg[2] = &m->v[VR_y_theta_m];
     m->arg[3] = &m->v[VR_theta_m_ref];
     m->arg[4] = &m->v[VR_beta1];
+    m->arg[5] = &m->v[VR_zero_dynamics_a2];
     m->res[0] = &m->v[VR_u];
     m->res[1] = NULL;
     return callCasadi(m, sfjm_fmu_ctrl_step, "sfjm_fmu_ctrl_step");
 }
 
-/* one sample: (u_k, z_k+1) = ctrl(t_k, z_k, y_k, r_k, gains); a rejected input: z and u kept, warning */
+/* one sample: (u_k, z_k+1) = ctrl(t_k, z_k, y_k, r_k, gains, surface and L); a rejected input: z and u kept, warning */
 static Status model_step(ModelInstance *m) {
     double z_next[12];
     int i, bad = input_bits(m);
@@ -83,6 +91,7 @@ static Status model_step(ModelInstance *m) {
     m->arg[2] = &m->v[VR_y_theta_m];
     m->arg[3] = &m->v[VR_theta_m_ref];
     m->arg[4] = &m->v[VR_beta1];
+    m->arg[5] = &m->v[VR_zero_dynamics_a2];
     m->res[0] = &m->v[VR_u];
     m->res[1] = z_next;
     if (callCasadi(m, sfjm_fmu_ctrl_step, "sfjm_fmu_ctrl_step") != OK) return Error;

@@ -39,6 +39,7 @@ extern "C" {
 #define casadi_s2 CASADI_PREFIX(s2)
 #define casadi_s3 CASADI_PREFIX(s3)
 #define casadi_s4 CASADI_PREFIX(s4)
+#define casadi_s5 CASADI_PREFIX(s5)
 #define casadi_sign CASADI_PREFIX(sign)
 
 casadi_real casadi_fmax(casadi_real x, casadi_real y) {
@@ -84,8 +85,9 @@ static const casadi_int casadi_s1[3] = {12, 1, 1};
 static const casadi_int casadi_s2[3] = {4, 1, 1};
 static const casadi_int casadi_s3[3] = {8, 1, 1};
 static const casadi_int casadi_s4[3] = {9, 1, 1};
+static const casadi_int casadi_s5[3] = {36, 1, 1};
 
-/* sfjm_fmu_ctrl_step:(t,z[12],y[4],r[8],g[9])->(u,z_next[12]) */
+/* sfjm_fmu_ctrl_step:(t,z[12],y[4],r[8],g[9],q[36])->(u,z_next[12]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -99,140 +101,145 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a01=(-a00);
   a02=arg[1]? arg[1][9] : 0;
   a03=arg[4]? arg[4][0] : 0;
-  a04=5.2200000000000003e+01;
+  a04=arg[5]? arg[5][0] : 0;
   a05=arg[1]? arg[1][0] : 0;
   a06=arg[3]? arg[3][0] : 0;
   a07=(a05-a06);
   a07=(a04*a07);
-  a08=3.7799999999999997e+01;
-  a09=arg[1]? arg[1][1] : 0;
-  a10=arg[3]? arg[3][1] : 0;
-  a11=(a09-a10);
-  a11=(a08*a11);
-  a07=(a07+a11);
-  a11=arg[1]? arg[1][2] : 0;
-  a12=arg[3]? arg[3][2] : 0;
-  a13=(a11-a12);
-  a07=(a07+a13);
-  a13=1.7615384615384617e+01;
-  a14=arg[1]? arg[1][3] : 0;
-  a15=arg[3]? arg[3][3] : 0;
-  a16=(a14-a15);
-  a16=(a13*a16);
-  a07=(a07+a16);
-  a16=arg[1]? arg[1][11] : 0;
-  a07=(a07-a16);
-  a17=(a03*a07);
-  a18=(a02-a17);
-  a19=arg[4]? arg[4][2] : 0;
-  a20=arg[1]? arg[1][8] : 0;
-  a21=(a19*a20);
-  a18=(a18-a21);
-  a22=arg[4]? arg[4][1] : 0;
-  a23=arg[3]? arg[3][4] : 0;
-  a24=(a11-a23);
-  a25=(a04*a24);
-  a26=arg[3]? arg[3][5] : 0;
-  a27=(a14-a26);
-  a28=(a08*a27);
-  a25=(a25+a28);
-  a28=4.8600000000000001e+01;
-  a29=(a09-a05);
-  a30=(a28*a29);
-  a31=1.2500000000000000e+00;
-  a32=(a31*a11);
-  a30=(a30-a32);
-  a32=arg[1]? arg[1][4] : 0;
-  a33=(a30+a32);
-  a34=arg[3]? arg[3][6] : 0;
-  a35=(a33-a34);
-  a25=(a25+a35);
-  a36=arg[1]? arg[1][5] : 0;
-  a37=1.9500000000000000e+01;
-  a29=(a37*a29);
+  a08=arg[5]? arg[5][2] : 0;
+  a09=1.9500000000000000e+01;
+  a10=(a09*a04);
+  a08=(a08-a10);
+  a08=(a08/a09);
+  a10=arg[1]? arg[1][1] : 0;
+  a11=arg[3]? arg[3][1] : 0;
+  a12=(a10-a11);
+  a12=(a08*a12);
+  a07=(a07+a12);
+  a12=arg[1]? arg[1][2] : 0;
+  a13=arg[3]? arg[3][2] : 0;
+  a14=(a12-a13);
+  a07=(a07+a14);
+  a14=arg[5]? arg[5][1] : 0;
+  a14=(a14-a09);
+  a14=(a14/a09);
+  a15=arg[1]? arg[1][3] : 0;
+  a16=arg[3]? arg[3][3] : 0;
+  a17=(a15-a16);
+  a17=(a14*a17);
+  a07=(a07+a17);
+  a17=arg[1]? arg[1][11] : 0;
+  a07=(a07-a17);
+  a18=(a03*a07);
+  a19=(a02-a18);
+  a20=arg[4]? arg[4][2] : 0;
+  a21=arg[1]? arg[1][8] : 0;
+  a22=(a20*a21);
+  a19=(a19-a22);
+  a23=arg[4]? arg[4][1] : 0;
+  a24=arg[3]? arg[3][4] : 0;
+  a25=(a12-a24);
+  a26=(a04*a25);
+  a27=arg[3]? arg[3][5] : 0;
+  a28=(a15-a27);
+  a29=(a08*a28);
+  a26=(a26+a29);
+  a29=4.8600000000000001e+01;
+  a30=(a10-a05);
+  a31=(a29*a30);
+  a32=1.2500000000000000e+00;
+  a33=(a32*a12);
+  a31=(a31-a33);
+  a33=arg[1]? arg[1][4] : 0;
+  a34=(a31+a33);
+  a35=arg[3]? arg[3][6] : 0;
+  a36=(a34-a35);
+  a26=(a26+a36);
+  a37=arg[1]? arg[1][5] : 0;
+  a30=(a09*a30);
   a38=3.3300000000000001e+00;
-  a39=sin(a09);
+  a39=sin(a10);
   a39=(a38*a39);
-  a29=(a29+a39);
-  a29=(a36-a29);
+  a30=(a30+a39);
+  a30=(a37-a30);
   a39=arg[3]? arg[3][7] : 0;
-  a40=(a29-a39);
-  a41=(a13*a40);
-  a25=(a25+a41);
-  a41=6.;
-  a42=(a41*a16);
-  a25=(a25+a42);
-  a25=(a22*a25);
-  a18=(a18-a25);
-  a25=2.1600000000000001e+01;
-  a43=(a30+a25);
-  a43=(a43+a32);
-  a43=(a43-a33);
-  a33=(a22*a43);
-  a18=(a18/a33);
-  a44=casadi_fmax(a01,a18);
+  a40=(a30-a39);
+  a41=(a14*a40);
+  a26=(a26+a41);
+  a41=arg[5]? arg[5][3] : 0;
+  a42=(a41*a17);
+  a26=(a26+a42);
+  a26=(a23*a26);
+  a19=(a19-a26);
+  a26=2.1600000000000001e+01;
+  a43=(a31+a26);
+  a43=(a43+a33);
+  a43=(a43-a34);
+  a34=(a23*a43);
+  a19=(a19/a34);
+  a44=casadi_fmax(a01,a19);
   a44=casadi_fmin(a00,a44);
   if (res[0]!=0) res[0][0]=a44;
   a45=1.0000000000000000e-03;
   a46=5.0000000000000001e-04;
-  a47=(a25*a44);
-  a30=(a30+a47);
-  a30=(a30+a32);
-  a48=-6.5962661821465052e-01;
+  a47=(a26*a44);
+  a31=(a31+a47);
+  a31=(a31+a33);
+  a48=arg[5]? arg[5][12] : 0;
   a49=arg[2]? arg[2][0] : 0;
   a50=arg[1]? arg[1][6] : 0;
   a51=(a05+a50);
   a51=(a49-a51);
   a52=(a48*a51);
-  a53=5.2036356763719365e+00;
+  a53=arg[5]? arg[5][13] : 0;
   a54=arg[2]? arg[2][1] : 0;
   a55=-2.;
   a56=(a55*a50);
-  a56=(a09+a56);
+  a56=(a10+a56);
   a56=(a54-a56);
   a57=(a53*a56);
   a52=(a52+a57);
-  a57=2.2706081775951155e+01;
+  a57=arg[5]? arg[5][14] : 0;
   a58=arg[2]? arg[2][2] : 0;
   a59=5.0000000000000000e-01;
   a60=(a59*a50);
-  a60=(a11+a60);
+  a60=(a12+a60);
   a60=(a58-a60);
   a61=(a57*a60);
   a52=(a52+a61);
-  a61=1.7415183177049831e-01;
+  a61=arg[5]? arg[5][15] : 0;
   a62=arg[2]? arg[2][3] : 0;
   a63=arg[1]? arg[1][7] : 0;
-  a64=(a14+a63);
+  a64=(a15+a63);
   a64=(a62-a64);
   a65=(a61*a64);
   a52=(a52+a65);
-  a30=(a30+a52);
-  a30=(a46*a30);
-  a30=(a11+a30);
-  a65=2.0368268912748406e+00;
+  a31=(a31+a52);
+  a31=(a46*a31);
+  a31=(a12+a31);
+  a65=arg[5]? arg[5][4] : 0;
   a66=(a65*a51);
-  a67=1.3212526098821507e+00;
+  a67=arg[5]? arg[5][5] : 0;
   a68=(a67*a56);
   a66=(a66+a68);
-  a68=1.1942064114036430e+00;
+  a68=arg[5]? arg[5][6] : 0;
   a69=(a68*a60);
   a66=(a66+a69);
-  a69=1.4871040807245839e-01;
+  a69=arg[5]? arg[5][7] : 0;
   a70=(a69*a64);
   a66=(a66+a70);
-  a70=(a11+a66);
+  a70=(a12+a66);
   a70=(a46*a70);
   a70=(a05+a70);
-  a71=9.2910442811610324e+01;
+  a71=arg[5]? arg[5][28] : 0;
   a72=(a71*a51);
-  a73=-1.8650193866558868e+02;
+  a73=arg[5]? arg[5][29] : 0;
   a74=(a73*a56);
   a72=(a72+a74);
-  a74=4.4601388376186911e+01;
+  a74=arg[5]? arg[5][30] : 0;
   a75=(a74*a60);
   a72=(a72+a75);
-  a75=-2.6489552059736171e-01;
+  a75=arg[5]? arg[5][31] : 0;
   a76=(a75*a64);
   a72=(a72+a76);
   a72=(a46*a72);
@@ -240,62 +247,62 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a76=(a70+a72);
   a49=(a49-a76);
   a65=(a65*a49);
-  a76=6.4019956751413176e-01;
+  a76=arg[5]? arg[5][8] : 0;
   a77=(a76*a51);
-  a78=6.0376753357240953e-01;
+  a78=arg[5]? arg[5][9] : 0;
   a79=(a78*a56);
   a77=(a77+a79);
-  a79=1.1554430959513595e+00;
+  a79=arg[5]? arg[5][10] : 0;
   a80=(a79*a60);
   a77=(a77+a80);
-  a80=-5.7557166474689936e-01;
+  a80=arg[5]? arg[5][11] : 0;
   a81=(a80*a64);
   a77=(a77+a81);
-  a81=(a14+a77);
+  a81=(a15+a77);
   a81=(a46*a81);
-  a81=(a09+a81);
+  a81=(a10+a81);
   a55=(a55*a72);
   a55=(a81+a55);
   a54=(a54-a55);
   a67=(a67*a54);
   a65=(a65+a67);
   a59=(a59*a72);
-  a59=(a30+a59);
+  a59=(a31+a59);
   a58=(a58-a59);
   a68=(a68*a58);
   a65=(a65+a68);
-  a68=3.8934816253447284e+00;
+  a68=arg[5]? arg[5][16] : 0;
   a59=(a68*a51);
-  a72=4.2383125991057309e+00;
+  a72=arg[5]? arg[5][17] : 0;
   a67=(a72*a56);
   a59=(a59+a67);
-  a67=9.0362480816316246e+00;
+  a67=arg[5]? arg[5][18] : 0;
   a55=(a67*a60);
   a59=(a59+a55);
-  a55=6.9901179491008025e-01;
+  a55=arg[5]? arg[5][19] : 0;
   a82=(a55*a64);
   a59=(a59+a82);
-  a29=(a29+a59);
-  a29=(a46*a29);
-  a29=(a14+a29);
-  a82=-4.0096667378696376e+00;
+  a30=(a30+a59);
+  a30=(a46*a30);
+  a30=(a15+a30);
+  a82=arg[5]? arg[5][32] : 0;
   a83=(a82*a51);
-  a84=-4.2840932226578978e+00;
+  a84=arg[5]? arg[5][33] : 0;
   a85=(a84*a56);
   a83=(a83+a85);
-  a85=-8.9945440101597995e+00;
+  a85=arg[5]? arg[5][34] : 0;
   a86=(a85*a60);
   a83=(a83+a86);
-  a86=9.4763669870503250e+01;
+  a86=arg[5]? arg[5][35] : 0;
   a87=(a86*a64);
   a83=(a83+a87);
   a83=(a46*a83);
   a83=(a63+a83);
-  a83=(a29+a83);
+  a83=(a30+a83);
   a62=(a62-a83);
   a69=(a69*a62);
   a65=(a65+a69);
-  a69=(a30+a65);
+  a69=(a31+a65);
   a69=(a45*a69);
   a05=(a05+a69);
   if (res[1]!=0) res[1][0]=a05;
@@ -306,28 +313,28 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a76=(a76+a79);
   a80=(a80*a62);
   a76=(a76+a80);
-  a80=(a29+a76);
+  a80=(a30+a76);
   a80=(a45*a80);
-  a09=(a09+a80);
-  if (res[1]!=0) res[1][1]=a09;
-  a09=(a81-a70);
-  a28=(a28*a09);
-  a31=(a31*a30);
-  a28=(a28-a31);
-  a47=(a28+a47);
-  a31=5.6186891821400330e+01;
-  a80=(a31*a51);
-  a79=9.7834835116987122e+01;
+  a10=(a10+a80);
+  if (res[1]!=0) res[1][1]=a10;
+  a10=(a81-a70);
+  a29=(a29*a10);
+  a32=(a32*a31);
+  a29=(a29-a32);
+  a47=(a29+a47);
+  a32=arg[5]? arg[5][20] : 0;
+  a80=(a32*a51);
+  a79=arg[5]? arg[5][21] : 0;
   a78=(a79*a56);
   a80=(a80+a78);
-  a78=2.9113625999748410e+02;
+  a78=arg[5]? arg[5][22] : 0;
   a05=(a78*a60);
   a80=(a80+a05);
-  a05=3.3939756379202336e+01;
+  a05=arg[5]? arg[5][23] : 0;
   a69=(a05*a64);
   a80=(a80+a69);
   a80=(a46*a80);
-  a80=(a32+a80);
+  a80=(a33+a80);
   a47=(a47+a80);
   a48=(a48*a49);
   a53=(a53*a54);
@@ -338,26 +345,26 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a48=(a48+a61);
   a47=(a47+a48);
   a61=(a45*a47);
-  a11=(a11+a61);
-  if (res[1]!=0) res[1][2]=a11;
-  a11=-3.9132046346009140e+01;
-  a51=(a11*a51);
-  a61=-1.8316359319758416e+01;
+  a12=(a12+a61);
+  if (res[1]!=0) res[1][2]=a12;
+  a12=arg[5]? arg[5][24] : 0;
+  a51=(a12*a51);
+  a61=arg[5]? arg[5][25] : 0;
   a56=(a61*a56);
   a51=(a51+a56);
-  a56=5.2862194973480543e+00;
+  a56=arg[5]? arg[5][26] : 0;
   a60=(a56*a60);
   a51=(a51+a60);
-  a60=-1.9206247114959660e+00;
+  a60=arg[5]? arg[5][27] : 0;
   a64=(a60*a64);
   a51=(a51+a64);
   a51=(a46*a51);
-  a51=(a36+a51);
-  a37=(a37*a09);
-  a09=sin(a81);
-  a38=(a38*a09);
-  a37=(a37+a38);
-  a51=(a51-a37);
+  a51=(a37+a51);
+  a09=(a09*a10);
+  a10=sin(a81);
+  a38=(a38*a10);
+  a09=(a09+a38);
+  a51=(a51-a09);
   a68=(a68*a49);
   a72=(a72*a54);
   a68=(a68+a72);
@@ -367,28 +374,28 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a68=(a68+a55);
   a55=(a51+a68);
   a55=(a45*a55);
-  a14=(a14+a55);
-  if (res[1]!=0) res[1][3]=a14;
-  a31=(a31*a49);
+  a15=(a15+a55);
+  if (res[1]!=0) res[1][3]=a15;
+  a32=(a32*a49);
   a79=(a79*a54);
-  a31=(a31+a79);
+  a32=(a32+a79);
   a78=(a78*a58);
-  a31=(a31+a78);
+  a32=(a32+a78);
   a05=(a05*a62);
-  a31=(a31+a05);
-  a31=(a45*a31);
-  a32=(a32+a31);
-  if (res[1]!=0) res[1][4]=a32;
-  a11=(a11*a49);
+  a32=(a32+a05);
+  a32=(a45*a32);
+  a33=(a33+a32);
+  if (res[1]!=0) res[1][4]=a33;
+  a12=(a12*a49);
   a61=(a61*a54);
-  a11=(a11+a61);
+  a12=(a12+a61);
   a56=(a56*a58);
-  a11=(a11+a56);
+  a12=(a12+a56);
   a60=(a60*a62);
-  a11=(a11+a60);
-  a11=(a45*a11);
-  a36=(a36+a11);
-  if (res[1]!=0) res[1][5]=a36;
+  a12=(a12+a60);
+  a12=(a45*a12);
+  a37=(a37+a12);
+  if (res[1]!=0) res[1][5]=a37;
   a71=(a71*a49);
   a73=(a73*a54);
   a71=(a71+a73);
@@ -410,168 +417,166 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a63=(a63+a82);
   if (res[1]!=0) res[1][7]=a63;
   a63=0.;
-  a18=(a18-a44);
-  a18=casadi_sign(a18);
+  a19=(a19-a44);
+  a19=casadi_sign(a19);
   a82=arg[1]? arg[1][10] : 0;
   a86=arg[4]? arg[4][4] : 0;
   a62=(a82+a86);
-  a24=(a24+a66);
-  a24=(a04*a24);
-  a27=(a27+a77);
-  a27=(a08*a27);
-  a24=(a24+a27);
+  a25=(a25+a66);
+  a25=(a04*a25);
+  a28=(a28+a77);
+  a28=(a08*a28);
+  a25=(a25+a28);
   a43=(a43*a44);
-  a35=(a35+a43);
-  a35=(a35+a52);
-  a24=(a24+a35);
+  a36=(a36+a43);
+  a36=(a36+a52);
+  a25=(a25+a36);
   a40=(a40+a59);
-  a40=(a13*a40);
-  a24=(a24+a40);
-  a24=(a24+a42);
-  a24=(a22*a24);
-  a17=(a17+a24);
-  a17=(a17+a21);
-  a21=arg[4]? arg[4][7] : 0;
-  a24=(a17/a21);
-  a24=tanh(a24);
-  a62=(a62*a24);
-  a24=arg[4]? arg[4][3] : 0;
-  a42=(a24*a17);
-  a62=(a62+a42);
-  a42=(a18*a62);
-  a42=(a42/a33);
-  a42=(-a42);
-  a42=(a63<a42);
-  a42=(!a42);
+  a40=(a14*a40);
+  a25=(a25+a40);
+  a25=(a25+a42);
+  a25=(a23*a25);
+  a18=(a18+a25);
+  a18=(a18+a22);
+  a22=arg[4]? arg[4][7] : 0;
+  a25=(a18/a22);
+  a25=tanh(a25);
+  a62=(a62*a25);
+  a25=arg[4]? arg[4][3] : 0;
+  a40=(a25*a18);
+  a62=(a62+a40);
+  a40=(a19*a62);
+  a40=(a40/a34);
+  a40=(-a40);
+  a40=(a63<a40);
+  a40=(!a40);
   a62=(a46*a62);
   a62=(-a62);
-  a42=(a42?a62:0);
-  a42=(a02+a42);
+  a40=(a40?a62:0);
+  a40=(a02+a40);
   a70=(a70-a06);
   a70=(a04*a70);
-  a81=(a81-a10);
+  a81=(a81-a11);
   a81=(a08*a81);
   a70=(a70+a81);
-  a12=(a30-a12);
-  a70=(a70+a12);
-  a15=(a29-a15);
-  a15=(a13*a15);
-  a70=(a70+a15);
-  a15=-3.0000000000000001e-03;
-  a15=(a15*a16);
-  a15=(a16+a15);
-  a70=(a70-a15);
+  a13=(a31-a13);
+  a70=(a70+a13);
+  a16=(a30-a16);
+  a16=(a14*a16);
+  a70=(a70+a16);
+  a42=(a46*a42);
+  a42=(a17-a42);
+  a70=(a70-a42);
   a03=(a03*a70);
-  a42=(a42-a03);
-  a33=(a19/a33);
-  a33=(a18*a33);
-  a33=(a33*a07);
-  a33=(-a33);
-  a33=(a63<a33);
-  a33=(!a33);
+  a40=(a40-a03);
+  a34=(a20/a34);
+  a34=(a19*a34);
+  a34=(a34*a07);
+  a34=(-a34);
+  a34=(a63<a34);
+  a34=(!a34);
   a07=(a46*a07);
-  a33=(a33?a07:0);
-  a33=(a20+a33);
-  a33=(a19*a33);
-  a42=(a42-a33);
-  a30=(a30-a23);
-  a23=(a04*a30);
-  a29=(a29-a26);
-  a26=(a08*a29);
-  a23=(a23+a26);
-  a26=(a28+a80);
-  a34=(a26-a34);
-  a23=(a23+a34);
+  a34=(a34?a07:0);
+  a34=(a21+a34);
+  a34=(a20*a34);
+  a40=(a40-a34);
+  a31=(a31-a24);
+  a24=(a04*a31);
+  a30=(a30-a27);
+  a27=(a08*a30);
+  a24=(a24+a27);
+  a27=(a29+a80);
+  a35=(a27-a35);
+  a24=(a24+a35);
   a51=(a51-a39);
-  a39=(a13*a51);
-  a23=(a23+a39);
-  a41=(a41*a15);
-  a23=(a23+a41);
-  a23=(a22*a23);
-  a42=(a42-a23);
-  a23=(a28+a25);
-  a23=(a23+a80);
-  a23=(a23-a26);
-  a26=(a22*a23);
-  a42=(a42/a26);
-  a01=casadi_fmax(a01,a42);
+  a39=(a14*a51);
+  a24=(a24+a39);
+  a41=(a41*a42);
+  a24=(a24+a41);
+  a24=(a23*a24);
+  a40=(a40-a24);
+  a24=(a29+a26);
+  a24=(a24+a80);
+  a24=(a24-a27);
+  a27=(a23*a24);
+  a40=(a40/a27);
+  a01=casadi_fmax(a01,a40);
   a00=casadi_fmin(a00,a01);
-  a42=(a42-a00);
-  a42=casadi_sign(a42);
-  a19=(a19/a26);
-  a19=(a42*a19);
-  a19=(a19*a70);
-  a19=(-a19);
-  a19=(a63<a19);
-  a19=(!a19);
+  a40=(a40-a00);
+  a40=casadi_sign(a40);
+  a20=(a20/a27);
+  a20=(a40*a20);
+  a20=(a20*a70);
+  a20=(-a20);
+  a20=(a63<a20);
+  a20=(!a20);
   a70=(a45*a70);
-  a19=(a19?a70:0);
-  a20=(a20+a19);
-  if (res[1]!=0) res[1][8]=a20;
-  a18=(a18!=a63);
-  a18=(!a18);
-  a20=arg[4]? arg[4][6] : 0;
-  a17=casadi_fabs(a17);
-  a19=(a20<a17);
+  a20=(a20?a70:0);
+  a21=(a21+a20);
+  if (res[1]!=0) res[1][8]=a21;
+  a19=(a19!=a63);
+  a19=(!a19);
+  a21=arg[4]? arg[4][6] : 0;
+  a18=casadi_fabs(a18);
+  a20=(a21<a18);
   a70=arg[4]? arg[4][5] : 0;
-  a17=(a70*a17);
-  a46=(a46*a17);
-  a19=(a19?a46:0);
-  a18=(a18?a19:0);
-  a18=(a82+a18);
-  a18=(a18+a86);
-  a30=(a30+a65);
-  a04=(a04*a30);
-  a29=(a29+a76);
-  a08=(a08*a29);
+  a18=(a70*a18);
+  a46=(a46*a18);
+  a20=(a20?a46:0);
+  a19=(a19?a20:0);
+  a19=(a82+a19);
+  a19=(a19+a86);
+  a31=(a31+a65);
+  a04=(a04*a31);
+  a30=(a30+a76);
+  a08=(a08*a30);
   a04=(a04+a08);
-  a23=(a23*a00);
-  a34=(a34+a23);
-  a34=(a34+a48);
-  a04=(a04+a34);
+  a24=(a24*a00);
+  a35=(a35+a24);
+  a35=(a35+a48);
+  a04=(a04+a35);
   a51=(a51+a68);
-  a13=(a13*a51);
-  a04=(a04+a13);
+  a14=(a14*a51);
+  a04=(a04+a14);
   a04=(a04+a41);
-  a04=(a22*a04);
+  a04=(a23*a04);
   a03=(a03+a04);
-  a03=(a03+a33);
-  a25=(a25*a00);
-  a28=(a28+a25);
-  a28=(a28+a80);
-  a28=(a28+a48);
-  a47=(a47-a28);
-  a22=(a22*a47);
-  a03=(a03+a22);
-  a21=(a03/a21);
-  a21=tanh(a21);
-  a18=(a18*a21);
-  a24=(a24*a03);
-  a18=(a18+a24);
-  a24=(a42*a18);
-  a24=(a24/a26);
-  a24=(-a24);
-  a24=(a63<a24);
-  a24=(!a24);
-  a18=(a45*a18);
-  a18=(-a18);
-  a24=(a24?a18:0);
-  a02=(a02+a24);
+  a03=(a03+a34);
+  a26=(a26*a00);
+  a29=(a29+a26);
+  a29=(a29+a80);
+  a29=(a29+a48);
+  a47=(a47-a29);
+  a23=(a23*a47);
+  a03=(a03+a23);
+  a22=(a03/a22);
+  a22=tanh(a22);
+  a19=(a19*a22);
+  a25=(a25*a03);
+  a19=(a19+a25);
+  a25=(a40*a19);
+  a25=(a25/a27);
+  a25=(-a25);
+  a25=(a63<a25);
+  a25=(!a25);
+  a19=(a45*a19);
+  a19=(-a19);
+  a25=(a25?a19:0);
+  a02=(a02+a25);
   if (res[1]!=0) res[1][9]=a02;
-  a42=(a42!=a63);
-  a42=(!a42);
+  a40=(a40!=a63);
+  a40=(!a40);
   a03=casadi_fabs(a03);
-  a20=(a20<a03);
+  a21=(a21<a03);
   a70=(a70*a03);
-  a45=(a45*a70);
-  a20=(a20?a45:0);
-  a42=(a42?a20:0);
-  a82=(a82+a42);
+  a70=(a45*a70);
+  a21=(a21?a70:0);
+  a40=(a40?a21:0);
+  a82=(a82+a40);
   if (res[1]!=0) res[1][10]=a82;
-  a82=-6.0000000000000001e-03;
-  a82=(a82*a15);
-  a16=(a16+a82);
-  if (res[1]!=0) res[1][11]=a16;
+  a45=(a45*a41);
+  a17=(a17-a45);
+  if (res[1]!=0) res[1][11]=a17;
   return 0;
 }
 
@@ -592,7 +597,7 @@ void sfjm_fmu_ctrl_step_incref(void) {
 void sfjm_fmu_ctrl_step_decref(void) {
 }
 
-casadi_int sfjm_fmu_ctrl_step_n_in(void) { return 5;}
+casadi_int sfjm_fmu_ctrl_step_n_in(void) { return 6;}
 
 casadi_int sfjm_fmu_ctrl_step_n_out(void) { return 2;}
 
@@ -609,6 +614,7 @@ const char* sfjm_fmu_ctrl_step_name_in(casadi_int i) {
     case 2: return "y";
     case 3: return "r";
     case 4: return "g";
+    case 5: return "q";
     default: return 0;
   }
 }
@@ -628,6 +634,7 @@ const casadi_int* sfjm_fmu_ctrl_step_sparsity_in(casadi_int i) {
     case 2: return casadi_s2;
     case 3: return casadi_s3;
     case 4: return casadi_s4;
+    case 5: return casadi_s5;
     default: return 0;
   }
 }
@@ -641,7 +648,7 @@ const casadi_int* sfjm_fmu_ctrl_step_sparsity_out(casadi_int i) {
 }
 
 int sfjm_fmu_ctrl_step_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 5;
+  if (sz_arg) *sz_arg = 6;
   if (sz_res) *sz_res = 2;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
@@ -649,16 +656,16 @@ int sfjm_fmu_ctrl_step_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *
 }
 
 int sfjm_fmu_ctrl_step_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 5*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 2*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
   return 0;
 }
 
-/* sfjm_ctrl_init:(y0[4],r0[8])->(z0[12]) */
+/* sfjm_fmu_ctrl_init:(y0[4],r0[8],q[36])->(z0[12]) */
 static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real a0, a1, a2, a3, a4, a5;
+  casadi_real a0, a1, a2, a3, a4, a5, a6, a7;
   a0=arg[0]? arg[0][0] : 0;
   if (res[0]!=0) res[0][0]=a0;
   a1=arg[0]? arg[0][1] : 0;
@@ -675,94 +682,105 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][8]=a4;
   if (res[0]!=0) res[0][9]=a4;
   if (res[0]!=0) res[0][10]=a4;
-  a4=5.2200000000000003e+01;
-  a5=arg[1]? arg[1][0] : 0;
-  a0=(a0-a5);
-  a4=(a4*a0);
-  a0=3.7799999999999997e+01;
+  a5=arg[2]? arg[2][3] : 0;
+  a4=(a4<a5);
+  a5=arg[2]? arg[2][0] : 0;
+  a6=arg[1]? arg[1][0] : 0;
+  a0=(a0-a6);
+  a0=(a5*a0);
+  a6=arg[2]? arg[2][2] : 0;
+  a7=1.9500000000000000e+01;
+  a5=(a7*a5);
+  a6=(a6-a5);
+  a6=(a6/a7);
   a5=arg[1]? arg[1][1] : 0;
   a1=(a1-a5);
-  a0=(a0*a1);
-  a4=(a4+a0);
-  a0=arg[1]? arg[1][2] : 0;
-  a2=(a2-a0);
-  a4=(a4+a2);
-  a2=1.7615384615384617e+01;
-  a0=arg[1]? arg[1][3] : 0;
-  a3=(a3-a0);
+  a6=(a6*a1);
+  a0=(a0+a6);
+  a6=arg[1]? arg[1][2] : 0;
+  a2=(a2-a6);
+  a0=(a0+a2);
+  a2=arg[2]? arg[2][1] : 0;
+  a2=(a2-a7);
+  a2=(a2/a7);
+  a7=arg[1]? arg[1][3] : 0;
+  a3=(a3-a7);
   a2=(a2*a3);
-  a4=(a4+a2);
+  a0=(a0+a2);
+  a4=(a4?a0:0);
   if (res[0]!=0) res[0][11]=a4;
   return 0;
 }
 
-int sfjm_ctrl_init(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+int sfjm_fmu_ctrl_init(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f1(arg, res, iw, w, mem);
 }
 
-int sfjm_ctrl_init_checkout(void) {
+int sfjm_fmu_ctrl_init_checkout(void) {
   return 0;
 }
 
-void sfjm_ctrl_init_release(int mem) {
+void sfjm_fmu_ctrl_init_release(int mem) {
 }
 
-void sfjm_ctrl_init_incref(void) {
+void sfjm_fmu_ctrl_init_incref(void) {
 }
 
-void sfjm_ctrl_init_decref(void) {
+void sfjm_fmu_ctrl_init_decref(void) {
 }
 
-casadi_int sfjm_ctrl_init_n_in(void) { return 2;}
+casadi_int sfjm_fmu_ctrl_init_n_in(void) { return 3;}
 
-casadi_int sfjm_ctrl_init_n_out(void) { return 1;}
+casadi_int sfjm_fmu_ctrl_init_n_out(void) { return 1;}
 
-casadi_real sfjm_ctrl_init_default_in(casadi_int i) {
+casadi_real sfjm_fmu_ctrl_init_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-const char* sfjm_ctrl_init_name_in(casadi_int i) {
+const char* sfjm_fmu_ctrl_init_name_in(casadi_int i) {
   switch (i) {
     case 0: return "y0";
     case 1: return "r0";
+    case 2: return "q";
     default: return 0;
   }
 }
 
-const char* sfjm_ctrl_init_name_out(casadi_int i) {
+const char* sfjm_fmu_ctrl_init_name_out(casadi_int i) {
   switch (i) {
     case 0: return "z0";
     default: return 0;
   }
 }
 
-const casadi_int* sfjm_ctrl_init_sparsity_in(casadi_int i) {
+const casadi_int* sfjm_fmu_ctrl_init_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s2;
     case 1: return casadi_s3;
+    case 2: return casadi_s5;
     default: return 0;
   }
 }
 
-const casadi_int* sfjm_ctrl_init_sparsity_out(casadi_int i) {
+const casadi_int* sfjm_fmu_ctrl_init_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s1;
     default: return 0;
   }
 }
 
-int sfjm_ctrl_init_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 2;
+int sfjm_fmu_ctrl_init_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
   return 0;
 }
 
-int sfjm_ctrl_init_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+int sfjm_fmu_ctrl_init_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
