@@ -301,17 +301,19 @@ def _held_out_table(rows: list[dict[str, Any]]) -> list[str]:
         "|---|---|" + "---|" * len(schemes),
     ]
     for pname, omega in keys:
-        vals = []
-        for s in schemes:
-            r = cell.get((pname, omega, s))
-            if r is None:
-                vals.append("–")
-            elif r["status"] != "ok":
-                vals.append(r["status"])
-            else:
-                vals.append(f"{r['theta_m_rms']:.3g} / {r['theta_l_rms']:.3g}")
+        vals = [_rms_cell(cell.get((pname, omega, s))) for s in schemes]
         lines.append(f"| {pname} | {omega / math.pi:.1f}π | " + " | ".join(vals) + " |")
     return lines
+
+
+def _rms_cell(r: dict[str, Any] | None) -> str:
+    """``θ_m / θ_l`` RMS of a run row (its ``metrics``, or the row itself), its status if not ok, – if absent."""
+    if r is None:
+        return "–"
+    if r["status"] != "ok":
+        return str(r["status"])
+    m = r.get("metrics", r)
+    return f"{m['theta_m_rms']:.3g} / {m['theta_l_rms']:.3g}"
 
 
 def _table(rows: dict[str, Any], schemes: tuple[str, ...]) -> list[str]:
@@ -321,15 +323,7 @@ def _table(rows: dict[str, Any], schemes: tuple[str, ...]) -> list[str]:
     ]
     for pname in PRESET_ORDER:
         for scen in SCENARIOS:
-            cells = []
-            for s in schemes:
-                r = rows.get(f"{scen}/{s}/{pname}")
-                if r is None:
-                    cells.append("–")
-                elif r["status"] != "ok":
-                    cells.append(r["status"])
-                else:
-                    cells.append(f"{r['metrics']['theta_m_rms']:.3g} / {r['metrics']['theta_l_rms']:.3g}")
+            cells = [_rms_cell(rows.get(f"{scen}/{s}/{pname}")) for s in schemes]
             lines.append(f"| {scen} | {pname} | " + " | ".join(cells) + " |")
     return lines
 
