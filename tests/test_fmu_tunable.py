@@ -26,7 +26,7 @@ from sfjm_codegen.fmu.build import build_all  # noqa: E402
 from sfjm_codegen.fmu.emit import build_fmu, emit_fmu  # noqa: E402
 from sfjm_codegen.fmu.models import all_specs  # noqa: E402
 from sfjm_codegen.fmu.switches import switch_table  # noqa: E402
-from sfjm_sym.core.layout import W, X, Y  # noqa: E402
+from sfjm_sym.core.layout import R, W, X, Y, Z  # noqa: E402
 from sfjm_sym.embedded.registry import embedded_set  # noqa: E402
 from sfjm_sym.embedded.sil_reference import sampled_closed_loop  # noqa: E402
 from sfjm_sym.model.plant import STATE_NAMES, default_model  # noqa: E402
@@ -196,6 +196,120 @@ def test_u_max_is_a_parameter(built, es):
             fmu.exitInitializationMode()
         assert msg in log.errors()[-1], log.errors()
         fmu.freeInstance()
+
+
+@pytest.fixture(scope="module")
+def redesigned(es):
+    """The registry with another sliding surface (zero dynamics s^3 + 40 s^2 + 250 s + 1000, offset rate 4) and
+    another observer (decay 0.5: a new LMI design of L), and the FMU parameter values that describe it."""
+    from sfjm_codegen.fmu.models import observer_gain_names
+
+    cfg = dataclasses.replace(es.tuning.controller, zero_dynamics=(40.0, 250.0, 1000.0), surface_offset_rate=4.0)
+    es2 = embedded_set(es.params, tuning=dataclasses.replace(es.tuning, controller=cfg, observer_decay=0.5))
+    values = {"zero_dynamics_a2": 40.0, "zero_dynamics_a1": 250.0, "zero_dynamics_a0": 1000.0}
+    values["surface_offset_rate"] = 4.0
+    values.update(zip(observer_gain_names(), np.asarray(es2.scheme.L, dtype=float).ravel(), strict=True))
+    assert np.max(np.abs(es2.scheme.L - es.scheme.L)) > 1.0  # a different observer
+    return es2, values
+
+
+def test_surface_and_observer_gain_set_equal_rebuild_and_sampled_closed_loop(built, es, redesigned, tmp_path):
+    """The sliding surface (a2, a1, a0, c) and the 32 entries of L set in the closed-loop FMU (FMI 2 and 3) give
+    sampled_closed_loop of the registry designed with them (5 s) and the FMU rebuilt for them (<= 1e-12); the
+    controller FMU (FMI 3) fed that run's y and r gives its u and z; only the surface set: also its run."""
+    es2, values = redesigned
+    ref = sampled_closed_loop(es2.scenario, es2.params, es2.scheme, es2.dt, 5.0, ideal_sensor=True)
+    n = len(ref.t)
+    diffs = {}
+    for name in ("sfjm_closed_loop", "sfjm_closed_loop_fmi3"):
+        r = _closed_loop(built[name], 5.0, es.dt, values)
+        x = np.stack([r[s] for s in STATE_NAMES], 1)[:n]
+        diffs[name] = max(np.max(np.abs(x - ref.x)), np.max(np.abs(r["u"][:n] - ref.u)))
+    rebuilt = _rebuild(es2, {"sfjm_closed_loop"}, tmp_path)["sfjm_closed_loop"]
+    a, b = _closed_loop(rebuilt, 5.0, es.dt), _closed_loop(built["sfjm_closed_loop"], 5.0, es.dt, values)
+    diffs["rebuilt"] = max(np.max(np.abs(a[s] - b[s])) for s in [*STATE_NAMES, "u"])
+    # the controller FMU alone, fed the reference run's measurements and references at the samples
+    ctrl = Cs(built["sfjm_controller_fmi3"], values)
+    rk = np.array(es.functions["sfjm_sil_ref"].map(n)(ref.t))
+    ctrl.set({**dict(zip(Y.fmu_names, ref.y[0], strict=True)), **dict(zip(R.fmu_names, rk[:, 0], strict=True))})
+    ctrl.start()
+    u, z = np.zeros(n), np.zeros((n, es.nz))
+    for k in range(n):
+        ctrl.set({**dict(zip(Y.fmu_names, ref.y[k], strict=True)), **dict(zip(R.fmu_names, rk[:, k], strict=True))})
+        u[k], z[k] = ctrl.get(["u"])[0], ctrl.get(Z.fmu_names)
+        ctrl.step(k * es.dt, es.dt)
+    ctrl.close()
+    diffs["controller u, z"] = max(np.max(np.abs(u - ref.u)), np.max(np.abs(z - ref.z)))
+    # only the surface (L stays the default design's)
+    es3 = embedded_set(es.params, tuning=dataclasses.replace(es.tuning, controller=es2.tuning.controller))
+    ref3 = sampled_closed_loop(es3.scenario, es3.params, es3.scheme, es3.dt, 5.0, ideal_sensor=True)
+    surface = {k: v for k, v in values.items() if not k.startswith("L_")}
+    r3 = _closed_loop(built["sfjm_closed_loop_fmi3"], 5.0, es.dt, surface)
+    diffs["surface only"] = max(
+        np.max(np.abs(np.stack([r3[s] for s in STATE_NAMES], 1)[:n] - ref3.x)), np.max(np.abs(r3["u"][:n] - ref3.u))
+    )
+    default = _closed_loop(built["sfjm_closed_loop"], 5.0, es.dt)
+    change = {"L": np.max(np.abs(ref3.u - ref.u)), "surface": np.max(np.abs(default["u"][:n] - ref3.u))}
+    print("surface and L set vs sampled_closed_loop / rebuilt / controller:", {k: f"{v:.3e}" for k, v in diffs.items()})
+    print("change of u by the new surface / L:", {k: f"{v:.3g}" for k, v in change.items()})
+    assert max(diffs.values()) <= 1e-12
+    assert min(change.values()) > 1e-3  # both changes matter
+
+
+@pytest.mark.parametrize(
+    ("name", "values", "msg"),
+    [
+        (
+            "sfjm_controller",
+            {"zero_dynamics_a0": 100.0},
+            "zero_dynamics_a0 = 100 must be > zero_dynamics_a2 c_g = 173.8",
+        ),
+        (
+            "sfjm_controller",
+            {"zero_dynamics_a1": 10.0},
+            "zero_dynamics_a1 zero_dynamics_a2 = 522 must be > zero_dynamics_a0",
+        ),
+        ("sfjm_controller", {"zero_dynamics_a2": -1.0}, "zero_dynamics_a2 = -1 must be > 0"),
+        ("sfjm_closed_loop", {"surface_offset_rate": -0.5}, "surface_offset_rate = -0.5 must be >= 0"),
+    ],
+)
+def test_bad_surface_is_refused_with_its_value(built, name, values, msg):
+    """A surface whose zero dynamics are not Hurwitz for every cos(theta_l) (Routh-Hurwitz: a0 > a2 c_g, a1 a2 > a0,
+    all > 0) or a negative offset rate is refused at initialisation, the message naming the value."""
+    from fmpy.fmi1 import FMICallException
+    from helpers import Log, load_cs
+
+    log = Log()
+    fmu, vr = load_cs(built[name], log)
+    fmu.setReal([vr[n] for n in values], list(values.values()))
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    with pytest.raises(FMICallException):
+        fmu.exitInitializationMode()
+    assert msg in log.errors()[-1], log.errors()
+    fmu.freeInstance()
+
+
+def test_bad_surface_set_mid_run_stops_the_step(built):
+    """Tunable: a non-finite L entry is refused when set (the instance goes on); set after a step, an unstable surface
+    makes the next doStep fail with its value in the log (FMI 2 closed loop)."""
+    from fmpy.fmi1 import FMICallException
+    from helpers import Log, load_cs
+
+    log = Log()
+    fmu, vr = load_cs(built["sfjm_closed_loop"], log)
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    fmu.doStep(0.0, 1e-3)
+    with pytest.raises(FMICallException):
+        fmu.setReal([vr["L_3_2"]], [float("nan")])
+    assert "L_3_2" in log.errors()[-1] and "not finite" in log.errors()[-1], log.errors()
+    fmu.setReal([vr["zero_dynamics_a0"]], [50.0])
+    with pytest.raises(FMICallException):
+        fmu.doStep(1e-3, 1e-3)
+    assert "zero_dynamics_a0 = 50 must be > zero_dynamics_a2 c_g" in log.errors()[-1], log.errors()
+    fmu.freeInstance()
 
 
 def test_amplitudes_and_fault_inputs_of_the_closed_loop(built, es):
