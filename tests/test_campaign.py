@@ -312,3 +312,16 @@ def test_campaign_examples_run(module: str) -> None:
 
     res = doctest.testmod(importlib.import_module(f"sfjm_sym.campaign.{module}"))
     assert res.attempted > 0 and res.failed == 0
+
+
+@pytest.mark.parametrize("module", ["distributed", "pyarrow"])
+def test_missing_campaign_extra_is_named(module: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    import sys
+
+    from sfjm_sym.api import campaign
+    from sfjm_sym.core.extras import MissingExtraError
+
+    monkeypatch.setitem(sys.modules, module, None)  # import raises ModuleNotFoundError(name=module)
+    monkeypatch.setitem(sys.modules, f"{module}.parquet", None)
+    with pytest.raises(MissingExtraError, match=r"pip install 'sfjm-sym\[campaign\]'"):
+        campaign(small_spec(runs=8, schemes=["lqr"]), out=tmp_path / "o", workers=1, progress=False)

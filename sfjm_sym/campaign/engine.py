@@ -318,6 +318,9 @@ def run_campaign(
         raise CampaignError(f"--workers {workers!r}: expected an integer >= 1")
     if batch_size is not None and (isinstance(batch_size, bool) or not isinstance(batch_size, int) or batch_size < 1):
         raise CampaignSpecError(f"--batch-size {batch_size!r}: expected an integer >= 1")
+    import distributed  # noqa: F401 - both extras before any cluster starts (a missing one: MissingExtraError)
+    import pyarrow.parquet  # noqa: F401
+
     out = Path(out)
     if not resume and out.exists() and (not out.is_dir() or any(out.iterdir())):
         raise CampaignError(f"--out {out}: the folder is not empty; use --resume to continue it, or another folder")
