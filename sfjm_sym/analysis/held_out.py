@@ -73,7 +73,7 @@ HELD_OUT_SCHEMES = ("implementable", "lqr", "smc", "observer-lqr", "lqg", "adrc"
 
 def held_out_runs(
     presets: Sequence[str] = ("printed", "classic"),
-    schemes: Sequence[str] = ("implementable", "lqr", "smc"),
+    schemes: Sequence[str] = HELD_OUT_SCHEMES,
     frequencies: Sequence[float] = HELD_OUT_FREQUENCIES,
     *,
     compiled: bool = True,
@@ -81,7 +81,7 @@ def held_out_runs(
 ) -> list[dict[str, Any]]:
     """RMS θ_m, θ_l of each scheme on :func:`case1_at` each frequency, for each preset (one row per run).
 
-    ``sfjm reproduce`` passes :data:`HELD_OUT_SCHEMES` (every baseline); the default is the paper's two baselines.
+    The default, :data:`HELD_OUT_SCHEMES`, is the implementable scheme and every baseline (as in ``sfjm reproduce``).
 
     A run that diverges (:class:`~sfjm_sym.simulation.simulate.SimulationError`) is a result, not an abort: its row has
     ``status = "diverged"``, the error, and NaN RMS; a run that leaves the workspace has ``status = "lost"`` and
