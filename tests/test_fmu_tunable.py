@@ -152,22 +152,34 @@ def _closed_loop(path: Path, t_end: float, dt: float, start=None) -> dict[str, n
     return simulate_fmu(str(path), stop_time=t_end, output_interval=dt, start_values=start or {}, output=names)
 
 
+def _loop_diff(r, ref) -> float:
+    """max |dx|, |du| of a closed-loop FMU result ``r`` against a sampled_closed_loop run ``ref`` (its samples)."""
+    n = len(ref.t)
+    x = np.stack([r[s] for s in STATE_NAMES], 1)[:n]
+    return float(max(np.max(np.abs(x - ref.x)), np.max(np.abs(r["u"][:n] - ref.u))))
+
+
+def _set_vs_registry(built, es2, values: dict[str, float], out: Path, t_end: float = 5.0):
+    """``values`` set in the default closed-loop FMUs (FMI 2 and 3) against sampled_closed_loop of the registry
+    ``es2`` and against the closed-loop FMU rebuilt from ``es2``: ``(reference run, {what: max difference})``."""
+    ref = sampled_closed_loop(es2.scenario, es2.params, es2.scheme, es2.dt, t_end, ideal_sensor=True)
+    diffs = {n: _loop_diff(_closed_loop(built[n], t_end, es2.dt, values), ref) for n in CLOSED_LOOPS}
+    rebuilt = _rebuild(es2, {"sfjm_closed_loop"}, out)["sfjm_closed_loop"]
+    a, b = _closed_loop(rebuilt, t_end, es2.dt), _closed_loop(built["sfjm_closed_loop"], t_end, es2.dt, values)
+    diffs["rebuilt"] = max(np.max(np.abs(a[s] - b[s])) for s in [*STATE_NAMES, "u"])
+    return ref, diffs
+
+
+CLOSED_LOOPS = ("sfjm_closed_loop", "sfjm_closed_loop_fmi3")
+
+
 def test_controller_gains_set_equal_rebuild_and_sampled_closed_loop(built, es, tmp_path):
     """eta and beta1 of the closed-loop FMU (FMI 2 and 3) and of the controller FMU (via the Python master) set as
     parameters give the run of the registry with that tuning: sampled_closed_loop (5 s) and the rebuilt FMU."""
     cfg = dataclasses.replace(es.tuning.controller, eta=2.5, beta1=0.6)
     es2 = embedded_set(es.params, tuning=dataclasses.replace(es.tuning, controller=cfg))
-    ref = sampled_closed_loop(es2.scenario, es2.params, es2.scheme, es2.dt, 5.0, ideal_sensor=True)
+    ref, diffs = _set_vs_registry(built, es2, {"eta": 2.5, "beta1": 0.6}, tmp_path)
     n = len(ref.t)
-    new = {"eta": 2.5, "beta1": 0.6}
-    diffs = {}
-    for name in ("sfjm_closed_loop", "sfjm_closed_loop_fmi3"):
-        r = _closed_loop(built[name], 5.0, es.dt, new)
-        x = np.stack([r[s] for s in STATE_NAMES], 1)[:n]
-        diffs[name] = max(np.max(np.abs(x - ref.x)), np.max(np.abs(r["u"][:n] - ref.u)))
-    rebuilt = _rebuild(es2, {"sfjm_closed_loop"}, tmp_path)["sfjm_closed_loop"]
-    a, b = _closed_loop(rebuilt, 5.0, es.dt), _closed_loop(built["sfjm_closed_loop"], 5.0, es.dt, new)
-    diffs["rebuilt"] = max(np.max(np.abs(a[s] - b[s])) for s in [*STATE_NAMES, "u"])
     default = _closed_loop(built["sfjm_closed_loop"], 5.0, es.dt)
     print("gains set vs sampled_closed_loop / rebuilt:", {k: f"{v:.3e}" for k, v in diffs.items()})
     assert max(diffs.values()) <= 1e-12
@@ -218,16 +230,8 @@ def test_surface_and_observer_gain_set_equal_rebuild_and_sampled_closed_loop(bui
     sampled_closed_loop of the registry designed with them (5 s) and the FMU rebuilt for them (<= 1e-12); the
     controller FMU (FMI 3) fed that run's y and r gives its u and z; only the surface set: also its run."""
     es2, values = redesigned
-    ref = sampled_closed_loop(es2.scenario, es2.params, es2.scheme, es2.dt, 5.0, ideal_sensor=True)
+    ref, diffs = _set_vs_registry(built, es2, values, tmp_path)
     n = len(ref.t)
-    diffs = {}
-    for name in ("sfjm_closed_loop", "sfjm_closed_loop_fmi3"):
-        r = _closed_loop(built[name], 5.0, es.dt, values)
-        x = np.stack([r[s] for s in STATE_NAMES], 1)[:n]
-        diffs[name] = max(np.max(np.abs(x - ref.x)), np.max(np.abs(r["u"][:n] - ref.u)))
-    rebuilt = _rebuild(es2, {"sfjm_closed_loop"}, tmp_path)["sfjm_closed_loop"]
-    a, b = _closed_loop(rebuilt, 5.0, es.dt), _closed_loop(built["sfjm_closed_loop"], 5.0, es.dt, values)
-    diffs["rebuilt"] = max(np.max(np.abs(a[s] - b[s])) for s in [*STATE_NAMES, "u"])
     # the controller FMU alone, fed the reference run's measurements and references at the samples
     ctrl = Cs(built["sfjm_controller_fmi3"], values)
     rk = np.array(es.functions["sfjm_sil_ref"].map(n)(ref.t))
@@ -245,9 +249,7 @@ def test_surface_and_observer_gain_set_equal_rebuild_and_sampled_closed_loop(bui
     ref3 = sampled_closed_loop(es3.scenario, es3.params, es3.scheme, es3.dt, 5.0, ideal_sensor=True)
     surface = {k: v for k, v in values.items() if not k.startswith("L_")}
     r3 = _closed_loop(built["sfjm_closed_loop_fmi3"], 5.0, es.dt, surface)
-    diffs["surface only"] = max(
-        np.max(np.abs(np.stack([r3[s] for s in STATE_NAMES], 1)[:n] - ref3.x)), np.max(np.abs(r3["u"][:n] - ref3.u))
-    )
+    diffs["surface only"] = _loop_diff(r3, ref3)
     default = _closed_loop(built["sfjm_closed_loop"], 5.0, es.dt)
     change = {"L": np.max(np.abs(ref3.u - ref.u)), "surface": np.max(np.abs(default["u"][:n] - ref3.u))}
     print("surface and L set vs sampled_closed_loop / rebuilt / controller:", {k: f"{v:.3e}" for k, v in diffs.items()})
