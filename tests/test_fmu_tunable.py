@@ -210,6 +210,24 @@ def test_u_max_is_a_parameter(built, es):
         fmu.freeInstance()
 
 
+def _feed_controller(path: Path, dt: float, y, r, start=None, at=None) -> tuple[np.ndarray, np.ndarray]:
+    """A controller CS FMU fed the samples ``y[k]``, ``r[k]`` (``at[k]``: parameter values set before sample k):
+    u_k and z_k at every sample."""
+    ctrl = Cs(path, start)
+    n = len(y)
+    u, z = np.zeros(n), np.zeros((n, len(Z)))
+    for k in range(n):
+        if at and k in at:
+            ctrl.set(at[k])
+        ctrl.set({**dict(zip(Y.fmu_names, y[k], strict=True)), **dict(zip(R.fmu_names, r[k], strict=True))})
+        if k == 0:
+            ctrl.start()
+        u[k], z[k] = ctrl.get(["u"])[0], ctrl.get(Z.fmu_names)
+        ctrl.step(k * dt, dt)
+    ctrl.close()
+    return u, z
+
+
 @pytest.fixture(scope="module")
 def redesigned(es):
     """The registry with another sliding surface (zero dynamics s^3 + 40 s^2 + 250 s + 1000, offset rate 4) and
@@ -228,22 +246,27 @@ def redesigned(es):
 def test_surface_and_observer_gain_set_equal_rebuild_and_sampled_closed_loop(built, es, redesigned, tmp_path):
     """The sliding surface (a2, a1, a0, c) and the 32 entries of L set in the closed-loop FMU (FMI 2 and 3) give
     sampled_closed_loop of the registry designed with them (5 s) and the FMU rebuilt for them (<= 1e-12); the
-    controller FMU (FMI 3) fed that run's y and r gives its u and z; only the surface set: also its run."""
+    controller FMU (FMI 3) fed that run's y and r gives its u and z, and set at 1 s (FMI 2) the run of Python switching
+    from the default registry's controller step to the new one there; only the surface set: also its run."""
     es2, values = redesigned
     ref, diffs = _set_vs_registry(built, es2, values, tmp_path)
     n = len(ref.t)
     # the controller FMU alone, fed the reference run's measurements and references at the samples
-    ctrl = Cs(built["sfjm_controller_fmi3"], values)
-    rk = np.array(es.functions["sfjm_sil_ref"].map(n)(ref.t))
-    ctrl.set({**dict(zip(Y.fmu_names, ref.y[0], strict=True)), **dict(zip(R.fmu_names, rk[:, 0], strict=True))})
-    ctrl.start()
-    u, z = np.zeros(n), np.zeros((n, es.nz))
-    for k in range(n):
-        ctrl.set({**dict(zip(Y.fmu_names, ref.y[k], strict=True)), **dict(zip(R.fmu_names, rk[:, k], strict=True))})
-        u[k], z[k] = ctrl.get(["u"])[0], ctrl.get(Z.fmu_names)
-        ctrl.step(k * es.dt, es.dt)
-    ctrl.close()
+    rk = np.array(es.functions["sfjm_sil_ref"].map(n)(ref.t)).T
+    u, z = _feed_controller(built["sfjm_controller_fmi3"], es.dt, ref.y, rk, values)
     diffs["controller u, z"] = max(np.max(np.abs(u - ref.u)), np.max(np.abs(z - ref.z)))
+    # set mid-run (tunable): from sample k0 on the controller is es2's, from the same z_k0 (Python: the registries'
+    # constant-parameter sfjm_ctrl_step, switched at k0)
+    k0, m = round(1.0 / es.dt), round(2.0 / es.dt)
+    u_mid, z_mid = _feed_controller(built["sfjm_controller"], es.dt, ref.y[:m], rk[:m], at={k0: values})
+    zk = np.array(es.functions["sfjm_ctrl_init"](ref.y[0], rk[0])).ravel()
+    u_py, z_py = np.zeros(m), np.zeros((m, es.nz))
+    for k in range(m):
+        step = (es if k < k0 else es2).functions["sfjm_ctrl_step"]
+        z_py[k] = zk
+        uk, zn = step(k * es.dt, zk, ref.y[k], rk[k])
+        u_py[k], zk = float(uk), np.array(zn).ravel()
+    diffs["controller set at 1 s"] = max(np.max(np.abs(u_mid - u_py)), np.max(np.abs(z_mid - z_py)))
     # only the surface (L stays the default design's)
     es3 = embedded_set(es.params, tuning=dataclasses.replace(es.tuning, controller=es2.tuning.controller))
     ref3 = sampled_closed_loop(es3.scenario, es3.params, es3.scheme, es3.dt, 5.0, ideal_sensor=True)
