@@ -4,8 +4,9 @@ Chen & Guo, "Sliding Mode Fault Tolerant Tracking Control for a Single-Link Flex
 Manipulator System", IEEE Access.  Every equation is a CasADi expression; the package reads as
 the pipeline: :mod:`~sfjm_sym.model` → :mod:`~sfjm_sym.structure` → :mod:`~sfjm_sym.observers` /
 :mod:`~sfjm_sym.control` → :mod:`~sfjm_sym.synthesis` → :mod:`~sfjm_sym.scenarios` →
-:mod:`~sfjm_sym.simulation` → :mod:`~sfjm_sym.report` (with :mod:`~sfjm_sym.embedded`, the sampled
-forms the C and FMU emitter ``sfjm_codegen`` wraps).
+:mod:`~sfjm_sym.simulation` → :mod:`~sfjm_sym.campaign` (robustness over many runs) →
+:mod:`~sfjm_sym.report` (with :mod:`~sfjm_sym.embedded`, the sampled forms the C and FMU emitter
+``sfjm_codegen`` wraps).
 
 >>> import sfjm_sym as sj
 >>> p = sj.preset("classic")
@@ -19,6 +20,7 @@ from sfjm_sym.api import (
     Gains,
     SimulationResult,
     build_fmus,
+    campaign,
     check_codegen,
     codegen,
     design,
@@ -50,6 +52,7 @@ __all__ = [
     "Tuning",
     "__version__",
     "build_fmus",
+    "campaign",
     "check_codegen",
     "codegen",
     "design",

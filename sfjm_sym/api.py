@@ -17,7 +17,7 @@ value and what would be valid; a missing optional package raises
 from __future__ import annotations
 
 import json
-from collections.abc import Iterator, Mapping
+from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -608,9 +608,13 @@ def check_codegen(
 
 @names_extra
 def build_fmus(
-    params: ParamsLike | None = None, out: str | Path | None = None, *, tuning: TuningLike = None
+    params: ParamsLike | None = None,
+    out: str | Path | None = None,
+    *,
+    tuning: TuningLike = None,
+    platforms: Sequence[str] | None = None,
 ) -> list[Path]:
-    """Build the FMUs: plant (CS and ME), controller, closed loop.
+    """Build the FMUs (plant, controller, closed loop, reference; FMI 2.0 and 3.0) and the SSP package.
 
     Parameters
     ----------
@@ -619,25 +623,29 @@ def build_fmus(
     out : str or Path
         Folder for the sources and the ``.fmu`` archives (in a source checkout, None: the default
         build into ``generated/fmu`` and ``build/fmu``).
+    platforms : sequence of str or None
+        FMI 3 platform tuples to cross-compile for (``x86_64-linux``, ``x86_64-windows``,
+        ``x86_64-darwin``, ``aarch64-darwin``, ``aarch64-linux``; docs/fmu-platforms.md); None: all of
+        them; empty: only the host compiler's binary.
 
     Returns
     -------
     list of Path
-        The ``.fmu`` archives.
+        The ``.fmu`` archives (``sfjm_closed_loop.ssp`` is written next to them).
 
     Raises
     ------
     MissingExtraError
-        Without the ``fmu`` extra (fmpy).
+        Without the ``fmu`` extra (fmpy, ziglang).
 
     Examples
     --------
     >>> import tempfile, sfjm_sym as sj
     >>> with tempfile.TemporaryDirectory() as d:
-    ...     names = {f.name for f in sj.build_fmus("classic", out=d)}
-    >>> {"sfjm_closed_loop.fmu", "sfjm_controller.fmu"} <= names
+    ...     names = {f.name for f in sj.build_fmus("classic", out=d, platforms=["x86_64-linux"])}
+    >>> {"sfjm_closed_loop.fmu", "sfjm_controller.fmu", "sfjm_plant_me_fmi2.fmu"} <= names
     True
     """
     from sfjm_codegen.fmu.build import build_fmus as run
 
-    return [b.archive for b in run(out, _registry(params, tuning), "build_fmus")]
+    return [b.archive for b in run(out, _registry(params, tuning), "build_fmus", platforms)]

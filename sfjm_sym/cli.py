@@ -432,6 +432,24 @@ def cmd_codegen(ns: argparse.Namespace) -> int:
     return 0
 
 
+def _platforms(value: str) -> tuple[str, ...] | None:
+    """``--platforms``: ``all`` (None), ``host`` (the host compiler only) or a comma-separated list."""
+    from sfjm_codegen.fmu.platforms import ALL_PLATFORMS
+
+    if value == "all":
+        return None
+    if value == "host":
+        return ()
+    names = tuple(v.strip() for v in value.split(","))
+    bad = [v for v in names if v not in ALL_PLATFORMS]
+    if bad or not names:
+        raise SfjmError(
+            f"--platforms {value!r}: unknown platform {bad[0] if bad else ''!r}; valid: all, host or a comma-separated "
+            f"list of {', '.join(ALL_PLATFORMS)}"
+        )
+    return names
+
+
 def cmd_fmu(ns: argparse.Namespace) -> int:
     """``sfjm fmu``: build the FMUs; 1 if the C build fails (compiler output on stderr)."""
     from sfjm_codegen.build import registry_for
@@ -441,7 +459,7 @@ def cmd_fmu(ns: argparse.Namespace) -> int:
     es = registry_for(ns.params, ns.tuning)
     t0 = time.perf_counter()
     try:
-        built = build_fmus(ns.out, es)
+        built = build_fmus(ns.out, es, platforms=_platforms(ns.platforms))
     except BuildError as e:
         print(f"sfjm fmu: C build failed:\n{e}", file=sys.stderr)
         return 1
@@ -542,8 +560,15 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--tuning", default=None, help=f"{_TUNING_HELP}; {build_help}")
     p.set_defaults(func=cmd_codegen)
 
-    p = command("fmu", "build the FMUs (plant, controller, closed loop)")
+    p = command("fmu", "build the FMUs (plant, controller, closed loop, reference) and the SSP package")
     p.add_argument("--out", default=None, help="output folder (default in a source checkout: generated/fmu, build/fmu)")
+    p.add_argument(
+        "--platforms",
+        default="all",
+        help="binaries to build: all (default: linux64 with glibc 2.17, win64, darwin64, aarch64 darwin and linux, "
+        "cross-compiled with zig), host (the host C compiler only) or a comma-separated list of FMI 3 platform "
+        "tuples (x86_64-linux, x86_64-windows, x86_64-darwin, aarch64-darwin, aarch64-linux)",
+    )
     p.add_argument("--params", default=None, help=f"{_PARAMS_HELP}; {build_help}")
     p.add_argument("--tuning", default=None, help=f"{_TUNING_HELP}; {build_help}")
     p.set_defaults(func=cmd_fmu)
