@@ -255,9 +255,9 @@ class Kernel:
         self._x0 = x0
         self._z0_fixed = None if hasattr(scm, "z0_from") else scm.z0(sc, params)
         if self._implementable:
-            from sfjm_sym.simulation.observer_schemes import _x_r0
+            from sfjm_sym.simulation.observer_schemes import reference_start
 
-            self._x_r0 = _x_r0(sc, params)
+            self._x_r0 = reference_start(sc, params)
 
     def _z0(self, y0: np.ndarray) -> np.ndarray:
         if self._z0_fixed is not None:

@@ -14,16 +14,12 @@ SHA-256 of its source; it is called with ``ctypes`` on contiguous numpy arrays (
 from __future__ import annotations
 
 import ctypes
-import hashlib
-import os
-import subprocess
-import tempfile
-from pathlib import Path
 
 import casadi as cs
 import numpy as np
 
 from sfjm_sym.core.errors import SfjmError
+from sfjm_sym.core.jit import compile_c, generate_c
 
 __all__ = ["NativeFold"]
 
@@ -70,12 +66,6 @@ CASADI_SYMBOL_EXPORT int sfjm_campaign_fold(int n_runs, int n_steps, int n_x, in
 """
 
 
-def _compiler() -> str:
-    from sfjm_sym.core import jit
-
-    return jit._compiler()
-
-
 class NativeFold:
     """``step`` (a CasADi SX function ``(X, noise, tab, c) -> X_next``) folded in C over runs and steps.
 
@@ -96,34 +86,8 @@ class NativeFold:
     def __init__(self, step: cs.Function) -> None:
         self.n_x, self.n_noise, self.n_tab, self.n_c = (step.nnz_in(i) for i in range(4))
         name = step.name()
-        with tempfile.TemporaryDirectory() as tmp:
-            cg = cs.CodeGenerator(f"{name}.c", {"with_header": False})
-            cg.add(step)
-            cwd = os.getcwd()
-            try:
-                os.chdir(tmp)
-                cg.generate()
-            finally:
-                os.chdir(cwd)
-            code = (Path(tmp) / f"{name}.c").read_text()
-        code += _DRIVER.replace("STEP_WORK", f"{name}_work").replace("STEP(", f"{name}(")
-        from sfjm_sym.core.jit import cache_dir
-
-        key = hashlib.sha256(code.encode()).hexdigest()[:20]
-        lib = cache_dir() / f"campaign_{name}_{key}.so"
-        if not lib.exists():
-            src = cache_dir() / f".campaign_{key}.{os.getpid()}.c"
-            src.write_text(code)
-            tmp_lib = lib.with_suffix(f".{os.getpid()}.tmp")
-            r = subprocess.run(
-                [_compiler(), "-O2", "-fPIC", "-shared", str(src), "-o", str(tmp_lib), "-lm"],
-                capture_output=True,
-                text=True,
-            )
-            src.unlink(missing_ok=True)
-            if r.returncode != 0:
-                raise SfjmError(f"compiling the campaign kernel failed: {r.stderr.strip().splitlines()[:1]}")
-            tmp_lib.replace(lib)
+        code = generate_c(step) + _DRIVER.replace("STEP_WORK", f"{name}_work").replace("STEP(", f"{name}(")
+        lib = compile_c(code, f"campaign_{name}")
         self._lib = ctypes.CDLL(str(lib))
         self._f = self._lib.sfjm_campaign_fold
         self._f.restype = ctypes.c_int

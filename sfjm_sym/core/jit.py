@@ -18,7 +18,7 @@ import casadi as cs
 
 from sfjm_sym.core.errors import SfjmError
 
-__all__ = ["cache_dir", "compile_function"]
+__all__ = ["cache_dir", "compile_c", "compile_function", "generate_c"]
 
 
 def cache_dir() -> Path:
@@ -35,8 +35,25 @@ def _compiler() -> str:
     raise SfjmError("no C compiler found (set CC, or install gcc/clang); run without compilation instead")
 
 
-def compile_function(fun: cs.Function, flags: tuple[str, ...] = ("-O2",)) -> cs.Function:
-    """Return ``fun`` as native code loaded with ``casadi.external`` (same inputs and outputs)."""
+def generate_c(fun: cs.Function) -> str:
+    """The C source of ``fun`` from CasADi's code generator (no header; the entry point is ``fun.name()``).
+
+    Parameters
+    ----------
+    fun : casadi.Function
+        The function to generate.
+
+    Returns
+    -------
+    str
+        The translation unit.
+
+    Examples
+    --------
+    >>> x = cs.SX.sym("x")
+    >>> "int sfjm_twice(" in generate_c(cs.Function("sfjm_twice", [x], [2 * x]))
+    True
+    """
     with tempfile.TemporaryDirectory() as tmp:
         src = Path(tmp) / f"{fun.name()}.c"
         cg = cs.CodeGenerator(src.name, {"with_header": False})
@@ -47,12 +64,41 @@ def compile_function(fun: cs.Function, flags: tuple[str, ...] = ("-O2",)) -> cs.
             cg.generate()
         finally:
             os.chdir(cwd)
-        code = src.read_bytes()
-    key = hashlib.sha256(code + " ".join(flags).encode()).hexdigest()[:20]
-    lib = cache_dir() / f"{fun.name()}_{key}.so"
+        return src.read_text()
+
+
+def compile_c(code: str, name: str, flags: tuple[str, ...] = ("-O2",)) -> Path:
+    """Compile the C source ``code`` to a shared library in :func:`cache_dir`, once per source and flags.
+
+    Parameters
+    ----------
+    code : str
+        A self-contained translation unit.
+    name : str
+        The library's stem (before the hash of ``code`` and ``flags``) and the name in error messages.
+    flags : tuple of str
+        Compiler flags (``-fPIC -shared`` and ``-lm`` are added).
+
+    Returns
+    -------
+    Path
+        The library (written atomically: concurrent processes may build the same one).
+
+    Raises
+    ------
+    SfjmError
+        No C compiler, or the compiler failed (its first line of output).
+
+    Examples
+    --------
+    >>> compile_c("double sfjm_one(void) { return 1.0; }", "sfjm_one").suffix
+    '.so'
+    """
+    key = hashlib.sha256(code.encode() + " ".join(flags).encode()).hexdigest()[:20]
+    lib = cache_dir() / f"{name}_{key}.so"
     if not lib.exists():
-        work = cache_dir() / f".{key}.c"
-        work.write_bytes(code)
+        work = cache_dir() / f".{key}.{os.getpid()}.c"
+        work.write_text(code)
         tmp_lib = lib.with_suffix(f".{os.getpid()}.tmp")
         r = subprocess.run(
             [_compiler(), *flags, "-fPIC", "-shared", str(work), "-o", str(tmp_lib), "-lm"],
@@ -61,6 +107,11 @@ def compile_function(fun: cs.Function, flags: tuple[str, ...] = ("-O2",)) -> cs.
         )
         work.unlink(missing_ok=True)
         if r.returncode != 0:
-            raise SfjmError(f"compiling {fun.name()} failed: {r.stderr.strip().splitlines()[:1]}")
+            raise SfjmError(f"compiling {name} failed: {r.stderr.strip().splitlines()[:1]}")
         tmp_lib.replace(lib)
-    return cs.external(fun.name(), str(lib))
+    return lib
+
+
+def compile_function(fun: cs.Function, flags: tuple[str, ...] = ("-O2",)) -> cs.Function:
+    """Return ``fun`` as native code loaded with ``casadi.external`` (same inputs and outputs)."""
+    return cs.external(fun.name(), str(compile_c(generate_c(fun), fun.name(), flags)))

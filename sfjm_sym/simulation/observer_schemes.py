@@ -37,7 +37,7 @@ from sfjm_sym.scenarios.scenario import Scenario
 from sfjm_sym.simulation.simulate import SchemeTerms
 from sfjm_sym.structure.augmented import augmented_system
 
-__all__ = ["ImplementableScheme", "PaperScheme"]
+__all__ = ["ImplementableScheme", "PaperScheme", "reference_start"]
 
 #: the implementable observer's state x̂ (the first 8 entries of Z), named as the truths it estimates
 _IMPL_ESTIMATES: tuple[str, ...] = tuple(n.removesuffix("_hat") for n in Z.names[:8])
@@ -50,8 +50,21 @@ def _y0(scenario: Scenario) -> np.ndarray:
     return np.array(m.output_function(0.0, scenario.x0, 0.0, w0, np.ones(m.np_)).full()).ravel()
 
 
-def _x_r0(scenario: Scenario, params: Params) -> np.ndarray:
-    """The reference x_r(0) of ``scenario``."""
+def reference_start(scenario: Scenario, params: Params) -> np.ndarray:
+    """The reference x_r(0) of ``scenario`` on the plant ``params`` (the observers start from y(0) − x_r(0)).
+
+    Parameters
+    ----------
+    scenario : Scenario
+        Its references.
+    params : Params
+        The plant (references by inverse dynamics depend on it).
+
+    Returns
+    -------
+    ndarray
+        x_r(0), in the order of :data:`sfjm_sym.core.layout.X`.
+    """
     return np.asarray(scenario.reference_values(np.array([0.0]), params, order=1))[0][0]
 
 
@@ -80,11 +93,11 @@ class ImplementableScheme:
 
     def z0(self, scenario: Scenario, params: Params) -> np.ndarray:
         """:meth:`initial_state` at y(0) and x_r(0) of ``scenario``."""
-        return self.initial_state(_y0(scenario), _x_r0(scenario, params))
+        return self.initial_state(_y0(scenario), reference_start(scenario, params))
 
     def z0_from(self, y0: np.ndarray, scenario: Scenario, params: Params) -> np.ndarray:
         """:meth:`initial_state` at the first *measured* sample ``y0`` (noisy, quantized) and x_r(0)."""
-        return self.initial_state(np.asarray(y0, dtype=float), _x_r0(scenario, params))
+        return self.initial_state(np.asarray(y0, dtype=float), reference_start(scenario, params))
 
     def _parts(self, t: cs.SX, z: cs.SX, y: cs.SX, refs: tuple[cs.SX, ...]):
         model = default_model()
@@ -167,7 +180,7 @@ class PaperScheme:
         z = np.array(augmented_system().th.phi.full()) @ y0
         xo = np.concatenate([[z[0], 0.0], [0.0, 0.0], z[1:], np.zeros(3)])
         lam = surface_weights(params, self.config)
-        c0 = controller_state0(lam, self.config, y0 - _x_r0(scenario, params))
+        c0 = controller_state0(lam, self.config, y0 - reference_start(scenario, params))
         return np.concatenate([xo, np.zeros(4), c0, np.zeros(3)])
 
     def terms(self, t: cs.SX, z: cs.SX, y: cs.SX, refs: tuple[cs.SX, ...], oracle: dict[str, cs.SX]) -> SchemeTerms:

@@ -126,7 +126,7 @@ def build_fmus(
     fmus = build_all(sources, archives, es)
     for f in fmus if targets else ():
         add_platform_binaries(f, targets)
-    write_ssp(archives, *(archives / f"{n}.fmu" for n in ("sfjm_plant", "sfjm_controller", "sfjm_reference")))
+    write_ssp(archives, archives / "sfjm_plant.fmu", archives / "sfjm_controller.fmu", archives / "sfjm_reference.fmu")
     built = []
     for f in fmus:
         md = read_model_description(str(f))
