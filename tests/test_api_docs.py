@@ -95,6 +95,7 @@ DOCTESTED = [
     "sfjm_sym.core.layout",
     "sfjm_sym.core.extras",
     "sfjm_sym.core.integrators",
+    "sfjm_sym.core.jit",
     "sfjm_sym.core.validation",
     "sfjm_sym.control.tuning",
     "sfjm_sym.scenarios.sensing",
