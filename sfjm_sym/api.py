@@ -36,12 +36,12 @@ __all__ = [
     "Gains",
     "SimulationResult",
     "build_fmus",
-    "campaign",
     "check_codegen",
     "codegen",
     "design",
     "diagnose",
     "resolve_tuning",
+    "run_campaign",
     "simulate",
     "verify",
 ]
@@ -395,7 +395,7 @@ def _simulate_other_plant(
 
 # ------------------------------------------------------------------------------------------ campaigns
 @names_extra
-def campaign(
+def run_campaign(
     spec: str | Path | Mapping[str, Any],
     *,
     runs: int | None = None,
@@ -456,7 +456,7 @@ def campaign(
     >>> spec = load_spec("robustness-classic").data
     >>> spec = {**spec, "schemes": ["lqr"], "base": {**spec["base"], "t_end": 0.5}}
     >>> with tempfile.TemporaryDirectory() as d:
-    ...     s = campaign(spec, runs=8, out=Path(d) / "c", workers=1, progress=False, worst=1)
+    ...     s = run_campaign(spec, runs=8, out=Path(d) / "c", workers=1, progress=False, worst=1)
     >>> s["runs"], 0.0 <= s["schemes"]["lqr"]["pass_probability"] <= 1.0
     (8, True)
     """

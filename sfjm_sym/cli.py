@@ -303,15 +303,15 @@ def _print_campaign(s: dict[str, Any]) -> None:
 
 
 def cmd_campaign(ns: argparse.Namespace) -> int:
-    """``sfjm campaign``: a robustness campaign on Dask (:func:`sfjm_sym.api.campaign`)."""
-    from sfjm_sym.api import campaign
+    """``sfjm campaign``: a robustness campaign on Dask (:func:`sfjm_sym.api.run_campaign`)."""
+    from sfjm_sym.api import run_campaign
 
     out = ns.out
     if out is None:
         from sfjm_sym.campaign.spec import load_spec
 
         out = str(Path("out") / "campaign" / _file_part(load_spec(ns.spec).name))
-    s = campaign(
+    s = run_campaign(
         ns.spec,
         runs=ns.runs,
         out=out,
