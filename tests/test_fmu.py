@@ -590,7 +590,8 @@ def test_fmus_for_another_plant_reproduce_its_sampled_closed_loop(tmp_path, caps
     from sfjm_codegen.build import registry_for
     from sfjm_codegen.options import CodegenError
 
-    assert len(build_fmus(tmp_path, registry_for("printed"))) == len(NAMES)
+    # the host binary only (platforms=()): the cross builds are tests/test_fmu_platforms.py's (~75 s here)
+    assert len(build_fmus(tmp_path, registry_for("printed"), platforms=())) == len(NAMES)
     es_p = embedded_set("printed")
     ref = sampled_closed_loop(es_p.scenario, es_p.params, es_p.scheme, es_p.dt, 2.0, ideal_sensor=True)
     fmu = tmp_path / "sfjm_closed_loop.fmu"
