@@ -24,6 +24,10 @@ Reading used (errata E9, E15, E16):
   is shifted by φ(t) = s(0) e^{−c t}, s̃ = λ·e − φ, so that s̃(0) = 0 and the slow reaching
   phase that the printed β1..β3 impose on s (poles of β2 p² + β1 p + β3: −0.56 ± 0.90j) is
   replaced by the decay e^{−c t} (a time-varying, "global" sliding surface).
+
+The functions also take CasADi symbols for the surface (``zero_dynamics`` coefficients, hence λ, and the offset
+rate c) and the gains, with the same arithmetic: the FMUs' tunable parameters (docs/fmu.md); the checks of a
+numeric design are then the FMU's.
 """
 
 from __future__ import annotations

@@ -81,8 +81,9 @@ def controller_step_expr(
 ) -> tuple[cs.SX, cs.SX, cs.SX, cs.SX, cs.SX, cs.SX]:
     """The symbols and expressions of ``sfjm_ctrl_step``: ``(t, z, y, r, u, z_next)``.
 
-    For a scheme whose configuration holds SX symbols (e.g. tunable gains of an FMU), the expressions
-    depend on those symbols as well; ``controller_step_function`` is ``Function([t, z, y, r], [u, z_next])``.
+    For a scheme whose configuration (gains, ``zero_dynamics``, ``surface_offset_rate``) or observer gain ``L`` holds
+    SX symbols (the tunable parameters of the FMUs), the expressions depend on those symbols as well;
+    ``controller_step_function`` is ``Function([t, z, y, r], [u, z_next])``.
 
     Parameters
     ----------
