@@ -193,3 +193,29 @@ def cosim(built: dict[str, Path], es: Any, t_end: float) -> tuple[np.ndarray, np
         f.terminate()
         f.freeInstance()
     return X, U
+
+
+# ------------------------------------------------------------------------------------------- campaigns
+_CAMPAIGN_WINDOW = {
+    "onset": {"dist": "uniform", "low": 0.2, "high": 1.0},
+    "duration": {"dist": "uniform", "low": 0.2, "high": 0.6},
+}
+
+
+def small_spec(**changes: object) -> dict:
+    """robustness-classic on a 1.5-s horizon with every fault kind early enough to act (and each weighted alike)."""
+    from sfjm_sym.campaign.spec import load_spec
+
+    base = load_spec("robustness-classic").data
+    faults = []
+    for f in base["faults"]:
+        g = dict(f)
+        if g["kind"] != "none":
+            g["onset"] = _CAMPAIGN_WINDOW["onset"]
+            if "duration" in g:
+                g["duration"] = _CAMPAIGN_WINDOW["duration"]
+        faults.append(g)
+    data = {**base, "faults": faults, "schemes": ["implementable", "lqr"], "runs": 40}
+    data["base"] = {**base["base"], "t_end": 1.5}
+    data.update(changes)
+    return data

@@ -10,6 +10,7 @@ from pathlib import Path
 import casadi as cs
 import numpy as np
 import pytest
+from helpers import small_spec
 
 from sfjm_sym.campaign.kernel import Kernel
 from sfjm_sym.campaign.replay import export_run, to_toml
@@ -22,26 +23,6 @@ from sfjm_sym.scenarios.sensing import Measurement, ScenarioError
 from sfjm_sym.scenarios.signals import Signal
 
 BASE = load_spec("robustness-classic").data
-WINDOW = {
-    "onset": {"dist": "uniform", "low": 0.2, "high": 1.0},
-    "duration": {"dist": "uniform", "low": 0.2, "high": 0.6},
-}
-
-
-def small_spec(**changes: object) -> dict:
-    """robustness-classic on a 1.5-s horizon with every fault kind early enough to act (and each weighted alike)."""
-    faults = []
-    for f in BASE["faults"]:
-        g = dict(f)
-        if g["kind"] != "none":
-            g["onset"] = WINDOW["onset"]
-            if "duration" in g:
-                g["duration"] = WINDOW["duration"]
-        faults.append(g)
-    data = {**BASE, "faults": faults, "schemes": ["implementable", "lqr"], "runs": 40}
-    data["base"] = {**BASE["base"], "t_end": 1.5}
-    data.update(changes)
-    return data
 
 
 # ------------------------------------------------------------------------------------------------ spec
@@ -318,10 +299,10 @@ def test_campaign_examples_run(module: str) -> None:
 def test_missing_campaign_extra_is_named(module: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     import sys
 
-    from sfjm_sym.api import campaign
+    from sfjm_sym.api import run_campaign
     from sfjm_sym.core.extras import MissingExtraError
 
     monkeypatch.setitem(sys.modules, module, None)  # import raises ModuleNotFoundError(name=module)
     monkeypatch.setitem(sys.modules, f"{module}.parquet", None)
     with pytest.raises(MissingExtraError, match=r"pip install 'sfjm-sym\[campaign\]'"):
-        campaign(small_spec(runs=8, schemes=["lqr"]), out=tmp_path / "o", workers=1, progress=False)
+        run_campaign(small_spec(runs=8, schemes=["lqr"]), out=tmp_path / "o", workers=1, progress=False)

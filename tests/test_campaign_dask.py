@@ -12,9 +12,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from test_campaign import small_spec
+from helpers import small_spec
 
-from sfjm_sym.api import campaign
+import sfjm_sym as sj
 from sfjm_sym.campaign.engine import CampaignError, read_table, run_campaign
 from sfjm_sym.campaign.spec import spec_from_dict
 
@@ -49,7 +49,7 @@ def _sorted(t):
 def reference(tmp_path_factory: pytest.TempPathFactory):
     """The campaign on the embedded cluster with 2 workers and batches of 8 (the acceptance layout)."""
     out = tmp_path_factory.mktemp("a") / "A"
-    s = campaign(_spec(), out=out, workers=2, batch_size=8, progress=False, worst=1)
+    s = sj.run_campaign(_spec(), out=out, workers=2, batch_size=8, progress=False, worst=1)
     return s, read_table(out)
 
 
@@ -64,7 +64,7 @@ def test_summary_has_a_wilson_interval_per_scheme(reference) -> None:
 
 
 def test_one_worker_and_another_batch_size_give_the_same_table(reference, tmp_path: Path) -> None:
-    campaign(_spec(), out=tmp_path / "B", workers=1, batch_size=16, progress=False, worst=1)
+    sj.run_campaign(_spec(), out=tmp_path / "B", workers=1, batch_size=16, progress=False, worst=1)
     _same(_sorted(reference[1]), _sorted(read_table(tmp_path / "B")))
 
 
