@@ -62,7 +62,7 @@ def test_fmu_value_reference_blocks_checked():
     from sfjm_codegen.fmu.models import _check_contiguous, all_specs
     from sfjm_sym.core.layout import Z
 
-    ctrl = all_specs()[1]
+    ctrl = next(s for s in all_specs() if s.identifier == "sfjm_controller")
     _check_contiguous(ctrl, [Z.fmu_names])  # as built: consecutive
     v = list(ctrl.variables)
     i, j = (next(k for k, x in enumerate(v) if x.name == n) for n in Z.fmu_names[:2])

@@ -26,6 +26,7 @@ from sfjm_sym.control.sliding_mode import (
     controller_state0,
     controller_state_derivative,
     sliding_mode_law,
+    surface_row,
     surface_weights,
 )
 from sfjm_sym.core.layout import W, X, Z
@@ -128,7 +129,7 @@ class ImplementableScheme:
         dxh = obs(t, xh, y, u, p)[0]
         if u is law.u:  # the law's own input: σ and the controller-state derivative as computed by the law
             return cs.vertcat(dxh, law.dstate)
-        lam = cs.DM(surface_weights(self.params, self.config)).T
+        lam = surface_row(surface_weights(self.params, self.config))
         # σ at the applied u (equal to law.sigma when u = law.u, e.g. when an actuator limit clips u)
         sigma = law.sigma + self.config.beta2 * (lam @ (dxh[:4] - obs(t, xh, y, law.u, p)[0][:4]))
         return cs.vertcat(dxh, controller_state_derivative(law.s, sigma, cst, self.config, law.windup))

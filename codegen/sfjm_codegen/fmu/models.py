@@ -23,15 +23,13 @@ import copy
 import dataclasses
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import Any, cast
 
 import casadi as cs
 import numpy as np
 
 from sfjm_sym.control.sliding_mode import (
     DEFAULT_OMEGA,
-    controller_state_derivative,
-    surface_row,
-    surface_weights,
     zero_dynamics_coefficients,
 )
 from sfjm_sym.core.integrators import rk4_step
@@ -414,21 +412,6 @@ def observer_gain_names(rows: int = 8, cols: int = NX) -> list[str]:
     return [f"L_{i + 1}_{j + 1}" for i in range(rows) for j in range(cols)]
 
 
-class _TunableScheme(ImplementableScheme):
-    """:class:`ImplementableScheme` whose surface weights may be SX symbols: ``_dz`` takes λ's row from
-    :func:`surface_row` (``ImplementableScheme._dz`` converts it with ``cs.DM``, which needs numbers); the same
-    arithmetic, so at the default values it is the registry's graph bit for bit (checked)."""
-
-    def _dz(self, t: cs.SX, y: cs.SX, parts: tuple, u: cs.SX) -> cs.SX:
-        obs, p, xh, cst, law = parts
-        if u is law.u:
-            return super()._dz(t, y, parts, u)
-        dxh = obs(t, xh, y, u, p)[0]
-        lam = surface_row(surface_weights(self.params, self.config))
-        sigma = law.sigma + self.config.beta2 * (lam @ (dxh[:4] - obs(t, xh, y, law.u, p)[0][:4]))
-        return cs.vertcat(dxh, controller_state_derivative(law.s, sigma, cst, self.config, law.windup))
-
-
 @dataclass(frozen=True)
 class _Tunable:
     """The registry's scheme with its tunable values as SX symbols: the :data:`GAINS` ``g`` and the design ``q``
@@ -467,8 +450,7 @@ def _symbolic_scheme(es: EmbeddedSet) -> _Tunable:
     L = cs.vertcat(
         *[cs.horzcat(*[q[n0 + i * L0.shape[1] + j] for j in range(L0.shape[1])]) for i in range(L0.shape[0])]
     )
-    fields_ = {f.name: getattr(base, f.name) for f in dataclasses.fields(base)}
-    scheme = _TunableScheme(**{**fields_, "config": cfg, "L": L})
+    scheme = dataclasses.replace(base, config=cfg, L=cast(Any, L))  # SX entries: the tunable L
     return _Tunable(scheme, g, names, defaults, q, q_names, q_defaults)
 
 
