@@ -21,7 +21,20 @@ from sfjm_sym.core.layout import P, R, Signal, SignalVector, U, W, X, Y, Z
 ROOT = Path(__file__).resolve().parents[1]
 GEN_C = ROOT / "generated" / "c"
 GEN_FMU = ROOT / "generated" / "fmu"
-FMUS = ("sfjm_plant", "sfjm_controller", "sfjm_closed_loop", "sfjm_plant_me")
+FMUS = tuple(sorted(d.name for d in GEN_FMU.iterdir() if (d / "modelDescription.xml").is_file()))
+
+#: the FMUs' non-signal variables by the documented rules of docs/fmu.md ("Parameters"), written out here:
+#: the controller gains (the scalar fields of ControllerConfig), the surface's design parameters, flags
+GAIN_NAMES = ("beta1", "beta2", "beta3", "k_a", "eta", "gamma", "rho", "eps", "u_max")
+SURFACE_NAMES = ("zero_dynamics_a2", "zero_dynamics_a1", "zero_dynamics_a0", "surface_offset_rate")
+FLAG_NAMES = ("scenario", "init_from_y", "input_status", "exact_switches")
+_W_ALT = "|".join(W.names)
+NON_SIGNAL_RULES = (
+    re.compile(rf"switch_({_W_ALT})_\d+"),  # switch times
+    re.compile(rf"({_W_ALT})_\d+_(sin|cos|exp|constant|polynomial_scale)\d*"),  # amplitudes of the segment terms
+    re.compile(rf"({_W_ALT})_in"),  # the closed loop's fault inputs
+    re.compile(r"L_\d+_\d+"),  # the observer gain, 1-based row-major
+)
 
 #: the FMU/CSV name rule of each vector (docs/fmu.md): the measured output y_<name>, the controller state z_<name>
 FMU_PREFIX = {"x": "", "y": "y_", "u": "", "w": "", "p": "", "r": "", "z": "z_"}
@@ -162,13 +175,14 @@ def test_fmu_signal_variables_have_table_units_and_descriptions(fmu):
             base = name.removesuffix("_start")
             der = re.fullmatch(r"der\((\w+)\)", name)
             assert (
-                name.startswith("switch_")
-                or name in ("scenario", "init_from_y", "u_max", "input_status")
+                name in GAIN_NAMES + SURFACE_NAMES + FLAG_NAMES
+                or any(rule.fullmatch(name) for rule in NON_SIGNAL_RULES)
                 or (name.endswith("_start") and base in Z.fmu_names)
                 or (der is not None and der.group(1) in X.names)
             ), f"{fmu}: {name} is neither a table entry nor a known parameter"
-    assert "x" in seen or fmu == "sfjm_controller"
-    if fmu == "sfjm_plant_me":
+    assert "x" in seen or fmu.startswith(("sfjm_controller", "sfjm_reference"))
+    assert "r" in seen or not fmu.startswith(("sfjm_controller", "sfjm_reference"))
+    if fmu.startswith("sfjm_plant"):
         assert "p" in seen
 
 
