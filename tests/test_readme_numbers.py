@@ -21,6 +21,8 @@ SCHEMES = {
     "observer-LQR ablation": "observer-lqr",
     "LQG": "lqg",
     "ADRC": "adrc",
+    "LQR-I": "lqr",
+    "SMC": "smc",
 }
 
 
@@ -47,6 +49,17 @@ CASE2 = _table("| scheme | θ_m [rad] | θ_l [rad] | û_s | d̂_s |")
 RIG = _table("| scheme | θ_m [rad] | θ_l [rad] | u_tv [V/s] | time at 12 V |")
 #: every baseline on case2-consistent, both presets: θ_m, θ_l RMS, max |u| and u_tv per preset ("lost" cells)
 VERDICT = _table("| scheme | classic θ_m [rad] | classic θ_l [rad] | classic max abs u [V] |")
+#: the robustness campaigns: pass probability [Wilson interval] per built-in spec, lost runs, breaking faults
+CAMPAIGN = _table("| scheme | robustness-classic | lost | breaks it (passed/runs) | robustness-printed |")
+#: README wording of a fault kind -> the per-run table's ``fault`` value
+FAULTS = {
+    "actuator loss": "actuator-loss",
+    "actuator bias": "actuator-bias",
+    "w_m dropout": "sensor-dropout:w_m",
+    "θ_l stuck": "sensor-stuck:theta_l",
+    "θ_m drift": "sensor-drift:theta_m",
+    "unmatched disturbance": "unmatched-disturbance",
+}
 
 
 @pytest.fixture(scope="module")
@@ -56,6 +69,10 @@ def runs():
         for s in set(SCHEMES.values()):
             out[scen, s] = sj.simulate(scen, "classic", s, compiled=True).metrics
     return out
+
+
+def test_tables_are_found_campaign():
+    assert len(CAMPAIGN) == 6
 
 
 def test_tables_are_found():
@@ -106,3 +123,39 @@ def test_every_baseline_table_equals_the_metrics(both_presets, row):
         else:
             assert _close(cells[0], m["theta_m_rms"]) and _close(cells[1], m["theta_l_rms"]), (row, pname, m)
         assert _close(cells[2], m["u_max"]) and _close(cells[3], m["u_tv"]), (row, pname, m["u_max"], m["u_tv"])
+
+
+@pytest.fixture(scope="module")
+def campaigns(tmp_path_factory):
+    """Both built-in campaigns at the README's 200 runs (their spec's seed), on two workers."""
+    out = tmp_path_factory.mktemp("campaigns")
+    return {
+        name: sj.run_campaign(name, runs=200, out=out / name, workers=2, progress=False, worst=1)
+        for name in ("robustness-classic", "robustness-printed")
+    }
+
+
+def _probability_cell(cell: str, s: dict) -> None:
+    """``0.83 [0.77, 0.88]``: the pass probability and its Wilson interval, each to its last printed digit."""
+    m = re.fullmatch(r"([\d.]+) \[([\d.]+), ([\d.]+)\]", cell)
+    assert m, cell
+    for printed, value in zip(m.groups(), (s["pass_probability"], *s["wilson"])):
+        assert _close(printed, value), (cell, s["pass_probability"], s["wilson"])
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("row", CAMPAIGN, ids=[r[0] for r in CAMPAIGN])
+def test_campaign_table_equals_the_summaries(campaigns, row):
+    """Pass probabilities with intervals on both presets; on classic the lost runs and every breaking fault."""
+    classic = campaigns["robustness-classic"]["schemes"][SCHEMES[row[0]]]
+    printed = campaigns["robustness-printed"]["schemes"][SCHEMES[row[0]]]
+    _probability_cell(row[1], classic)
+    _probability_cell(row[4], printed)
+    assert int(row[2]) == classic["status"]["lost"], (row, classic["status"])
+    listed = {}
+    for part in row[3].split(", "):
+        label, counts = part.rsplit(" ", 1)
+        listed[FAULTS[label]] = tuple(int(c) for c in counts.split("/"))
+    assert set(listed) == set(classic["breaking_faults"]), (row, classic["breaking_faults"])
+    for fault, (passed, n) in listed.items():
+        assert (passed, n) == (classic["by_fault"][fault]["passed"], classic["by_fault"][fault]["n"]), (row, fault)
