@@ -5,18 +5,19 @@ machine code that runs out of the instruction cache); the driver below runs the 
 sample function ``sfjm_campaign_step`` in a ``for`` loop over the steps and the runs instead, with
 two state buffers swapped each step.
 
-**Two runs at once.** On x86-64 (SSE2) the driver steps the runs in pairs: the statements of
-CasADi's generated sample (``aNN=(aXX*aYY);``, ``aNN=sin(aXX);``, ...) are rewritten one to one
-(:func:`lanes_source`) into the same statements on a pair of doubles, one run a lane, so that one
-``mulpd`` does the multiplication of both runs.  Each lane's arithmetic is the scalar IEEE
-operation (packed SSE2 add, sub, mul, div and compares round per element exactly as their scalar
-forms; no contraction into FMA), comparisons and ``if_else`` become bit masks with the values of
-C's ``(a<b)`` and ``(c?x:0)``, ``fmax``/``fmin`` are x86-64 glibc's (``maxsd``/``minsd``: the
-second operand when equal, the other operand when one is NaN) and the transcendental functions
-(``sin``, ``tanh``, ``floor``, ...) are the same libm calls, one a lane.  So the result is the
-fold's, bit for bit (``tests/test_campaign.py`` checks it against the CasADi fold).  A statement
-the rewriting does not know (another CasADi version, another operation) leaves the scalar driver
-over CasADi's function, as without SSE2.
+**Runs in vector lanes.** On x86-64 the driver steps 4 runs at once with AVX (2 with SSE2 on
+a processor without it): the statements of CasADi's generated sample (``aNN=(aXX*aYY);``,
+``aNN=sin(aXX);``, ...) are rewritten one to one (:func:`lanes_source`) into the same statements on
+vectors of doubles, one run a lane, so that one ``vmulpd`` does the multiplication of 4 runs.  Each
+lane's arithmetic is the scalar IEEE operation (packed add, sub, mul, div and compares round per
+element exactly as their scalar forms; no FMA: neither contraction nor the instruction is enabled),
+comparisons and ``if_else`` become bit masks with the values of C's ``(a<b)`` and ``(c?x:0)``,
+``fmax``/``fmin`` are x86-64 glibc's (``maxsd``/``minsd``: the second operand when equal, the other
+operand when one is NaN) and the other functions (``sin``, ``tanh``, ``floor``, ...) are the same
+libm calls, one a lane.  So the result is the fold's, bit for bit, for any lane count
+(``tests/test_campaign.py`` checks it against the CasADi fold; the example below every lane count).
+A statement the rewriting does not know (another CasADi version, another operation) leaves the
+scalar driver over CasADi's function, as on other processors.
 
 The library is built with the system C compiler (:data:`FLAGS`: ``-O2``, no floating-point
 contraction, no ``-ffast-math``) and cached under :func:`sfjm_sym.core.jit.cache_dir` by the
@@ -48,10 +49,9 @@ _SCALAR_DRIVER = r"""
 
 /* Runs n_runs trajectories of n_steps samples: x0 (n_runs x n_x), noise (n_runs x n_steps x n_noise),
    tab (n_steps x n_tab, shared), c (n_runs x n_c, constant over the steps), xn (n_runs x n_x), all
-   C-contiguous.  Returns 0, or -1 (no memory), or 1 + the run whose step failed. */
-CASADI_SYMBOL_EXPORT int sfjm_campaign_fold(int n_runs, int n_steps, int n_x, int n_noise, int n_tab, int n_c,
-                                            const double* x0, const double* noise, const double* tab,
-                                            const double* c, double* xn) {
+   C-contiguous, one run after the other.  Returns 0, or -1 (no memory), or 1 + the run whose step failed. */
+static int sfjm_fold1(int n_runs, int n_steps, int n_x, int n_noise, int n_tab, int n_c, const double* x0,
+                      const double* noise, const double* tab, const double* c, double* xn) {
   casadi_int sz_arg, sz_res, sz_iw, sz_w;
   int r, k, status = 0;
   const casadi_real** arg;
@@ -84,100 +84,159 @@ CASADI_SYMBOL_EXPORT int sfjm_campaign_fold(int n_runs, int n_steps, int n_x, in
 }
 """
 
-_PAIR_HEAD = r"""
+_LANES_HEAD = r"""
 #include <stddef.h>
-#include <emmintrin.h>
-/* The sample on two runs at once, one SSE2 lane a run (sfjm_sym.campaign.native.lanes_source). */
-typedef __m128d sfjm_v;
-#define SFJM_Z _mm_setzero_pd()
-#define SFJM_BC(x) _mm_set1_pd(x)
-#define SFJM_B(m) _mm_and_pd(m, _mm_set1_pd(1.0))                          /* mask -> 1.0 / 0.0 */
-#define SFJM_SEL(m, x, y) _mm_or_pd(_mm_and_pd(m, x), _mm_andnot_pd(m, y)) /* m ? x : y */
-#define SFJM_MAP1(f, x) _mm_set_pd(f(((double*)&(x))[1]), f(((double*)&(x))[0]))
+#include <immintrin.h>
+#define SFJM_ALIGN __attribute__((aligned(32)))
+/* The sample on 2 runs at once (SSE2, one lane a run) and on 4 (AVX where the processor has it),
+   written by sfjm_sym.campaign.native.lanes_source from CasADi's casadi_f0 above. */
+#define SFJM_MAP2(f, x) _mm_set_pd(f(((double*)&(x))[1]), f(((double*)&(x))[0]))
+#define SFJM_MAP4(f, x) \
+  _mm256_set_pd(f(((double*)&(x))[3]), f(((double*)&(x))[2]), f(((double*)&(x))[1]), f(((double*)&(x))[0]))
 """
 
-_PAIR_DRIVER = r"""
-/* As the scalar driver (same arguments, same result); the runs in pairs, an odd last run alone in
-   its pair (the other lane repeats it and is dropped). */
-CASADI_SYMBOL_EXPORT int sfjm_campaign_fold(int n_runs, int n_steps, int n_x, int n_noise, int n_tab, int n_c,
-                                            const double* x0, const double* noise, const double* tab,
-                                            const double* c, double* xn) {
-  double sa[2 * N_X], sb[2 * N_X], cc[2 * N_C], nz[2 * N_NOISE], *p, *q, *t, *o;
-  const double *n0, *n1;
-  int g, l, j, k, run[2];
-  if (n_x != N_X || n_noise != N_NOISE || n_c != N_C || n_tab != N_TAB) return -2;
-  for (g = 0; g < n_runs; g += 2) {
-    run[0] = g;
-    run[1] = g + 1 < n_runs ? g + 1 : g;
+# per width: the vector type, the intrinsics' prefix, the compares as C's < <= == != (ordered, except
+# != which is true for NaN) and the attribute of the functions
+_WIDTHS = {
+    2: (
+        "__m128d",
+        "_mm",
+        ("_mm_cmplt_pd(a, b)", "_mm_cmple_pd(a, b)", "_mm_cmpeq_pd(a, b)", "_mm_cmpneq_pd(a, b)"),
+        "",
+    ),
+    4: (
+        "__m256d",
+        "_mm256",
+        tuple(f"_mm256_cmp_pd(a, b, {p})" for p in ("_CMP_LT_OS", "_CMP_LE_OS", "_CMP_EQ_OQ", "_CMP_NEQ_UQ")),
+        '__attribute__((target("avx"))) ',
+    ),
+}
+
+_FOLD = r"""
+/* As the scalar driver (same arguments, same result): the runs W at a time, a short last group
+   filled with copies of its first run (computed and dropped). */
+static ATTR void sfjm_foldW(int n_runs, int n_steps, const double* x0, const double* noise, const double* tab,
+                            const double* c, double* xn) {
+  double sa[W * N_X] SFJM_ALIGN, sb[W * N_X] SFJM_ALIGN, cc[W * N_C] SFJM_ALIGN, nz[W * N_NOISE] SFJM_ALIGN;
+  double *p, *q, *t, *o;
+  const double* nl[W];
+  int g, l, j, k, run;
+  for (g = 0; g < n_runs; g += W) {
     p = sa; q = sb;
-    for (l = 0; l < 2; ++l) {
-      for (j = 0; j < N_X; ++j) p[2 * j + l] = x0[(size_t)run[l] * N_X + j];
-      for (j = 0; j < N_C; ++j) cc[2 * j + l] = c[(size_t)run[l] * N_C + j];
+    for (l = 0; l < W; ++l) {
+      run = g + l < n_runs ? g + l : g;
+      for (j = 0; j < N_X; ++j) p[W * j + l] = x0[(size_t)run * N_X + j];
+      for (j = 0; j < N_C; ++j) cc[W * j + l] = c[(size_t)run * N_C + j];
+      nl[l] = noise + (size_t)run * n_steps * N_NOISE;
     }
-    n0 = noise + (size_t)run[0] * n_steps * N_NOISE;
-    n1 = noise + (size_t)run[1] * n_steps * N_NOISE;
     for (k = 0; k < n_steps; ++k) {
-      for (j = 0; j < N_NOISE; ++j) { nz[2 * j] = n0[(size_t)k * N_NOISE + j]; nz[2 * j + 1] = n1[(size_t)k * N_NOISE + j]; }
-      sfjm_pair((const sfjm_v*)p, (const sfjm_v*)nz, tab + (size_t)k * N_TAB, (const sfjm_v*)cc, (sfjm_v*)q);
+      for (l = 0; l < W; ++l)
+        for (j = 0; j < N_NOISE; ++j) nz[W * j + l] = nl[l][(size_t)k * N_NOISE + j];
+      sfjm_stepW((const VEC*)p, (const VEC*)nz, tab + (size_t)k * N_TAB, (const VEC*)cc, (VEC*)q);
       t = p; p = q; q = t;
     }
-    for (l = 0; l < 2 && g + l < n_runs; ++l) {
+    for (l = 0; l < W && g + l < n_runs; ++l) {
       o = xn + (size_t)(g + l) * N_X;
-      for (j = 0; j < N_X; ++j) o[j] = p[2 * j + l];
+      for (j = 0; j < N_X; ++j) o[j] = p[W * j + l];
     }
   }
-  return 0;
+}
+"""
+
+_ENTRY = r"""
+/* The most runs the processor steps at once: 4 (AVX), 2 (SSE2) or 1 (the scalar driver). */
+CASADI_SYMBOL_EXPORT int sfjm_campaign_max_lanes(void) {
+#if SFJM_HAVE_LANES
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx") ? 4 : 2;
+#else
+  return 1;
+#endif
+}
+
+/* The runs `lanes` at a time (4, 2; else one by one), at most sfjm_campaign_max_lanes(); arguments
+   and result as sfjm_fold1's. */
+CASADI_SYMBOL_EXPORT int sfjm_campaign_fold(int lanes, int n_runs, int n_steps, int n_x, int n_noise, int n_tab,
+                                            int n_c, const double* x0, const double* noise, const double* tab,
+                                            const double* c, double* xn) {
+  int most = sfjm_campaign_max_lanes();
+#if SFJM_HAVE_LANES
+  if (lanes >= 2 && most >= 2) {
+    if (n_x != N_X || n_noise != N_NOISE || n_c != N_C || n_tab != N_TAB) return -2;
+    if (lanes >= 4 && most >= 4) sfjm_fold4(n_runs, n_steps, x0, noise, tab, c, xn);
+    else sfjm_fold2(n_runs, n_steps, x0, noise, tab, c, xn);
+    return 0;
+  }
+#endif
+  (void)most;
+  return sfjm_fold1(n_runs, n_steps, n_x, n_noise, n_tab, n_c, x0, noise, tab, c, xn);
 }
 """
 
 _V = r"(a\d+)"
 _NUM = r"(-?(?:\d+\.\d*|\d*\.\d+)(?:e[-+]?\d+)?|-?\d+)"
-_MASK = {"<": "_mm_cmplt_pd({0},{1})", "<=": "_mm_cmple_pd({0},{1})", "==": "_mm_cmpeq_pd({0},{1})"}
-_MASK["!="] = "_mm_cmpneq_pd({0},{1})"  # unordered or not equal, as C's != (NaN != x)
-_NZ = "_mm_cmpneq_pd({0},SFJM_Z)"  # C's truth of a double: != 0 (NaN is true)
-_ARITH = {"+": "_mm_add_pd({0},{1})", "-": "_mm_sub_pd({0},{1})", "*": "_mm_mul_pd({0},{1})"}
-_ARITH["/"] = "_mm_div_pd({0},{1})"
-_INPUT = {"0": "X[{0}]", "1": "NZ[{0}]", "2": "SFJM_BC(T[{0}])", "3": "CC[{0}]"}
+_INPUT = {"0": "X[{0}]", "1": "NZ[{0}]", "2": "BC(T[{0}])", "3": "CC[{0}]"}
+# the body in width-neutral macros (defined per width by _ops)
+_NZ = "NE({0},ZERO)"  # C's truth of a double: != 0 (NaN is true)
 
 
 def _binary(op: str, a: str, b: str) -> str:
-    if op in _ARITH:
-        return _ARITH[op].format(a, b)
-    if op in _MASK:
-        return f"SFJM_B({_MASK[op].format(a, b)})"
-    join = "_mm_and_pd" if op == "&&" else "_mm_or_pd"
-    return f"SFJM_B({join}({_NZ.format(a)},{_NZ.format(b)}))"
+    arith = {"+": "ADD", "-": "SUB", "*": "MUL", "/": "DIV"}
+    if op in arith:
+        return f"{arith[op]}({a},{b})"
+    if op in ("&&", "||"):
+        return f"ONE({'AND' if op == '&&' else 'OR'}({_NZ.format(a)},{_NZ.format(b)}))"
+    return f"ONE({ {'<': 'LT', '<=': 'LE', '==': 'EQ', '!=': 'NE'}[op] }({a},{b}))"
 
 
-def _fmax(a: str, b: str, cmp: str) -> str:
-    # glibc x86-64: (a > b or b is NaN) ? a : b for fmax, (a < b or b is NaN) ? a : b for fmin
-    first = f"_mm_cmplt_pd({b},{a})" if cmp == ">" else f"_mm_cmplt_pd({a},{b})"
-    return f"SFJM_SEL(_mm_or_pd({first},_mm_cmpneq_pd({b},{b})),{a},{b})"
+def _fmax(a: str, b: str, greater: bool) -> str:
+    # glibc x86-64 (maxsd / minsd): (a > b or b is NaN) ? a : b for fmax, (a < b or b is NaN) ? a : b for fmin
+    first = f"LT({b},{a})" if greater else f"LT({a},{b})"
+    return f"SEL(OR({first},NE({b},{b})),{a},{b})"
 
 
 _RULES: list[tuple[re.Pattern[str], Callable[[re.Match[str]], str]]] = [
     (re.compile(rf"^{_V}=arg\[([0-3])\]\? arg\[\2\]\[(\d+)\] : 0;$"), lambda m: f"{m[1]}={_INPUT[m[2]].format(m[3])};"),
     (re.compile(rf"^if \(res\[0\]!=0\) res\[0\]\[(\d+)\]={_V};$"), lambda m: f"Y[{m[1]}]={m[2]};"),
-    (re.compile(rf"^{_V}={_NUM};$"), lambda m: f"{m[1]}=SFJM_BC({m[2]});"),
+    (re.compile(rf"^{_V}={_NUM};$"), lambda m: f"{m[1]}=BC({m[2]});"),
     (
         re.compile(rf"^{_V}=\({_V}(\+|-|\*|/|<=|<|==|!=|&&|\|\|){_V}\);$"),
         lambda m: f"{m[1]}={_binary(m[3], m[2], m[4])};",
     ),
-    (re.compile(rf"^{_V}=\({_NUM}\*{_V}\);$"), lambda m: f"{m[1]}=_mm_mul_pd(SFJM_BC({m[2]}),{m[3]});"),
-    (re.compile(rf"^{_V}=\({_V}\?{_V}:0\);$"), lambda m: f"{m[1]}=_mm_and_pd({_NZ.format(m[2])},{m[3]});"),
-    (re.compile(rf"^{_V}=\(-{_V}\);$"), lambda m: f"{m[1]}=_mm_xor_pd({m[2]},SFJM_BC(-0.0));"),
-    (re.compile(rf"^{_V}=\(!{_V}\);$"), lambda m: f"{m[1]}=SFJM_B(_mm_cmpeq_pd({m[2]},SFJM_Z));"),
-    (re.compile(rf"^{_V}=casadi_sq\({_V}\);$"), lambda m: f"{m[1]}=_mm_mul_pd({m[2]},{m[2]});"),
-    (re.compile(rf"^{_V}=casadi_fabs\({_V}\);$"), lambda m: f"{m[1]}=_mm_andnot_pd(SFJM_BC(-0.0),{m[2]});"),
-    (re.compile(rf"^{_V}=casadi_fmax\({_V},{_V}\);$"), lambda m: f"{m[1]}={_fmax(m[2], m[3], '>')};"),
-    (re.compile(rf"^{_V}=casadi_fmin\({_V},{_V}\);$"), lambda m: f"{m[1]}={_fmax(m[2], m[3], '<')};"),
-    (re.compile(rf"^{_V}=((?:casadi_)?[a-z][a-z0-9]*)\({_V}\);$"), lambda m: f"{m[1]}=SFJM_MAP1({m[2]},{m[3]});"),
+    (re.compile(rf"^{_V}=\({_NUM}\*{_V}\);$"), lambda m: f"{m[1]}=MUL(BC({m[2]}),{m[3]});"),
+    (re.compile(rf"^{_V}=\({_V}\?{_V}:0\);$"), lambda m: f"{m[1]}=AND({_NZ.format(m[2])},{m[3]});"),
+    (re.compile(rf"^{_V}=\(-{_V}\);$"), lambda m: f"{m[1]}=XOR({m[2]},BC(-0.0));"),
+    (re.compile(rf"^{_V}=\(!{_V}\);$"), lambda m: f"{m[1]}=ONE(EQ({m[2]},ZERO));"),
+    (re.compile(rf"^{_V}=casadi_sq\({_V}\);$"), lambda m: f"{m[1]}=MUL({m[2]},{m[2]});"),
+    (re.compile(rf"^{_V}=casadi_fabs\({_V}\);$"), lambda m: f"{m[1]}=ANDNOT(BC(-0.0),{m[2]});"),
+    (re.compile(rf"^{_V}=casadi_fmax\({_V},{_V}\);$"), lambda m: f"{m[1]}={_fmax(m[2], m[3], True)};"),
+    (re.compile(rf"^{_V}=casadi_fmin\({_V},{_V}\);$"), lambda m: f"{m[1]}={_fmax(m[2], m[3], False)};"),
+    (re.compile(rf"^{_V}=((?:casadi_)?[a-z][a-z0-9]*)\({_V}\);$"), lambda m: f"{m[1]}=MAP({m[2]},{m[3]});"),
 ]
 _DECL = re.compile(r"^casadi_real (a\d+(?:, a\d+)*);$")
+_MACROS = (
+    "ADD",
+    "SUB",
+    "MUL",
+    "DIV",
+    "AND",
+    "OR",
+    "ANDNOT",
+    "XOR",
+    "LT",
+    "LE",
+    "EQ",
+    "NE",
+    "BC",
+    "ZERO",
+    "ONE",
+    "SEL",
+    "MAP",
+)
 
 
-def _pair_body(code: str) -> list[str] | None:
-    """The statements of CasADi's ``casadi_f0`` on lane pairs, or None if one is not of a known form."""
+def _lanes_body(code: str) -> list[str] | None:
+    """The statements of CasADi's ``casadi_f0`` in the width-neutral macros, or None if one is not of a known form."""
     start = code.find("static int casadi_f0(")
     if start < 0 or code.count("static int casadi_f") != 1:
         return None  # one function without calls to others (an SX sample)
@@ -190,7 +249,7 @@ def _pair_body(code: str) -> list[str] | None:
     for line in lines[:-1]:
         d = _DECL.match(line)
         if d:
-            out.append(f"  sfjm_v {d[1]};")
+            out.append(f"  VEC {d[1]};")
             continue
         for pat, emit in _RULES:
             m = pat.match(line)
@@ -202,8 +261,23 @@ def _pair_body(code: str) -> list[str] | None:
     return out
 
 
+def _ops(width: int) -> str:
+    vec, pre, compares, _ = _WIDTHS[width]
+    lines = [f"#define VEC {vec}"]
+    lines += [f"#define {n}(a, b) {pre}_{n.lower()}_pd(a, b)" for n in _MACROS[:8]]
+    lines += [f"#define {n}(a, b) {c}" for n, c in zip(("LT", "LE", "EQ", "NE"), compares)]
+    lines += [
+        f"#define BC(x) {pre}_set1_pd(x)",
+        f"#define ZERO {pre}_setzero_pd()",
+        "#define ONE(m) AND(m, BC(1.0))  /* mask -> 1.0 / 0.0, as C's (a<b) */",
+        "#define SEL(m, x, y) OR(AND(m, x), ANDNOT(m, y))  /* m ? x : y */",
+        f"#define MAP(f, x) SFJM_MAP{width}(f, x)",
+    ]
+    return "\n".join(lines) + "\n"
+
+
 def lanes_source(code: str, sizes: tuple[int, int, int, int]) -> str | None:
-    """The pair driver (module docstring) over CasADi's generated ``code`` of the sample, or None.
+    """The lanes driver (module docstring) over CasADi's generated ``code`` of the sample, or None.
 
     Parameters
     ----------
@@ -215,7 +289,7 @@ def lanes_source(code: str, sizes: tuple[int, int, int, int]) -> str | None:
     Returns
     -------
     str or None
-        The C to append to ``code``: the sample on two runs at once and ``sfjm_campaign_fold``;
+        The C to append to ``code``: the sample on 2 and on 4 runs at once and ``sfjm_campaign_fold``;
         None if a statement of ``code`` is not of a form the rewriting knows.
 
     Examples
@@ -223,22 +297,26 @@ def lanes_source(code: str, sizes: tuple[int, int, int, int]) -> str | None:
     >>> x = cs.SX.sym("x", 2)
     >>> f = cs.Function("sfjm_campaign_step", [x] + [cs.SX.sym(n) for n in "ntc"], [cs.vertcat(x[1], cs.sin(x[0]))])
     >>> src = lanes_source(generate_c(f), (2, 1, 1, 1))
-    >>> "SFJM_MAP1(sin," in src and "Y[1]=" in src
+    >>> "a0=MAP(sin,a0);" in src and "Y[1]=a0;" in src
     True
     """
-    body = _pair_body(code)
+    body = _lanes_body(code)
     if body is None:
         return None
-    n_x, n_noise, n_tab, n_c = sizes
-    fn = (
-        "static void sfjm_pair(const sfjm_v* X, const sfjm_v* NZ, const double* T, const sfjm_v* CC, sfjm_v* Y) {\n"
-        + "\n".join(body)
-        + "\n}\n"
-    )
-    drv = _PAIR_DRIVER
-    for key, n in (("N_X", n_x), ("N_NOISE", n_noise), ("N_TAB", n_tab), ("N_C", n_c)):
-        drv = drv.replace(key, str(max(n, 1)))
-    return _PAIR_HEAD + fn + drv
+    out = [_LANES_HEAD]
+    for w, (_, _, _, attr) in _WIDTHS.items():
+        out.append(_ops(w))
+        out.append(
+            f"static {attr}void sfjm_step{w}(const VEC* X, const VEC* NZ, const double* T, const VEC* CC, VEC* Y) {{\n"
+            + "\n".join(body)
+            + "\n}\n"
+        )
+        out.append(_FOLD.replace("ATTR ", attr).replace("W", str(w)))
+        out.append("".join(f"#undef {n}\n" for n in ("VEC", *_MACROS)))
+    src = "".join(out)
+    for key, n in zip(("N_X", "N_NOISE", "N_TAB", "N_C"), sizes):
+        src = src.replace(key, str(max(n, 1)))
+    return src
 
 
 class NativeFold:
@@ -249,37 +327,51 @@ class NativeFold:
     step : casadi.Function
         The sample: inputs the state (n_x), the noise sample, the table row and the run's constants;
         output the next state.
-    pairs : bool
-        Step the runs two at a time where the C compiler targets SSE2 (module docstring); False:
-        the scalar driver.
+    lanes : int, optional
+        Runs stepped at once (module docstring): 4, 2 or 1 (one after the other); default and at
+        most :attr:`max_lanes`.
 
     Examples
     --------
     >>> x, e, r, c = cs.SX.sym("x", 2), cs.SX.sym("e", 1), cs.SX.sym("r", 1), cs.SX.sym("c", 1)
     >>> nxt = cs.vertcat(x[0] + e, cs.fmax(x[1] * r + c, cs.if_else(x[0] < 2, -c, cs.sin(x[0]))))
     >>> step = cs.Function("sfjm_campaign_step", [x, e, r, c], [nxt])
-    >>> f = NativeFold(step)
     >>> x0, noise, c0 = np.array([[0.0, 1.0], [1.0, -5.0], [2.0, 0.0]]), np.ones((3, 3, 1)), np.array([[0.5]] * 3)
-    >>> got = f(x0, noise, np.full((3, 1), 2.0), c0)
-    >>> fold = [step.fold(3)(x0[i], noise[i].T, np.full((1, 3), 2.0), 0.5).full().ravel() for i in range(3)]
-    >>> f.pairs, got.tobytes() == np.array(fold).tobytes(), got[1].tolist()
-    (True, True, [4.0, 2.3185948536513634])
+    >>> fold = np.array([step.fold(3)(x0[i], noise[i].T, 2.0, 0.5).full().ravel() for i in range(3)])
+    >>> f = NativeFold(step)
+    >>> f.max_lanes in (1, 2, 4), fold[1].tolist()
+    (True, [4.0, 2.3185948536513634])
+    >>> [NativeFold(step, n)(x0, noise, np.full((3, 1), 2.0), c0).tobytes() == fold.tobytes() for n in (1, 2, 4)]
+    [True, True, True]
     """
 
-    def __init__(self, step: cs.Function, pairs: bool = True) -> None:
-        self.n_x, self.n_noise, self.n_tab, self.n_c = (step.nnz_in(i) for i in range(4))
+    def __init__(self, step: cs.Function, lanes: int | None = None) -> None:
+        sizes = (step.nnz_in(0), step.nnz_in(1), step.nnz_in(2), step.nnz_in(3))
+        self.n_x, self.n_noise, self.n_tab, self.n_c = sizes
         name = step.name()
         code = generate_c(step)
         scalar = _SCALAR_DRIVER.replace("STEP_WORK", f"{name}_work").replace("STEP(", f"{name}(")
-        pair = lanes_source(code, (self.n_x, self.n_noise, self.n_tab, self.n_c)) if pairs else None
-        #: the C loop steps two runs at once (False: one)
-        self.pairs = pair is not None
-        driver = scalar if pair is None else f"#if defined(__SSE2__)\n{pair}#else\n{scalar}#endif\n"
+        vec = lanes_source(code, sizes)
+        entry = _ENTRY
+        for key, n in zip(("N_X", "N_NOISE", "N_TAB", "N_C"), sizes):
+            entry = entry.replace(key, str(max(n, 1)))
+        if vec is None:
+            driver = f"{scalar}#define SFJM_HAVE_LANES 0\n{entry}"
+        else:
+            driver = (
+                f"{scalar}#if defined(__x86_64__) && defined(__GNUC__)\n#define SFJM_HAVE_LANES 1\n{vec}"
+                f"#else\n#define SFJM_HAVE_LANES 0\n#endif\n{entry}"
+            )
         lib = compile_c(code + driver, f"campaign_{name}", FLAGS)
         self._lib = ctypes.CDLL(str(lib))
+        self._lib.sfjm_campaign_max_lanes.restype = ctypes.c_int
+        #: the most runs this processor steps at once: 4 (x86-64 with AVX), 2 (SSE2), 1
+        self.max_lanes = int(self._lib.sfjm_campaign_max_lanes())
+        #: the runs stepped at once
+        self.lanes = self.max_lanes if lanes is None else max(1, min(int(lanes), self.max_lanes))
         self._f = self._lib.sfjm_campaign_fold
         self._f.restype = ctypes.c_int
-        self._f.argtypes = [ctypes.c_int] * 6 + [ctypes.c_void_p] * 5
+        self._f.argtypes = [ctypes.c_int] * 7 + [ctypes.c_void_p] * 5
 
     def __call__(self, x0: np.ndarray, noise: np.ndarray, tab: np.ndarray, c: np.ndarray) -> np.ndarray:
         """Fold every run: ``x0`` (R, n_x), ``noise`` (R, N, n_noise), ``tab`` (N, n_tab), ``c`` (R, n_c) -> (R, n_x).
@@ -310,7 +402,14 @@ class NativeFold:
             raise SfjmError(f"campaign kernel: inconsistent shapes {x0.shape}, {noise.shape}, {tab.shape}, {c.shape}")
         xn = np.empty_like(x0)
         status = self._f(
-            R, N, self.n_x, self.n_noise, self.n_tab, self.n_c, *(a.ctypes.data for a in (x0, noise, tab, c, xn))
+            self.lanes,
+            R,
+            N,
+            self.n_x,
+            self.n_noise,
+            self.n_tab,
+            self.n_c,
+            *(a.ctypes.data for a in (x0, noise, tab, c, xn)),
         )
         if status != 0:
             raise SfjmError(f"campaign kernel: the C loop failed (status {status})")
