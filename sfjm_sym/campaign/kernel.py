@@ -31,6 +31,7 @@ import numpy as np
 from sfjm_sym.campaign.sampling import NEVER, RunDraw
 from sfjm_sym.campaign.spec import METRICS, CampaignSpec
 from sfjm_sym.core import layout
+from sfjm_sym.scenarios.sensing import Measurement
 from sfjm_sym.simulation.sampled_loop import (
     ChainFault,
     parametric_plant_step,
@@ -40,7 +41,7 @@ from sfjm_sym.simulation.sampled_loop import (
 )
 from sfjm_sym.simulation.simulate import steps_of
 
-__all__ = ["RUNS_PER_CALL", "WORKSPACE", "Kernel", "RunResult", "scheme_options"]
+__all__ = ["RUNS_PER_CALL", "WORKSPACE", "Kernel", "RunResult", "draw_noise", "scheme_options"]
 
 #: runs per call of the compiled loop (bounds the memory of the noise arrays: 8 x 20001 x 4 doubles)
 RUNS_PER_CALL = 8
@@ -84,6 +85,38 @@ def _table(key: str, sc: Any, params: Any, dt: float, n: int) -> np.ndarray:
         _TABLES.clear()  # one spec at a time per worker: the table of a long horizon is large
         _TABLES[k] = np.ascontiguousarray(tab)
     return _TABLES[k]
+
+
+def draw_noise(meas: Measurement, seed: int, out: np.ndarray) -> np.ndarray:
+    """``Measurement.noise_samples`` of ``meas`` with ``seed``, drawn into ``out`` (n, 4) in place.
+
+    The same numbers (the same generator, ``standard_normal`` filling ``out`` in C order, times
+    sigma), without the temporary arrays of the product and of the stacking of the runs.
+
+    Parameters
+    ----------
+    meas : Measurement
+        The noise's standard deviations.
+    seed : int
+        The run's noise seed.
+    out : ndarray
+        C-contiguous (n, 4) float64.
+
+    Returns
+    -------
+    ndarray
+        ``out``.
+
+    Examples
+    --------
+    >>> from sfjm_sym.scenarios.sensing import Measurement
+    >>> m = Measurement(noise={"theta_m": 1e-3, "theta_l": 2e-3}, seed=7)
+    >>> draw_noise(m, 7, np.empty((500, 4))).tobytes() == m.noise_samples(500).tobytes()
+    True
+    """
+    np.random.default_rng(np.random.SeedSequence(seed)).standard_normal(out=out)
+    np.multiply(out, np.asarray(meas.sigma), out=out)
+    return out
 
 
 class RunResult(dict):
@@ -253,6 +286,8 @@ class Kernel:
         first = sensor_chain(sc.measurement, cs.DM(y0_true), noise0, prev, dt, 0.0, None, sensor)
         self._meas0 = cs.Function("m0", [noise0, prev, C], [first.y, first.angles, first.hold])
         self._x0 = x0
+        self._A0 = np.zeros(len(_ACC))
+        self._A0[[_ACC.index("exit_m"), _ACC.index("exit_l")]] = -1.0  # no sample outside the workspace yet
         self._z0_fixed = None if hasattr(scm, "z0_from") else scm.z0(sc, params)
         if self._implementable:
             from sfjm_sym.simulation.observer_schemes import reference_start
@@ -287,11 +322,16 @@ class Kernel:
         (ndarray, ndarray, ndarray)
             X0, the run's constants (plant, fault windows) and the noise samples.
         """
+        noise = draw_noise(self.scenario.measurement, d.noise_seed, np.empty((self.n + 1, len(layout.Y))))
+        X0, C = self._start(d, noise[0])
+        return X0, C, noise
+
+    def _start(self, d: RunDraw, noise0: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """X0 and the constants of run ``d`` whose first noise sample is ``noise0``."""
         meas = self.scenario.measurement
-        noise = replace(meas, seed=d.noise_seed).noise_samples(self.n + 1)
         C = self._constants(d)
-        _, a0, _ = self._meas0(noise[0], np.zeros(2), C)
-        y0, _, h0 = self._meas0(noise[0], a0, C)
+        _, a0, _ = self._meas0(noise0, np.zeros(2), C)
+        y0, _, h0 = self._meas0(noise0, a0, C)
         y0 = np.array(y0.full()).ravel()
         z0 = self._z0(y0)
         S0 = np.concatenate(
@@ -304,10 +344,7 @@ class Kernel:
                 np.array(h0.full()).ravel(),
             ]
         )
-        A0 = np.zeros(len(_ACC))
-        for key in ("exit_m", "exit_l"):
-            A0[_ACC.index(key)] = -1.0
-        return np.concatenate([S0, A0]), C, noise
+        return np.concatenate([S0, self._A0]), C
 
     def run(self, draws: list[RunDraw]) -> list[RunResult]:
         """Run ``draws`` (any number; cut into calls of :data:`RUNS_PER_CALL`).
@@ -329,11 +366,16 @@ class Kernel:
                 results[i] = self._failed("error", f"error: {d.error}")
             else:
                 todo.append(i)
+        meas = self.scenario.measurement
+        noise = np.empty((min(RUNS_PER_CALL, len(todo)), self.n + 1, len(layout.Y)))  # reused by every call
         for c in range(0, len(todo), RUNS_PER_CALL):
             idx = todo[c : c + RUNS_PER_CALL]
-            inits = [self.initial(draws[i]) for i in idx]
-            X0, C, noise = (np.stack([it[j] for it in inits]) for j in range(3))
-            XN = self._call(X0, C, noise)
+            nz = noise[: len(idx)]
+            starts = [
+                self._start(draws[i], draw_noise(meas, draws[i].noise_seed, nz[row])[0]) for row, i in enumerate(idx)
+            ]
+            X0, C = (np.stack([s[j] for s in starts]) for j in range(2))
+            XN = self._call(X0, C, nz)
             for row, i in enumerate(idx):
                 results[i] = self._result(XN[row, self._nS :])
         return [r for r in results if r is not None]
