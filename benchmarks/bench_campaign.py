@@ -3,7 +3,8 @@
 Measured in one process, each against a baseline measured in the same run:
 
 * **kernel**: ms per 20-s, 1-kHz run of the implementable scheme (``sfjm_sym.campaign.kernel.Kernel``,
-  8 runs per call), against the single-run command (``sj.simulate(..., compiled=True)`` of a run's
+  8 runs per call; the C loop alone with 1, 2 and 4 runs stepped at once, checked bit-identical, and
+  the host's noise draw apart), against the single-run command (``sj.simulate(..., compiled=True)`` of a run's
   replay files, what ``sfjm simulate`` does: scheme, graph, compiled C from the cache, the run) and
   against the same sample stepped in Python (``numpy_eval.numpy_step`` of the kernel's SX sample, one
   numpy call per instruction; timed on ``--numpy-steps`` samples and extrapolated to 20 s);
@@ -37,7 +38,8 @@ from numpy_eval import numpy_step
 
 import sfjm_sym as sj
 from sfjm_sym.campaign.engine import run_campaign
-from sfjm_sym.campaign.kernel import RUNS_PER_CALL, Kernel
+from sfjm_sym.campaign.kernel import RUNS_PER_CALL, Kernel, draw_noise
+from sfjm_sym.campaign.native import NativeFold
 from sfjm_sym.campaign.replay import export_run
 from sfjm_sym.campaign.sampling import draw_run
 from sfjm_sym.campaign.spec import load_spec, spec_from_dict
@@ -66,6 +68,23 @@ def kernel_times(spec, repeat: int, numpy_steps: int) -> dict[str, float]:
         t0 = time.perf_counter()
         k._call(X0, C, noise)
         call.append((time.perf_counter() - t0) / RUNS_PER_CALL)
+    # the C loop with 1, 2 and 4 runs at once (the same numbers: checked), in turn in the same run
+    lanes: dict[int, list[float]] = {}
+    folds = {n: NativeFold(k.step, n) for n in (1, 2, 4)}
+    ref = folds[1](X0, noise, k._tab, C).tobytes()
+    for _ in range(repeat):
+        for n, f in folds.items():
+            t0 = time.perf_counter()
+            out = f(X0, noise, k._tab, C)
+            lanes.setdefault(f.lanes, []).append((time.perf_counter() - t0) / RUNS_PER_CALL)
+            assert out.tobytes() == ref, f"{n} lanes differ from the scalar loop"
+    buf = np.empty_like(noise[0])
+    drawn = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        for d in draws[:RUNS_PER_CALL]:
+            draw_noise(spec.scenario.measurement, d.noise_seed, buf)
+        drawn.append((time.perf_counter() - t0) / RUNS_PER_CALL)
     # the single-run command on the replay files of run 0
     with tempfile.TemporaryDirectory() as d:
         e = export_run(spec, 0, "implementable", Path(d), {})
@@ -85,6 +104,8 @@ def kernel_times(spec, repeat: int, numpy_steps: int) -> dict[str, float]:
         "build_s": build,
         "kernel_ms": 1e3 * statistics.median(per_run),
         "call_ms": 1e3 * statistics.median(call),
+        "lanes_ms": {n: 1e3 * statistics.median(v) for n, v in sorted(lanes.items())},
+        "noise_ms": 1e3 * statistics.median(drawn),
         "single_ms": 1e3 * single,
         "python_ms": 1e3 * py,
     }
@@ -135,6 +156,12 @@ def main() -> int:
     spec = _spec(a.runs)
     k = kernel_times(spec, a.repeat, a.numpy_steps)
     print(f"kernel build (scheme, graph, C from the cache): {k['build_s']:.2f} s")
+    by_lanes = ", ".join(f"{n} at once {ms:.2f} ms" for n, ms in k["lanes_ms"].items())
+    scalar = k["lanes_ms"][1]
+    print(
+        f"C loop per run by runs stepped at once (same bits): {by_lanes} "
+        f"({scalar / min(k['lanes_ms'].values()):.2f}x); noise draw on the host {k['noise_ms']:.2f} ms per run"
+    )
     print(
         f"kernel: {k['kernel_ms']:.2f} ms per 20-s run (compiled call alone {k['call_ms']:.2f} ms; target <= 5 ms); "
         f"single-run command {k['single_ms']:.0f} ms ({k['single_ms'] / k['kernel_ms']:.0f}x); "
