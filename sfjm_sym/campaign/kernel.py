@@ -285,6 +285,7 @@ class Kernel:
         ).ravel()
         first = sensor_chain(sc.measurement, cs.DM(y0_true), noise0, prev, dt, 0.0, None, sensor)
         self._meas0 = cs.Function("m0", [noise0, prev, C], [first.y, first.angles, first.hold])
+        self._meas0_map: dict[int, cs.Function] = {}  # _meas0 over R runs at once, by R
         self._x0 = x0
         self._A0 = np.zeros(len(_ACC))
         self._A0[[_ACC.index("exit_m"), _ACC.index("exit_l")]] = -1.0  # no sample outside the workspace yet
@@ -323,28 +324,23 @@ class Kernel:
             X0, the run's constants (plant, fault windows) and the noise samples.
         """
         noise = draw_noise(self.scenario.measurement, d.noise_seed, np.empty((self.n + 1, len(layout.Y))))
-        X0, C = self._start(d, noise[0])
-        return X0, C, noise
+        X0, C = self._starts([d], noise[:1])
+        return X0[0], C[0], noise
 
-    def _start(self, d: RunDraw, noise0: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """X0 and the constants of run ``d`` whose first noise sample is ``noise0``."""
-        meas = self.scenario.measurement
-        C = self._constants(d)
-        _, a0, _ = self._meas0(noise0, np.zeros(2), C)
-        y0, _, h0 = self._meas0(noise0, a0, C)
-        y0 = np.array(y0.full()).ravel()
-        z0 = self._z0(y0)
-        S0 = np.concatenate(
-            [
-                [0.0],
-                self._x0,
-                z0,
-                np.tile(y0, meas.delay_samples),
-                np.array(a0.full()).ravel(),
-                np.array(h0.full()).ravel(),
-            ]
-        )
-        return np.concatenate([S0, self._A0]), C
+    def _starts(self, ds: list[RunDraw], noise0: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """X0 (R, nX) and the constants (R, nC) of the runs ``ds`` whose first noise samples are ``noise0`` (R, 4)."""
+        R, d = len(ds), self.scenario.measurement.delay_samples
+        C = np.stack([self._constants(run) for run in ds])
+        if R not in self._meas0_map:
+            self._meas0_map[R] = self._meas0.map(R)
+        m0 = self._meas0_map[R]
+        _, a0, _ = m0(noise0.T, np.zeros((2, R)), C.T)
+        y0, _, h0 = m0(noise0.T, a0, C.T)  # the first difference is 0: the previous angles are the first ones
+        y0, a0, h0 = (np.array(v.full()).T.reshape(R, -1) for v in (y0, a0, h0))
+        z0 = np.stack([self._z0(y) for y in y0])
+        x0, A0 = np.tile(self._x0, (R, 1)), np.tile(self._A0, (R, 1))
+        k0 = np.zeros((R, 1))
+        return np.hstack([k0, x0, z0, np.tile(y0, (1, d)), a0, h0, A0]), C
 
     def run(self, draws: list[RunDraw]) -> list[RunResult]:
         """Run ``draws`` (any number; cut into calls of :data:`RUNS_PER_CALL`).
@@ -371,10 +367,9 @@ class Kernel:
         for c in range(0, len(todo), RUNS_PER_CALL):
             idx = todo[c : c + RUNS_PER_CALL]
             nz = noise[: len(idx)]
-            starts = [
-                self._start(draws[i], draw_noise(meas, draws[i].noise_seed, nz[row])[0]) for row, i in enumerate(idx)
-            ]
-            X0, C = (np.stack([s[j] for s in starts]) for j in range(2))
+            for row, i in enumerate(idx):
+                draw_noise(meas, draws[i].noise_seed, nz[row])
+            X0, C = self._starts([draws[i] for i in idx], nz[:, 0])
             XN = self._call(X0, C, nz)
             for row, i in enumerate(idx):
                 results[i] = self._result(XN[row, self._nS :])
