@@ -52,8 +52,8 @@ __all__ = [
     "run_campaign",
 ]
 
-#: run×scheme evaluations per task: about 1-2 s of compute (20-s runs), against a task overhead of
-#: a few ms (benchmarks/bench_campaign.py measures it), so the overhead stays below 5 %
+#: run×scheme evaluations per task: about 0.7 s of compute (20-s runs at 3-4 ms), against a task
+#: overhead of a few ms (benchmarks/bench_campaign.py measures it), so the overhead stays below 5 %
 TASK_RUN_SCHEMES = 200
 #: tasks submitted per worker at a time (bounds the memory of pending results)
 IN_FLIGHT_PER_WORKER = 3
