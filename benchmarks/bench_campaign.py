@@ -116,13 +116,13 @@ def engine_rate(spec, workers: int) -> dict[str, float]:
     batch = spec.runs // (8 * workers)
     batch = max(RUNS_PER_CALL, RUNS_PER_CALL * (batch // RUNS_PER_CALL))
     with tempfile.TemporaryDirectory() as d:
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         info = run_campaign(spec, Path(d) / "c", workers=workers, batch_size=batch, progress=False)
-        wall = time.perf_counter() - t0
+        wall, client_cpu = time.perf_counter() - t0, time.process_time() - c0
     by_worker: dict[int, list[dict]] = {}
     for t in info["tasks"]:
         by_worker.setdefault(t["worker"], []).append(t)
-    busy = idle = runs = 0.0
+    busy = idle = runs = cpu = 0.0
     ends, starts = [], []
     for tasks in by_worker.values():
         tasks.sort(key=lambda t: t["span"][0])
@@ -130,6 +130,7 @@ def engine_rate(spec, workers: int) -> dict[str, float]:
         for prev, t in zip(tasks, steady):
             idle += t["span"][0] - prev["span"][1]  # waiting for the next task: scheduling, transfer
             busy += t["span"][1] - t["span"][0]
+            cpu += t["cpu_s"]
             runs += t["runs"]
         if steady:
             starts.append(tasks[0]["span"][1])
@@ -142,6 +143,8 @@ def engine_rate(spec, workers: int) -> dict[str, float]:
         "batch": batch,
         "overhead": idle / (idle + busy),
         "per_run_ms": per_run_ms,
+        "cpu_per_run_ms": 1e3 * cpu / runs,  # the processor time a worker's thread got per run
+        "client_cpu": client_cpu / wall,  # cores the client (scheduler, Parquet writes) used on average
         "startup_s": info["first_batch_s"],
     }
 
@@ -176,7 +179,9 @@ def main() -> int:
         print(
             f"engine {w} worker(s): {e['runs_per_s']:.1f} runs/s steady (batch {e['batch']}), efficiency {eff:.3f}; "
             f"task overhead {100 * e['overhead']:.1f} % of the workers' time (target < 5 %); a worker's time per run "
-            f"{e['per_run_ms']:.2f} ms (in-process {k['kernel_ms']:.2f}); first result after {e['startup_s']:.1f} s "
+            f"{e['per_run_ms']:.2f} ms (in-process {k['kernel_ms']:.2f}), of which it got {e['cpu_per_run_ms']:.2f} ms of "
+            f"processor time ({e['cpu_per_run_ms'] / e['per_run_ms']:.2f} of a core; the rest: other processes); "
+            f"client {e['client_cpu']:.2f} cores; first result after {e['startup_s']:.1f} s "
             f"(cluster + kernel build), wall {e['wall_s']:.1f} s for {a.runs} runs"
         )
     print(f"targets: >= 400 runs/s on 2 cores (got {e2['runs_per_s']:.0f}), efficiency >= 0.9 (got {eff2:.2f})")

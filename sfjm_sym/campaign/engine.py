@@ -59,6 +59,7 @@ TASK_RUN_SCHEMES = 200
 IN_FLIGHT_PER_WORKER = 3
 
 _KERNELS: dict[tuple[str, str, float], Kernel] = {}
+_TASK_KEYS = ("build_s", "compute_s", "cpu_s", "worker", "span")  # what run_campaign keeps of a task
 
 
 class CampaignError(SfjmError):
@@ -115,7 +116,9 @@ def run_batch(spec: CampaignSpec, start: int, stop: int) -> dict[str, Any]:
     dict
         ``columns``: the batch's columns (:func:`sfjm_sym.campaign.table.batch_columns`); ``build_s``: the
         time spent building kernels (the first task on a worker), ``compute_s``: the rest of the task;
-        ``worker``: the process id, ``span``: the task's start and end (``time.time()``, s).
+        ``cpu_s``: the processor time the task's thread got for that rest (below ``compute_s`` when
+        other processes share the cores); ``worker``: the process id, ``span``: the task's start and
+        end (``time.time()``, s).
 
     Examples
     --------
@@ -129,14 +132,15 @@ def run_batch(spec: CampaignSpec, start: int, stop: int) -> dict[str, Any]:
     w0 = time.time()
     t0 = time.perf_counter()
     kernels = {s: _kernel(spec, s) for s in spec.schemes}
-    t1 = time.perf_counter()
+    t1, c1 = time.perf_counter(), time.thread_time()
     draws = [draw_run(spec, i) for i in range(start, stop)]
     cols = batch_columns(spec, draws, {s: k.run(draws) for s, k in kernels.items()})
-    t2 = time.perf_counter()
+    t2, c2 = time.perf_counter(), time.thread_time()
     return {
         "columns": cols,
         "build_s": t1 - t0,
         "compute_s": t2 - t1,
+        "cpu_s": c2 - c1,
         "worker": os.getpid(),
         "span": (w0, w0 + t2 - t0),
     }
@@ -310,7 +314,7 @@ def run_campaign(
         ``batches``, ``batch_size``, ``workers``, ``ran`` (runs computed now), ``wall_s``, ``runs_per_s``,
         ``build_s`` and ``compute_s`` (the tasks' kernel builds and the rest of their time, summed over the
         workers), ``first_batch_s`` (wall time to the first result), ``tasks`` (per task: batch, runs,
-        build_s, compute_s, worker, span; see :func:`run_batch`).
+        build_s, compute_s, cpu_s, worker, span; see :func:`run_batch`).
     """
     if workers is not None and scheduler is not None:
         raise CampaignError("give --workers (the embedded cluster) or --scheduler (an existing one), not both")
@@ -368,7 +372,11 @@ def run_campaign(
             if math.isnan(t_first):
                 t_first = time.perf_counter() - t0
             tasks.append(
-                {"batch": b, "runs": n_runs_of(b), **{k: task[k] for k in ("build_s", "compute_s", "worker", "span")}}
+                {
+                    "batch": b,
+                    "runs": n_runs_of(b),
+                    **{k: task[k] for k in ("build_s", "compute_s", "cpu_s", "worker", "span")},
+                }
             )
             fut.release()
             n_runs = rows // len(spec.schemes)
