@@ -343,6 +343,11 @@ class NativeFold:
     (True, [4.0, 2.3185948536513634])
     >>> [NativeFold(step, n)(x0, noise, np.full((3, 1), 2.0), c0).tobytes() == fold.tobytes() for n in (1, 2, 4)]
     [True, True, True]
+
+    An operation the rewriting does not know (here ``atan2``) leaves the scalar loop:
+
+    >>> NativeFold(cs.Function("sfjm_campaign_step", [x, e, r, c], [cs.vertcat(cs.atan2(x[0], x[1]), e)])).max_lanes
+    1
     """
 
     def __init__(self, step: cs.Function, lanes: int | None = None) -> None:
@@ -355,14 +360,19 @@ class NativeFold:
         entry = _ENTRY
         for key, n in zip(("N_X", "N_NOISE", "N_TAB", "N_C"), sizes):
             entry = entry.replace(key, str(max(n, 1)))
-        if vec is None:
-            driver = f"{scalar}#define SFJM_HAVE_LANES 0\n{entry}"
-        else:
+        plain = f"{scalar}#define SFJM_HAVE_LANES 0\n{entry}"
+        lib = None
+        if vec is not None:
             driver = (
                 f"{scalar}#if defined(__x86_64__) && defined(__GNUC__)\n#define SFJM_HAVE_LANES 1\n{vec}"
                 f"#else\n#define SFJM_HAVE_LANES 0\n#endif\n{entry}"
             )
-        lib = compile_c(code + driver, f"campaign_{name}", FLAGS)
+            try:
+                lib = compile_c(code + driver, f"campaign_{name}", FLAGS)
+            except SfjmError:  # a compiler without the vector extensions: the scalar loop
+                lib = None
+        if lib is None:
+            lib = compile_c(code + plain, f"campaign_{name}", FLAGS)
         self._lib = ctypes.CDLL(str(lib))
         self._lib.sfjm_campaign_max_lanes.restype = ctypes.c_int
         #: the most runs this processor steps at once: 4 (x86-64 with AVX), 2 (SSE2), 1
