@@ -12,7 +12,7 @@ Shell equivalent::
 
     sfjm tune-surface --params soft.toml --evals 6 -o soft-tuning.toml
     sfjm codegen --params soft.toml --tuning soft-tuning.toml --out soft-c
-    sfjm fmu --params soft.toml --tuning soft-tuning.toml --out soft-fmu
+    sfjm fmu --params soft.toml --tuning soft-tuning.toml --out soft-fmu --platforms x86_64-linux
 
 Run: ``python examples/07_own_arm_to_c_and_fmu.py``; output goes to ``$SFJM_EXAMPLE_OUT``
 (default ./out/example07).
@@ -39,7 +39,8 @@ def main() -> None:
 
     files = sj.codegen(params, out=out / "soft-c", tuning=tfile)
     print(f"wrote {len(files)} C files to {out / 'soft-c'}")
-    fmus = sj.build_fmus(params, out=out / "soft-fmu", tuning=tfile)  # needs fmpy (the 'fmu' extra)
+    # needs fmpy and ziglang (the 'fmu' extra); platforms=None (the default) cross-builds all five platforms
+    fmus = sj.build_fmus(params, out=out / "soft-fmu", tuning=tfile, platforms=["x86_64-linux"])
     print("built " + ", ".join(f.name for f in fmus))
 
 

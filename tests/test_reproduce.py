@@ -90,7 +90,11 @@ def test_reproduce_end_to_end(tmp_path, capsys):
         assert not any(f"{b} lost" in c or f"{b} diverged" in c for c in row for b in BASELINES[2:]), row
     summary = json.loads((tmp_path / "summary.json").read_text())
     assert summary["stages"]["c"]["result"]["sil_max_abs_diff"] == {"angles": 0.0, "u": 0.0}
-    assert summary["stages"]["fmu"]["result"]["closed_loop_vs_python_max_abs"] == 0.0
+    fmu = summary["stages"]["fmu"]["result"]
+    assert fmu["closed_loop_vs_python_max_abs"] <= 1e-12
+    assert len(fmu["fmus"]) == 10 and all(v == 0 for v in fmu["validate_fmu"].values())
+    assert all(len(f["platforms"]) == 5 for f in fmu["fmus"].values()) and fmu["ssp"]
+    assert "| sfjm_plant_me_fmi2 | 2.0 | ME |" in report
     assert len(summary["stages"]["held_out"]["result"]["rows"]) == 3 * len(HELD_OUT_SCHEMES) * 2  # every baseline
     assert "Every scheme at the held-out frequencies" in report
     assert (tmp_path / "held_out" / "held_out.png").stat().st_size > 10_000

@@ -68,7 +68,8 @@ def test_wheel_holds_the_data_and_no_foreign_top_level(installed):
     for needed in (
         "sfjm_sym/scenarios/data/case2-consistent.toml",
         "sfjm_sym/py.typed",
-        "sfjm_codegen/fmu/templates/fmi2_cs.c",
+        "sfjm_codegen/fmu/templates/fmi2.c",
+        "sfjm_codegen/fmu/templates/fmi3.c",
         "sfjm_codegen/fmu/templates/fmi3Functions.h",
     ):
         assert needed in names
@@ -100,14 +101,14 @@ def test_every_command_from_an_empty_folder(installed):
     fresh = {p.name: p.read_bytes() for p in (work / "c").iterdir() if p.is_file()}
     assert fresh == committed  # the installed copy emits the committed default build byte for byte
 
-    r = _run([sfjm, "fmu", "--out", "fmu"], work)
+    r = _run([sfjm, "fmu", "--out", "fmu", "--platforms", "x86_64-linux"], work)  # one zig cross build
     assert r.returncode == 0, r.stderr
-    assert sorted(p.name for p in (work / "fmu").glob("*.fmu")) == [
-        "sfjm_closed_loop.fmu",
-        "sfjm_controller.fmu",
-        "sfjm_plant.fmu",
-        "sfjm_plant_me.fmu",
-    ]
+    expected = [f"sfjm_{m}{v}.fmu" for m in ("closed_loop", "controller", "plant", "reference") for v in ("", "_fmi3")]
+    expected += ["sfjm_plant_me.fmu", "sfjm_plant_me_fmi2.fmu"]
+    assert sorted(p.name for p in (work / "fmu").glob("*.fmu")) == sorted(expected)
+    assert (work / "fmu" / "sfjm_closed_loop.ssp").is_file()
+    with zipfile.ZipFile(work / "fmu" / "sfjm_plant.fmu") as z:
+        assert [n for n in z.namelist() if n.startswith("binaries/")] == ["binaries/linux64/sfjm_plant.so"]
 
     r = _run([sfjm, "codegen"], work)  # no --out in an installed copy: refused, nothing written
     assert r.returncode == 2 and r.stderr.startswith("sfjm: error:") and "--out" in r.stderr

@@ -173,13 +173,29 @@ def _fmu(out: Path) -> dict[str, Any]:
     from sfjm_codegen.fmu.build import build_fmus
 
     fdir = out / "fmu"
-    build_fmus(fdir)
+    built = build_fmus(fdir)
+    import zipfile
+
     from fmpy import simulate_fmu
     from fmpy.validation import validate_fmu
 
-    res: dict[str, Any] = {"dir": str(fdir), "validate_fmu": {}}
-    for f in sorted(fdir.glob("*.fmu")):
-        res["validate_fmu"][f.stem] = len(validate_fmu(str(f)))
+    res: dict[str, Any] = {"dir": str(fdir), "validate_fmu": {}, "fmus": {}}
+    for b in built:
+        with zipfile.ZipFile(b.archive) as z:
+            platforms = sorted(
+                {n.split("/")[1] for n in z.namelist() if n.startswith("binaries/") and n.count("/") > 1}
+            )
+        res["validate_fmu"][b.identifier] = len(validate_fmu(str(b.archive)))
+        res["fmus"][b.identifier] = {
+            "fmi": b.fmi_version,
+            "interface": b.interface,
+            "parameters": b.n_parameters,
+            "tunable": b.n_tunable,
+            "platforms": platforms,
+            "bytes": b.archive.stat().st_size,
+        }
+    ssp = fdir / "sfjm_closed_loop.ssp"
+    res["ssp"] = str(ssp) if ssp.is_file() else None
     cl = fdir / "sfjm_closed_loop.fmu"
     if cl.exists():
         sim = simulate_fmu(
@@ -457,13 +473,32 @@ def _c_lines(r: dict[str, Any]) -> list[str]:
 
 def _fmu_lines(r: dict[str, Any]) -> list[str]:
     """The FMU section as sentences and a table."""
-    out = ["## FMUs (`fmu/`)", "", "| FMU | fmpy validate_fmu problems |", "|---|---|"]
-    out += [f"| {k} | {v} |" for k, v in r["validate_fmu"].items()]
+    out = [
+        "## FMUs (`fmu/`)",
+        "",
+        "| FMU | FMI | interface | parameters (tunable) | binaries | size [bytes] | fmpy validate_fmu problems |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for k, v in r["validate_fmu"].items():
+        f = r.get("fmus", {}).get(k)
+        if f is None:
+            out.append(f"| {k} | | | | | | {v} |")
+        else:
+            out.append(
+                f"| {k} | {f['fmi']} | {f['interface']} | {f['parameters']} ({f['tunable']}) | "
+                f"{', '.join(f['platforms'])} | {f['bytes']} | {v} |"
+            )
+    if r.get("ssp"):
+        out += [
+            "",
+            "`sfjm_closed_loop.ssp` (SSP 1.0: plant, controller and reference FMUs, docs/ssp.md) is next to them.",
+        ]
     if "closed_loop_vs_python_max_abs" in r:
         out += [
             "",
             f"The closed-loop FMU co-simulated by fmpy against the Python sampled loop (ideal sensor): max |Δθ| = "
-            f"{r['closed_loop_vs_python_max_abs']:.3g} rad.",
+            f"{r['closed_loop_vs_python_max_abs']:.3g} rad (rounding: the FMU's gains are parameters, the Python "
+            "loop's constants).",
         ]
     return [*out, ""]
 
