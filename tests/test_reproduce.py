@@ -168,8 +168,23 @@ def test_report_sections_are_prose_and_tables():
                 "sil_rms": {"theta_m": 0.0525, "theta_l": 0.124},
             }
         )
-        + rp._fmu_lines({"validate_fmu": {"sfjm_plant": 0}, "closed_loop_vs_python_max_abs": 0.0})
+        + rp._fmu_lines(
+            {
+                "validate_fmu": {"sfjm_plant": 0},
+                "fmus": {
+                    "sfjm_plant": {
+                        "fmi": "2.0",
+                        "interface": "CS",
+                        "parameters": 37,
+                        "tunable": 35,
+                        "platforms": ["linux64", "win64"],
+                        "bytes": 1234,
+                    }
+                },
+                "closed_loop_vs_python_max_abs": 0.0,
+            }
+        )
     )
     assert "| classic | -0.858 < 0: infeasible | 251 / 981 |" in text
-    assert "max |Δθ| = 0 rad" in text and "| sfjm_plant | 0 |" in text
+    assert "max |Δθ| = 0 rad" in text and "| sfjm_plant | 2.0 | CS | 37 (35) | linux64, win64 | 1234 | 0 |" in text
     assert "{" not in text and '":' not in text
