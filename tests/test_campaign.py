@@ -286,6 +286,26 @@ def test_native_loop_equals_the_casadi_fold() -> None:
                     assert x[k] == y[k] or (math.isnan(x[k]) and math.isnan(y[k])), (scheme, k)
 
 
+def test_vector_lanes_equal_one_run_at_a_time() -> None:
+    """The C loop stepping 4 or 2 runs in vector lanes gives the one-at-a-time loop's final states bit for bit
+    (5 runs: a partial group of lanes too), on the implementable scheme's real sample."""
+    from sfjm_sym.campaign.kernel import draw_noise
+    from sfjm_sym.campaign.native import NativeFold
+
+    spec = spec_from_dict(small_spec())
+    k = Kernel(spec, "implementable", t_end=0.3)
+    draws = [draw_run(spec, i) for i in range(5)]
+    noise = np.stack([draw_noise(k.scenario.measurement, d.noise_seed, np.empty((k.n + 1, 4))) for d in draws])
+    X0, C = k._starts(draws, noise[:, 0])
+    finals = {}
+    for lanes in (1, 2, 4):
+        fold = NativeFold(k.step, lanes=lanes)
+        finals[lanes] = fold(X0, noise, k._tab, C)
+        assert fold.lanes == min(lanes, fold.max_lanes)
+    assert np.all(np.isfinite(finals[1]))
+    assert finals[2].tobytes() == finals[1].tobytes() and finals[4].tobytes() == finals[1].tobytes()
+
+
 @pytest.mark.parametrize("module", ["spec", "sampling", "kernel", "engine", "replay", "native"])
 def test_campaign_examples_run(module: str) -> None:
     import doctest

@@ -90,8 +90,8 @@ def _table(key: str, sc: Any, params: Any, dt: float, n: int) -> np.ndarray:
 def draw_noise(meas: Measurement, seed: int, out: np.ndarray) -> np.ndarray:
     """``Measurement.noise_samples`` of ``meas`` with ``seed``, drawn into ``out`` (n, 4) in place.
 
-    The same numbers (the same generator, ``standard_normal`` filling ``out`` in C order, times
-    sigma), without the temporary arrays of the product and of the stacking of the runs.
+    The same numbers (``noise_samples(n, out=out)`` of ``meas`` with the run's seed), without the
+    temporary arrays of the product and of the stacking of the runs.
 
     Parameters
     ----------
@@ -114,9 +114,7 @@ def draw_noise(meas: Measurement, seed: int, out: np.ndarray) -> np.ndarray:
     >>> draw_noise(m, 7, np.empty((500, 4))).tobytes() == m.noise_samples(500).tobytes()
     True
     """
-    np.random.default_rng(np.random.SeedSequence(seed)).standard_normal(out=out)
-    np.multiply(out, np.asarray(meas.sigma), out=out)
-    return out
+    return replace(meas, seed=seed).noise_samples(out.shape[0], out=out)
 
 
 class RunResult(dict):

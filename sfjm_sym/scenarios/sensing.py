@@ -302,21 +302,34 @@ class Measurement:
         """Quantization step per channel of y (0: not quantized), in y order."""
         return tuple(float(self.quantization.get(n, 0.0)) for n in Y.names)
 
-    def noise_samples(self, n: int) -> np.ndarray:
+    def noise_samples(self, n: int, out: np.ndarray | None = None) -> np.ndarray:
         """The noise of samples 0..n-1: ``(n, 4)``, column j drawn with standard deviation ``sigma[j]``.
 
         Parameters
         ----------
         n : int
             Number of samples.
+        out : ndarray, optional
+            A C-contiguous ``(n, 4)`` float64 array to draw into (the same numbers, no temporaries).
 
         Returns
         -------
         ndarray
-            ``sigma * N(0, 1)`` from ``default_rng(SeedSequence(seed))``, one row a sample.
+            ``sigma * N(0, 1)`` from ``default_rng(SeedSequence(seed))``, one row a sample (``out`` if given).
+
+        Examples
+        --------
+        >>> m = Measurement(noise={"theta_m": 1e-3}, seed=7)
+        >>> m.noise_samples(500, out=np.empty((500, 4))).tobytes() == m.noise_samples(500).tobytes()
+        True
         """
         rng = np.random.default_rng(np.random.SeedSequence(self.seed))
-        return rng.standard_normal((int(n), len(Y))) * np.asarray(self.sigma)
+        if out is None:
+            return rng.standard_normal((int(n), len(Y))) * np.asarray(self.sigma)
+        if out.shape != (int(n), len(Y)) or out.dtype != np.float64 or not out.flags.c_contiguous:
+            raise ValueError(f"noise_samples: out must be a C-contiguous ({int(n)}, {len(Y)}) float64 array")
+        rng.standard_normal(out=out)
+        return np.multiply(out, np.asarray(self.sigma), out=out)
 
     def to_dict(self) -> dict[str, Any]:
         """The table in the TOML layout (only what differs from the ideal sensor)."""
