@@ -19,7 +19,9 @@ column              type         meaning
 
 Lost and error runs count as runs that did not pass (the denominator of every pass probability is
 all runs of the group); in rankings they are worse than any run that finished.
-:func:`write_results` writes ``summary.json``, ``report.md`` and ``figures/*.png``.
+:func:`write_results` writes ``summary.json``, ``report.md`` and ``figures/*.png``.  The table is
+checked by :mod:`sfjm_sym.campaign.runs`, the statistics are :mod:`sfjm_sym.campaign.stats`, the
+figures :mod:`sfjm_sym.campaign.plots` and the markdown :mod:`sfjm_sym.campaign.markdown`.
 """
 
 from __future__ import annotations
@@ -29,12 +31,16 @@ import math
 import re
 from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, TypeAlias
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from sfjm_sym.campaign import plots
+from sfjm_sym.campaign.markdown import render_report
+from sfjm_sym.campaign.runs import STATUSES, Runs, Table, checked_runs
 from sfjm_sym.campaign.stats import (
+    SOBOL_METHOD,
+    SPEARMAN_METHOD,
     Proportion,
     ResultsError,
     proportion,
@@ -46,7 +52,7 @@ from sfjm_sym.campaign.stats import (
 )
 
 if TYPE_CHECKING:
-    import pyarrow as pa
+    pass
 
 __all__ = [
     "ResultsError",
@@ -63,195 +69,12 @@ __all__ = [
     "write_results",
 ]
 
-#: the per-run table: a pyarrow.Table, a mapping of column name to values, or an already checked :class:`Runs`
-Table: TypeAlias = "pa.Table | Mapping[str, Any] | Runs"
-
-STATUSES = ("ok", "lost", "error")
+#: confidence level of every interval
 CONFIDENCE = 0.95
 #: worst runs listed per scheme in the summary
 WORST = 5
 #: quantile bins of the most sensitive quantity
 BINS = 4
-SPEARMAN_METHOD = (
-    "Spearman rank correlation (scipy.stats.spearmanr) of the metric with each sampled quantity over the "
-    "scheme's runs where both are defined; lost and error runs rank as worse than every finished run"
-)
-SOBOL_METHOD = (
-    "first-order Sobol' index S1 estimated by RBD-FAST (SALib.analyze.rbd_fast, M = {m} harmonics, bias-"
-    "corrected) from the campaign's random samples (not a Saltelli design), one quantity at a time over the "
-    "finished runs where it and the metric are finite; ±: SALib's bootstrap 95 % half-width"
-)
-
-
-class Runs:
-    """The per-run table as checked numpy columns.
-
-    Parameters
-    ----------
-    table : pyarrow.Table or mapping of str to array_like
-        The campaign's per-run table (columns as in the module docstring).
-
-    Raises
-    ------
-    ResultsError
-        A required column is missing, a value has the wrong type or is null where it may not be, or a
-        (run, scheme) pair occurs twice.
-
-    Examples
-    --------
-    >>> r = Runs({"run": [0, 1], "scheme": ["a", "a"], "status": ["ok", "lost"], "passed": [True, False],
-    ...           "fault": ["none", "sensor-stuck"], "m.theta_l_rms": [0.05, float("nan")]})
-    >>> r.schemes, r.metrics, r.n
-    (('a',), ('theta_l_rms',), 2)
-    """
-
-    def __init__(self, table: pa.Table | Mapping[str, Any]) -> None:
-        cols = _columns(table)
-        for name in ("run", "scheme", "status", "passed", "fault"):
-            if name not in cols:
-                raise ResultsError(f"the per-run table has no column {name!r} (columns: {', '.join(cols) or 'none'})")
-        self.n = len(cols["run"])
-        for name, v in cols.items():
-            if len(v) != self.n:
-                raise ResultsError(f"column {name!r} has {len(v)} values, column 'run' {self.n}")
-        self.run = _ints(cols["run"], "run")
-        self.scheme = _strings(cols["scheme"], "scheme")
-        self.status = _strings(cols["status"], "status")
-        bad = sorted(set(self.status) - set(STATUSES))
-        if bad:
-            raise ResultsError(f"column 'status' has {bad[0]!r}; valid: {', '.join(STATUSES)}")
-        self.passed = _bools(cols["passed"], "passed")
-        self.fault = _strings(cols["fault"], "fault")
-        self.reason = _strings(cols["reason"], "reason", null="") if "reason" in cols else np.full(self.n, "", object)
-        self.criteria = {k[2:]: _bools(v, k) for k, v in cols.items() if k.startswith("c.")}
-        self.metric = {k[2:]: _floats(v, k) for k, v in cols.items() if k.startswith("m.")}
-        self.quantity = {k[2:]: _floats(v, k) for k, v in cols.items() if k.startswith("q.")}
-        pairs = set(zip(self.run.tolist(), self.scheme.tolist()))
-        if len(pairs) != self.n:
-            raise ResultsError(f"the per-run table has {self.n - len(pairs)} duplicate (run, scheme) row(s)")
-        self.failed = self.status != "ok"
-        bad_pass = np.flatnonzero(self.failed & self.passed)
-        if bad_pass.size:
-            i = int(bad_pass[0])
-            raise ResultsError(
-                f"row {i} (run {self.run[i]}, scheme {self.scheme[i]!r}) has status {self.status[i]!r} and passed "
-                "true; a lost or error run cannot pass"
-            )
-        #: row index of the first row of each run (its sampled quantities and fault, shared by the schemes)
-        self.first = np.unique(self.run, return_index=True)[1]
-        self.schemes = tuple(dict.fromkeys(self.scheme.tolist()))
-        self.metrics = tuple(self.metric)
-        self.quantities = tuple(self.quantity)
-
-    def rows(self, scheme: str) -> np.ndarray:
-        """Boolean mask of the rows of ``scheme``.
-
-        Parameters
-        ----------
-        scheme : str
-            A scheme of the table.
-
-        Returns
-        -------
-        numpy.ndarray
-            Mask over the rows.
-
-        Raises
-        ------
-        ResultsError
-            The table has no run of ``scheme``.
-
-        Examples
-        --------
-        >>> Runs({"run": [0], "scheme": ["a"], "status": ["ok"], "passed": [True], "fault": ["none"]}).rows("a")
-        array([ True])
-        """
-        if scheme not in self.schemes:
-            raise ResultsError(
-                f"no run of scheme {scheme!r} in the table; schemes: {', '.join(self.schemes) or 'none'}"
-            )
-        return self.scheme == scheme
-
-    def metric_values(self, metric: str) -> np.ndarray:
-        """The column of a metric, named with or without its ``m.`` prefix.
-
-        Parameters
-        ----------
-        metric : str
-            Metric name.
-
-        Returns
-        -------
-        numpy.ndarray
-            The float values of all rows.
-
-        Raises
-        ------
-        ResultsError
-            The table has no such metric.
-
-        Examples
-        --------
-        >>> r = Runs({"run": [0], "scheme": ["a"], "status": ["ok"], "passed": [True], "fault": ["none"],
-        ...           "m.u_tv": [4.0]})
-        >>> r.metric_values("m.u_tv").tolist()
-        [4.0]
-        """
-        name = metric.removeprefix("m.")
-        if name not in self.metric:
-            raise ResultsError(f"no metric {metric!r} in the table; metrics: {', '.join(self.metrics) or 'none'}")
-        return self.metric[name]
-
-
-def _columns(table: Any) -> dict[str, np.ndarray]:
-    """Column name -> numpy array (object arrays for strings and booleans with nulls)."""
-    if hasattr(table, "column_names") and hasattr(table, "column"):
-        return {n: table.column(n).to_numpy(zero_copy_only=False) for n in table.column_names}
-    if isinstance(table, Mapping):
-        return {str(k): np.asarray(v) for k, v in table.items()}
-    raise ResultsError(f"the per-run table must be a pyarrow.Table or a mapping of columns, got {type(table).__name__}")
-
-
-def _ints(v: np.ndarray, name: str) -> np.ndarray:
-    if v.dtype.kind in "iu":
-        return v.astype(np.int64)
-    raise ResultsError(f"column {name!r} must hold integers without nulls, got dtype {v.dtype}")
-
-
-def _strings(v: np.ndarray, name: str, null: str | None = None) -> np.ndarray:
-    """Object array of str; equal strings share one object (a million rows of a few schemes stay small)."""
-    out = np.empty(len(v), dtype=object)
-    shared: dict[str, str] = {}
-    for i, s in enumerate(v.tolist()):
-        if s is None and null is not None:
-            s = null
-        if not isinstance(s, str):
-            raise ResultsError(f"column {name!r} must hold strings, got {s!r} in row {i}")
-        out[i] = shared.setdefault(s, s)
-    return out
-
-
-def _bools(v: np.ndarray, name: str) -> np.ndarray:
-    if v.dtype == bool:
-        return v
-    vals = v.tolist()
-    bad = next((i for i, b in enumerate(vals) if not isinstance(b, (bool, np.bool_))), None)
-    if bad is not None:
-        raise ResultsError(f"column {name!r} must hold booleans without nulls, got {vals[bad]!r} in row {bad}")
-    return np.asarray(vals, dtype=bool)
-
-
-def _floats(v: np.ndarray, name: str) -> np.ndarray:
-    if v.dtype.kind in "fiu":
-        return v.astype(float)
-    try:
-        return np.array([math.nan if x is None else float(x) for x in v.tolist()], dtype=float)
-    except (TypeError, ValueError):
-        raise ResultsError(f"column {name!r} must hold numbers (NaN or null allowed), got dtype {v.dtype}") from None
-
-
-def _runs(table: Table) -> Runs:
-    return table if isinstance(table, Runs) else Runs(table)
 
 
 def _k(k: Any) -> int:
@@ -304,7 +127,7 @@ def worst_runs(table: Table, scheme: str, metric: str, k: int) -> list[int]:
     >>> worst_runs(t, "a", "theta_l_rms", 3)
     [1, 2, 0]
     """
-    r = _runs(table)
+    r = checked_runs(table)
     order = _worst_order(r, scheme, metric)[: _k(k)]
     return [int(x) for x in r.run[order]]
 
@@ -347,7 +170,7 @@ def sensitivity(table: Table, scheme: str, metric: str, *, notes: list[str] | No
     >>> sensitivity(t, "a", "u_tv", notes=notes), notes
     ({'a41': 1.0}, ['q.k: skipped, constant (0.2) over the 4 runs where it and the metric are defined'])
     """
-    res, skipped = _spearman(_runs(table), scheme, metric)
+    res, skipped = _spearman(checked_runs(table), scheme, metric)
     if notes is not None:
         notes.extend(f"q.{q}: skipped, {why}" for q, why in skipped.items())
     return {q: s.rho for q, s in res.items()}
@@ -402,7 +225,7 @@ def sobol_indices(
     >>> s["a41"] > 0.9, abs(s["k"]) < 0.1
     (True, True)
     """
-    res, skipped, nfail = _sobol(_runs(table), scheme, metric, harmonics)
+    res, skipped, nfail = _sobol(checked_runs(table), scheme, metric, harmonics)
     if notes is not None:
         if nfail:
             notes.append(f"{nfail} lost/error run(s) left out (a variance-based index needs finite values)")
@@ -438,7 +261,7 @@ def status_counts(table: Table, scheme: str) -> dict[str, int]:
     ...                "fault": ["none", "none"]}, "a")
     {'ok': 1, 'lost': 1, 'error': 0}
     """
-    r = _runs(table)
+    r = checked_runs(table)
     st = r.status[r.rows(scheme)]
     return {s: int(np.count_nonzero(st == s)) for s in STATUSES}
 
@@ -467,7 +290,7 @@ def pass_by_fault(table: Table, scheme: str, confidence: float = CONFIDENCE) -> 
     >>> {k: p.passed for k, p in pass_by_fault(t, "a").items()}
     {'none': 2, 'sensor-stuck': 0}
     """
-    r = _runs(table)
+    r = checked_runs(table)
     rows = r.rows(scheme)
     kinds = dict.fromkeys(r.fault[rows].tolist())
     return {kind: proportion(r.passed[rows & (r.fault == kind)], confidence) for kind in kinds}
@@ -511,7 +334,7 @@ def pass_by_bin(
     >>> [(b["low"], b["high"], b["pass"].passed) for b in pass_by_bin(t, "a", "a41", bins=2)]
     [(1.0, 2.5, 2), (2.5, 4.0, 0)]
     """
-    r = _runs(table)
+    r = checked_runs(table)
     rows = r.rows(scheme)
     name = quantity.removeprefix("q.")
     if name not in r.quantity:
@@ -675,7 +498,7 @@ def summarize(
     >>> s["schemes"]["a"]["pass_probability"], s["schemes"]["a"]["worst_runs"][0]["run"]
     (0.5, 1)
     """
-    r = _runs(table)
+    r = checked_runs(table)
     if isinstance(schemes, str) or not schemes:
         raise ResultsError(f"schemes must be a non-empty list of scheme names, got {schemes!r}")
     for s in schemes:
@@ -713,197 +536,6 @@ def summarize(
         "figures": [],
     }
     return _clean(summary)
-
-
-def _fmt(x: Any, spec: str = ".3g") -> str:
-    return "–" if x is None else format(x, spec)
-
-
-def _cell(text: Any) -> str:
-    """Text safe inside a markdown table cell (``|`` escaped, newlines flattened)."""
-    return str(text).replace("|", "\\|").replace("\n", " ")
-
-
-def _pvalue(p: float | None) -> str:
-    """``p = 0.041``; below double precision's resolution of the test ``p < 1e-16``."""
-    if p is None:
-        return "p = –"
-    return "p < 1e-16" if p < 1e-16 else f"p = {p:.2g}"
-
-
-def _ptext(d: Mapping[str, Any]) -> str:
-    if d["pass_probability"] is None:
-        return "– (0 runs)"
-    lo, hi = d["wilson"]
-    return f"{d['pass_probability']:.2f} [{lo:.2f}, {hi:.2f}] ({d['passed']}/{d['n']})"
-
-
-def render_report(summary: Mapping[str, Any]) -> str:
-    """The markdown report of a campaign summary (as returned by :func:`summarize`).
-
-    Parameters
-    ----------
-    summary : mapping
-        The summary dict (with ``figures`` filled in by :func:`write_results` to link them).
-
-    Returns
-    -------
-    str
-        Markdown: what was run, pass probabilities with intervals, per fault kind, what breaks each
-        scheme, worst runs, sensitivities, metric distributions and figures.
-
-    Examples
-    --------
-    >>> t = {"run": [0, 1], "scheme": ["a", "a"], "status": ["ok", "ok"], "passed": [True, False],
-    ...      "fault": ["none", "sensor-bias"], "m.u_tv": [1.0, 2.0]}
-    >>> md = render_report(summarize(t, spec_name="demo", main_metric="u_tv", criteria={}, schemes=["a"]))
-    >>> "| a | 2 | 1 | 0.50 [0.09, 0.91] |" in md
-    True
-    """
-    s = summary
-    conf = f"{s['confidence'] * 100:g} %"
-    schemes = s["schemes"]
-    L: list[str] = [f"# Robustness campaign `{s['campaign']}`", ""]
-    L += [
-        f"{s['runs']} runs, each simulated with every scheme ({', '.join(schemes)}): {s['rows']} rows of the "
-        "per-run table. A run passes when every criterion below holds; lost runs (an angle left the workspace) "
-        "and error runs count as not passed. Intervals are "
-        f"{conf} Wilson score intervals of the pass probability.",
-        "",
-        "| criterion | rule |",
-        "|---|---|",
-        *(f"| {_cell(c)} | {_cell(rule)} |" for c, rule in s["criteria"].items()),
-        "",
-        "Fault kinds (runs): " + ", ".join(f"{k} ({n})" for k, n in s["fault_kinds"].items()) + ".",
-        "",
-    ]
-    if s["quantities"]:
-        L += ["| sampled quantity | min | max | runs where defined |", "|---|---|---|---|"]
-        L += [
-            f"| {q} | {_fmt(v['min'], '.4g')} | {_fmt(v['max'], '.4g')} | {v['defined']} |"
-            for q, v in s["quantities"].items()
-        ]
-        L.append("")
-    L += [
-        "## Pass probability",
-        "",
-        f"| scheme | runs | passed | P(pass) [{conf} Wilson] | ok | lost | error |",
-        "|---|---|---|---|---|---|---|",
-    ]
-    for name, d in schemes.items():
-        p = d["pass_probability"]
-        ci = "–" if p is None else f"{p:.2f} [{d['wilson'][0]:.2f}, {d['wilson'][1]:.2f}]"
-        st = d["status"]
-        L.append(f"| {_cell(name)} | {d['n']} | {d['passed']} | {ci} | {st['ok']} | {st['lost']} | {st['error']} |")
-    L += ["", "## By fault kind", "", "| fault kind | " + " | ".join(schemes) + " |", "|---|" + "---|" * len(schemes)]
-    for kind in s["fault_kinds"]:
-        cells = [_ptext(d["by_fault"][kind]) if kind in d["by_fault"] else "–" for d in schemes.values()]
-        L.append(f"| {_cell(kind)} | " + " | ".join(cells) + " |")
-    L += ["", "## What breaks each scheme", ""]
-    for name, d in schemes.items():
-        L.append(f"**{name}**: " + _breaks(d, s["main_metric"]))
-        L.append("")
-    L += ["## Worst runs", "", f"By `{s['main_metric']}` (lost and error runs first).", ""]
-    for name, d in schemes.items():
-        L += [f"**{name}**", "", f"| run | fault | status | {s['main_metric']} | reason |", "|---|---|---|---|---|"]
-        for w in d["worst_runs"]:
-            value, reason = _fmt(w["value"], ".4g"), _cell(w["reason"] or "–")
-            L.append(f"| {w['run']} | {_cell(w['fault'])} | {w['status']} | {value} | {reason} |")
-        L.append("")
-    L += _sensitivity_section(s)
-    L += [
-        "## Metric distributions",
-        "",
-        "Finished runs (median / 90 % / 99 % / max); lost and error runs not included.",
-        "",
-    ]
-    L += ["| metric | " + " | ".join(schemes) + " |", "|---|" + "---|" * len(schemes)]
-    for m in s["metrics"]:
-        cells = []
-        for d in schemes.values():
-            q = d["metrics"][m]
-            cells.append(" / ".join(_fmt(q[k]) for k in ("median", "p90", "p99", "max")))
-        L.append(f"| {m} | " + " | ".join(cells) + " |")
-    L.append("")
-    if s["figures"]:
-        L += ["## Figures", ""]
-        L += [f"![{Path(f).stem}]({f})" for f in s["figures"]]
-        L.append("")
-    return "\n".join(L)
-
-
-def _breaks(d: Mapping[str, Any], metric: str) -> str:
-    """One paragraph: breaking fault kinds, most failed criterion, the quantity range with the lowest pass rate."""
-    parts = []
-    if d["pass_probability"] is None:
-        return "no runs."
-    if d["breaking_faults"]:
-        parts.append(
-            "fault kinds whose whole interval lies below the overall pass probability "
-            f"{d['pass_probability']:.2f}: "
-            + ", ".join(f"{k} {_ptext(d['by_fault'][k])}" for k in d["breaking_faults"])
-        )
-    else:
-        worst = min(d["by_fault"].items(), key=lambda kv: (kv[1]["pass_probability"] or 0.0, kv[0]))
-        parts.append(
-            f"no fault kind is significantly worse than the overall {d['pass_probability']:.2f} "
-            f"(lowest: {worst[0]} {_ptext(worst[1])})"
-        )
-    failed = {c: n for c, n in d["criteria_failed"].items() if n}
-    if failed:
-        parts.append("criteria failed: " + ", ".join(f"{c} in {n} runs" for c, n in failed.items()))
-    st = d["status"]
-    if st["lost"] or st["error"]:
-        parts.append(f"{st['lost']} lost and {st['error']} error runs")
-    bb = d["by_bin"]
-    if bb and bb["bins"]:
-        low = min(bb["bins"], key=lambda b: b["pass_probability"] if b["pass_probability"] is not None else 2.0)
-        e = d["sensitivity"]["spearman"][bb["quantity"]]
-        weak = "" if e["pvalue"] is not None and e["pvalue"] < 0.05 else ", not significant at 5 %"
-        parts.append(
-            f"{metric} is most sensitive to {bb['quantity']} (Spearman ρ = {e['rho']:+.2f}, {_pvalue(e['pvalue'])}"
-            f"{weak}); pass probability per "
-            f"quantile bin (equal run counts): "
-            + ", ".join(f"[{_fmt(b['low'], '.4g')}, {_fmt(b['high'], '.4g')}] {_ptext(b)}" for b in bb["bins"])
-            + f"; lowest in [{_fmt(low['low'], '.4g')}, {_fmt(low['high'], '.4g')}]"
-        )
-    return "; ".join(parts) + "."
-
-
-def _per_quantity(schemes: Mapping[str, Any], entries: Any, cell: Any) -> list[str]:
-    """A markdown table quantity x scheme: ``entries(d)`` the scheme's quantity -> entry, ``cell(e)`` its text."""
-    qs = list(dict.fromkeys(q for d in schemes.values() for q in entries(d)))
-    if not qs:
-        return []
-    L = ["| quantity | " + " | ".join(schemes) + " |", "|---|" + "---|" * len(schemes)]
-    for q in qs:
-        cells = ["–" if q not in entries(d) else cell(entries(d)[q]) for d in schemes.values()]
-        L.append(f"| {q} | " + " | ".join(cells) + " |")
-    return [*L, ""]
-
-
-def _sensitivity_section(s: Mapping[str, Any]) -> list[str]:
-    schemes = s["schemes"]
-    L = ["## Sensitivity", "", f"Of `{s['main_metric']}`: " + SPEARMAN_METHOD + " (ρ, p-value).", ""]
-    L += _per_quantity(
-        schemes, lambda d: d["sensitivity"]["spearman"], lambda e: f"{e['rho']:+.2f} ({_pvalue(e['pvalue'])})"
-    )
-    for name, d in schemes.items():
-        for q, why in d["sensitivity"]["skipped"].items():
-            L.append(f"- {name}: {q} skipped ({why})")
-    with_sobol = {name: d for name, d in schemes.items() if "sobol" in d}
-    if with_sobol:
-        L += ["", "Sobol': " + next(iter(with_sobol.values()))["sobol"]["method"] + ".", ""]
-        L += _per_quantity(
-            with_sobol, lambda d: d["sobol"]["S1"], lambda e: f"{e['S1']:.2f} ± {_fmt(e['conf95'], '.2f')}"
-        )
-        for name, d in with_sobol.items():
-            if d["sobol"]["failed_runs_left_out"]:
-                L.append(f"- {name}: {d['sobol']['failed_runs_left_out']} lost/error runs left out of S1")
-            for q, why in d["sobol"]["skipped"].items():
-                L.append(f"- {name}: {q} skipped in S1 ({why})")
-    L.append("")
-    return L
 
 
 def _file_part(name: str) -> str:
@@ -971,7 +603,7 @@ def write_results(
     >>> sorted(p.name for p in (out / "figures").iterdir())
     ['ecdf_theta_l_rms.png', 'hist_theta_l_rms.png', 'pass_probability.png']
     """
-    r = _runs(table)
+    r = checked_runs(table)
     summary = summarize(
         r, spec_name=spec_name, main_metric=main_metric, criteria=criteria, schemes=schemes, sobol=sobol
     )

@@ -25,6 +25,8 @@ from sfjm_sym.core.errors import SfjmError
 from sfjm_sym.core.extras import MissingExtraError
 
 __all__ = [
+    "SOBOL_METHOD",
+    "SPEARMAN_METHOD",
     "Proportion",
     "ResultsError",
     "Spearman",
@@ -35,6 +37,18 @@ __all__ = [
     "spearman_each",
     "wilson_interval",
 ]
+
+#: how :func:`spearman_each` is described in the summary and the report
+SPEARMAN_METHOD = (
+    "Spearman rank correlation (scipy.stats.spearmanr) of the metric with each sampled quantity over the "
+    "scheme's runs where both are defined; lost and error runs rank as worse than every finished run"
+)
+#: how :func:`rbd_fast_s1` is described in the summary and the report
+SOBOL_METHOD = (
+    "first-order Sobol' index S1 estimated by RBD-FAST (SALib.analyze.rbd_fast, M = {m} harmonics, bias-"
+    "corrected) from the campaign's random samples (not a Saltelli design), one quantity at a time over the "
+    "finished runs where it and the metric are finite; ±: SALib's bootstrap 95 % half-width"
+)
 
 #: fewest (x, y) pairs a rank correlation is computed from
 MIN_PAIRS = 3
