@@ -52,8 +52,10 @@ def _fmi_version(fmu: Path) -> str:
 def zig_cache(tmp_path_factory) -> Path:
     import os
 
+    from sfjm_sym.core.jit import cache_dir
+
     env = os.environ.get("ZIG_GLOBAL_CACHE_DIR")
-    return Path(env) if env else tmp_path_factory.mktemp("zig-cache")
+    return Path(env) if env else cache_dir() / "zig"  # the library's default, shared with the other FMU builds
 
 
 @pytest.fixture(scope="session")

@@ -406,8 +406,10 @@ def add_platform_binaries(
     platforms : sequence of str
         FMI 3 platform tuples, from :data:`ALL_PLATFORMS` (default: all).
     cache_dir : str, PathLike or None
-        zig's cache (global and local); None: ``$ZIG_GLOBAL_CACHE_DIR``, else ``.zig-cache`` next to
-        the archive. The first Windows build fills it with mingw-w64's C runtime (about a minute).
+        zig's cache (global and local); None: ``$ZIG_GLOBAL_CACHE_DIR``, else ``zig/`` in the project's
+        cache folder (:func:`sfjm_sym.core.jit.cache_dir`: ``$SFJM_CACHE`` or ``~/.cache/sfjm-sym``), shared
+        by every build and never inside the output folder. The first Windows build fills it with
+        mingw-w64's C runtime (about a minute).
     jobs : int or None
         Parallel compilations (None: the number of CPUs, at most 4).
     progress : callable or None
@@ -442,7 +444,11 @@ def add_platform_binaries(
     with zipfile.ZipFile(path) as zf:
         major, builds = _builds(zf, path)
         members = {n: zf.read(n) for n in zf.namelist() if not n.endswith("/")}
-    cache = Path(cache_dir or os.environ.get("ZIG_GLOBAL_CACHE_DIR") or path.parent / ".zig-cache").resolve()
+    if cache_dir is None and not os.environ.get("ZIG_GLOBAL_CACHE_DIR"):
+        from sfjm_sym.core.jit import cache_dir as project_cache
+
+        cache_dir = project_cache() / "zig"
+    cache = Path(cache_dir or os.environ["ZIG_GLOBAL_CACHE_DIR"]).resolve()
     env = dict(os.environ, ZIG_GLOBAL_CACHE_DIR=str(cache), ZIG_LOCAL_CACHE_DIR=str(cache))
     tasks = [(b, TARGETS[p]) for b in builds for p in chosen]
     with tempfile.TemporaryDirectory(prefix="sfjm-fmu-") as tmp:
