@@ -293,9 +293,7 @@ def _print_campaign(s: dict[str, Any]) -> None:
         )
         breaking = r.get("breaking_faults") or []
         if breaking:
-            line += "; breaks it: " + ", ".join(
-                str(b.get("fault", b)) if isinstance(b, dict) else str(b) for b in breaking[:4]
-            )
+            line += "; breaks it: " + ", ".join(breaking[:4])
         _out(line)
     if s["replay"]:
         _out(f"replay a worst run (all in {Path(s['out']) / 'worst' / 'index.json'}):")

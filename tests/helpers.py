@@ -219,3 +219,18 @@ def small_spec(**changes: object) -> dict:
     data["base"] = {**base["base"], "t_end": 1.5}
     data.update(changes)
     return data
+
+
+def console_script(name: str) -> str:
+    """The console script ``name`` of an installed package: on PATH, else next to this interpreter (a venv's
+    ``bin``), else :func:`ci_policy.missing` (fail in CI, skip locally)."""
+    import shutil
+    import sys
+    from pathlib import Path
+
+    from ci_policy import missing
+
+    exe = shutil.which(name) or str(Path(sys.executable).parent / name)
+    if not Path(exe).is_file():
+        missing(f"{name} not found (pip install 'sfjm-sym[fmu]')")
+    return exe

@@ -258,3 +258,26 @@ def test_cli_simulate_json_has_status(scheme, pname):
         assert m["status"] == "lost" and "left the workspace" in m["status_reason"]
     else:
         assert m["status"] == "ok", m["status_reason"]
+
+
+@pytest.mark.parametrize(
+    ("scheme", "options", "message"),
+    [
+        ("adrc", {"knobs": {"foo": 1.0}}, "adrc: unknown knob 'foo'; valid: omega_c, omega_o"),
+        ("lqr", {"knobs": {"q": 1.0}}, "lqr: unknown knob 'q'; valid: none"),
+        ("lqg", {"knobs": {"q_x": float("nan")}}, "lqg knob q_x=nan"),
+        ("lqg", {"noise": (1.0, 2.0)}, "lqg: noise=(1.0, 2.0) must be 4 finite standard deviations >= 0"),
+        ("observer-lqr", {"noise": (1e-3, 1e-3, -1.0, 0.0)}, "must be 4 finite standard deviations >= 0"),
+        ("lqg", {"u_max": -1.0}, "lqg: u_max=-1.0 must be a number > 0"),
+        ("smc", {"u_max": float("nan")}, "smc: u_max=nan must be a number > 0"),
+        ("implementable", {"u_max": 0.0}, "implementable: u_max=0.0 must be a number > 0"),
+    ],
+)
+def test_bad_scheme_options_are_one_line_errors(scheme, options, message):
+    """Knobs, noise and limits are checked once for every scheme (the old path: a TypeError from the class,
+    scipy's 'Input must be 1- or 2-d', numpy broadcasting, or a silent constant -1 V from u_max = -1)."""
+    from sfjm_sym.core.errors import ParameterError
+
+    with pytest.raises(ParameterError) as e:
+        make_scheme(scheme, preset("classic"), **options)
+    assert message in str(e.value) and "\n" not in str(e.value)

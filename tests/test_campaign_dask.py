@@ -12,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from ci_policy import missing, require_module
 from helpers import small_spec
 
 import sfjm_sym as sj
@@ -21,6 +22,8 @@ from sfjm_sym.campaign.spec import spec_from_dict
 pytestmark = pytest.mark.slow
 
 RUNS = 48
+require_module("distributed", "dask.distributed not installed (extra 'campaign')")
+require_module("pyarrow", "pyarrow not installed (extra 'campaign')")
 DASK = Path(sys.executable).with_name("dask")
 
 
@@ -77,6 +80,8 @@ def _free_port() -> int:
 @pytest.fixture
 def dask_cluster(tmp_path: Path):
     """A `dask scheduler` and two `dask worker` processes (no nanny: killing one kills the worker) on 127.0.0.1."""
+    if not DASK.is_file():
+        missing(f"{DASK} not found (pip install 'sfjm-sym[campaign]')")
     port = _free_port()
     addr = f"tcp://127.0.0.1:{port}"
     procs: dict[str, subprocess.Popen] = {}

@@ -205,3 +205,16 @@ def test_integer_and_float_gains_are_the_same_controller():
     a, b = ControllerConfig(k_a=3, omega=12), ControllerConfig(k_a=3.0, omega=12.0)
     assert a == b and json.dumps(a.as_dict(), sort_keys=True) == json.dumps(b.as_dict(), sort_keys=True)
     assert isinstance(a.k_a, float) and isinstance(a.omega, float)
+
+
+@pytest.mark.parametrize("n", [2, 4])
+def test_symbolic_surface_needs_three_coefficients(n):
+    """A tunable (SX) surface of the wrong length is a one-line error, not a CasADi slice assertion."""
+    import casadi as cs
+
+    from sfjm_sym.control.sliding_mode import zero_dynamics_gains
+    from sfjm_sym.core.errors import ParameterError
+    from sfjm_sym.model.params import preset
+
+    with pytest.raises(ParameterError, match=f"give 3 coefficients .*; got {n}"):
+        zero_dynamics_gains(preset("classic"), cs.SX.sym("q", n))

@@ -19,7 +19,7 @@ import numpy as np
 import pytest
 from ci_policy import missing as _missing
 from ci_policy import require_module
-from helpers import Log
+from helpers import Log, console_script
 from helpers import cosim as _cosim
 from helpers import load_cs as _cs
 
@@ -482,7 +482,7 @@ def test_me_plant_time_event_follows_switch_parameter(built):
 
 def test_fmutool_check_passes(built):
     require_module("fmu_manipulation_toolbox", "fmu-manipulation-toolbox not installed (extra 'fmu')")
-    exe = shutil.which("fmutool") or str(Path(fmpy.__file__).parents[4] / "bin" / "fmutool")
+    exe = console_script("fmutool")
     for name in NAMES:
         out = subprocess.run([exe, "-input", str(built[name]), "-check"], capture_output=True, text=True)
         text = out.stdout + out.stderr
@@ -496,7 +496,7 @@ def test_container_runtime_runs_me_plant_like_fmpy(built, es, reference, tmp_pat
     """fmu-manipulation-toolbox's container (its own C runtime, RK4 at 1 ms, time events) as a second
     importer of the ME plant (FMI 3 and FMI 2), against fmpy's CVode."""
     require_module("fmu_manipulation_toolbox", "fmu-manipulation-toolbox not installed (extra 'fmu')")
-    exe = shutil.which("fmucontainer") or str(Path(fmpy.__file__).parents[4] / "bin" / "fmucontainer")
+    exe = console_script("fmucontainer")
     shutil.copy(built[name], tmp_path)
     (tmp_path / "c.json").write_text(
         json.dumps(

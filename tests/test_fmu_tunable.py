@@ -601,7 +601,9 @@ def test_container_runtime_runs_closed_loop_like_fmpy(built, es, name, fmi, tmp_
     """fmu-manipulation-toolbox's container (its own C importer) runs the closed-loop FMU (FMI 2 and 3 CS) with a
     changed gain (eta = 2.5) and a fault input: the same trajectory as fmpy."""
     require_module("fmu_manipulation_toolbox", "fmu-manipulation-toolbox not installed (extra 'fmu')")
-    exe = shutil.which("fmucontainer") or str(Path(fmpy.__file__).parents[4] / "bin" / "fmucontainer")
+    from helpers import console_script
+
+    exe = console_script("fmucontainer")
     shutil.copy(built[name], tmp_path)
     (tmp_path / "c.json").write_text(
         json.dumps(

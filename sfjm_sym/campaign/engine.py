@@ -178,7 +178,10 @@ def _prepare_out(out: Path, spec: CampaignSpec, batch: int, n_batches: int, resu
     if resume:
         if not mpath.is_file():
             raise CampaignError(f"--resume: {out} holds no campaign (no campaign.json); run it without --resume")
-        old = json.loads(mpath.read_text())
+        try:
+            old = json.loads(mpath.read_text())
+        except (OSError, ValueError) as exc:
+            raise CampaignError(f"--resume: {mpath} is not a readable campaign manifest ({exc})") from None
         for key in ("spec_hash", "runs", "batch_size", "t_end"):
             if old.get(key) != manifest[key]:
                 raise CampaignError(
@@ -187,10 +190,13 @@ def _prepare_out(out: Path, spec: CampaignSpec, batch: int, n_batches: int, resu
                 )
     elif out.exists() and any(out.iterdir()):
         raise CampaignError(f"--out {out}: the folder is not empty; use --resume to continue it, or another folder")
-    (out / "batches").mkdir(parents=True, exist_ok=True)
-    mpath.write_text(json.dumps({**manifest, "versions": _versions()}, indent=2))
-    if spec.text:
-        (out / "spec.toml").write_text(spec.text)
+    try:
+        (out / "batches").mkdir(parents=True, exist_ok=True)
+        mpath.write_text(json.dumps({**manifest, "versions": _versions()}, indent=2))
+        if spec.text:
+            (out / "spec.toml").write_text(spec.text)
+    except OSError as exc:
+        raise CampaignError(f"--out {out}: cannot write there ({exc.strerror or exc})") from None
     return out / "batches"
 
 
@@ -262,8 +268,10 @@ def _client(workers: int | None, scheduler: str | None) -> tuple[Any, Any, int]:
     if scheduler is not None:
         try:
             client = Client(scheduler, timeout="20s")
-        except (OSError, TimeoutError) as exc:
-            raise CampaignError(f"--scheduler {scheduler}: cannot connect ({exc})") from None
+        except (OSError, TimeoutError, ValueError) as exc:  # ValueError: not an address (e.g. no port)
+            raise CampaignError(
+                f"--scheduler {scheduler}: cannot connect ({exc}); give the scheduler's address, e.g. tcp://HOST:8786"
+            ) from None
         n = len(client.scheduler_info().get("workers", {}))
         if n == 0:
             client.wait_for_workers(1, timeout=60)

@@ -176,6 +176,11 @@ def zero_dynamics_coefficients(design: float | Sequence[float]) -> tuple[float, 
     (CasADi symbols as they are: a tunable surface)."""
     if _symbolic(design):
         sym: Any = design
+        n = sym.numel() if isinstance(sym, (cs.SX, cs.MX)) else len(sym)
+        if n != 3:
+            raise ParameterError(
+                f"zero_dynamics: give 3 coefficients (a2, a1, a0) of s^3 + a2 s^2 + a1 s + a0; got {n}"
+            )
         return (sym[0], sym[1], sym[2])
     if is_number(design):
         w = finite_number(design, "omega", positive=True, error=ParameterError)

@@ -47,6 +47,7 @@ __all__ = [
     "controller_step_expr",
     "controller_step_function",
     "plant_rk4_expr",
+    "plant_rk4_piece",
     "plant_step_function",
 ]
 
@@ -134,6 +135,37 @@ def controller_init_function(scheme: ImplementableScheme) -> cs.Function:
     return cs.Function("sfjm_ctrl_init", [y0, r0], [scheme.initial_state(y0, r0[:4])], ["y0", "r0"], ["z0"])
 
 
+def plant_rk4_piece(h: Any, x: cs.SX, u: cs.SX, w_of: Callable[[Any], cs.SX], p: cs.SX | cs.DM) -> cs.SX:
+    """x after one RK4 step of eq (2) of length ``h`` (a number or SX) with the exogenous signals ``w_of(τ)``
+    at the stage's local time τ (0, h/2, h) and the parameter vector ``p``: the one RK4 of the plant.
+
+    Parameters
+    ----------
+    h : float or SX
+        Step (s).
+    x, u : SX
+        State (4) and the input held over the step.
+    w_of : callable
+        τ -> the exogenous signals (8) at the stage's local time.
+    p : SX or DM
+        Plant parameters (PARAM_NAMES order).
+
+    Returns
+    -------
+    SX
+        The state at the end of the step.
+
+    Examples
+    --------
+    >>> import casadi as cs
+    >>> x, u, w = cs.SX.sym("x", 4), cs.SX.sym("u"), cs.SX.sym("w", 8)
+    >>> plant_rk4_piece(cs.SX.sym("h"), x, u, lambda tau: w, cs.SX.sym("p", 8)).shape
+    (4, 1)
+    """
+    m = default_model()
+    return rk4_step(lambda tau, xx: m.rhs_expr(xx, u, w_of(tau), p), 0.0, x, h)
+
+
 def plant_rk4_expr(dt: float, x: cs.SX, u: cs.SX, w0: cs.SX, wh: cs.SX, w1: cs.SX, p: cs.SX | cs.DM) -> cs.SX:
     """x_next of one RK4 step of eq (2) over ``dt`` with the exogenous signals sampled at the stage times
     (``w0``, ``wh``, ``w1`` at 0, dt/2, dt) and the parameter vector ``p`` (numbers or SX symbols).
@@ -159,9 +191,7 @@ def plant_rk4_expr(dt: float, x: cs.SX, u: cs.SX, w0: cs.SX, wh: cs.SX, w1: cs.S
     >>> plant_rk4_expr(1e-3, x, u, w, w, w, cs.SX.sym("p", 8)).shape
     (4, 1)
     """
-    m = default_model()
-    w = stage_sampled(dt, w0, wh, w1)  # the exogenous signals at the stage times (local time 0, dt/2, dt)
-    return rk4_step(lambda tau, xx: m.rhs_expr(xx, u, w(tau), p), 0.0, x, dt)
+    return plant_rk4_piece(dt, x, u, stage_sampled(dt, w0, wh, w1), p)  # w at the stage times 0, dt/2, dt
 
 
 def plant_step_function(params: Params, dt: float = 1e-3) -> cs.Function:

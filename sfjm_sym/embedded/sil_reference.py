@@ -36,11 +36,6 @@ class SampledRun:
     x_ref: np.ndarray
     y: np.ndarray | None = None
 
-    def rms(self) -> dict[str, float]:
-        """RMS tracking error per state."""
-        e = self.x - self.x_ref
-        return {n: float(np.sqrt(np.mean(e[:, i] ** 2))) for i, n in enumerate(layout.X.names)}
-
 
 def sampled_closed_loop(
     scenario: Scenario,

@@ -38,10 +38,11 @@ from sfjm_sym.scenarios.scenario import Scenario
 from sfjm_sym.simulation.simulate import SchemeTerms
 from sfjm_sym.structure.augmented import augmented_system
 
-__all__ = ["ImplementableScheme", "PaperScheme", "reference_start"]
+__all__ = ["IMPLEMENTABLE_ESTIMATES", "ImplementableScheme", "PaperScheme", "reference_start"]
 
 #: the implementable observer's state x̂ (the first 8 entries of Z), named as the truths it estimates
-_IMPL_ESTIMATES: tuple[str, ...] = tuple(n.removesuffix("_hat") for n in Z.names[:8])
+#: the estimates of the implementable observer, in its state order (Z without the ``_hat`` suffix)
+IMPLEMENTABLE_ESTIMATES: tuple[str, ...] = tuple(n.removesuffix("_hat") for n in Z.names[:8])
 
 
 def _y0(scenario: Scenario) -> np.ndarray:
@@ -141,7 +142,7 @@ class ImplementableScheme:
         return SchemeTerms(
             u=law.u,
             dz=self._dz(t, y, parts, law.u),
-            estimates={n: xh[i] for i, n in enumerate(_IMPL_ESTIMATES)},
+            estimates={n: xh[i] for i, n in enumerate(IMPLEMENTABLE_ESTIMATES)},
             extras={"sigma": law.sigma, "s": law.s, "k_xi_hat": cst[2], "phi": cst[3]},
         )
 
@@ -150,7 +151,7 @@ class ImplementableScheme:
 class PaperScheme:
     """The paper's composite observer (22)-(25), (47) with oracle inputs (E12) + the same controller.
 
-    State ``z = [ẑ_p (2); g (2); ẑ_q (6); s3; z3 (3); ∫s̃; u_n; k̂_ξ; φ; f̄_q (3)]`` (18): the observer
+    State ``z = [ẑ_p (2); g (2); ẑ_q (6); s3; z3 (3); ∫s̃; u_n; k̂_ξ; φ; f̄_q (3)]`` (21): the observer
     state of :mod:`sfjm_sym.observers.paper`, the output integrals s3, z3 (ṡ3 = s1, ż3 = s2, E9), the
     controller states and the low-pass filtered injection f̄_q.  The oracle inputs are the true
     z_q = [z2; z3] and d_p = [d_l; d_s].  Simulation only.

@@ -395,13 +395,12 @@ def parametric_plant_step(dt: float) -> cs.Function:
     >>> float(cs.norm_inf(a - b)) < 1e-15
     True
     """
-    from sfjm_sym.core.integrators import stage_sampled
+    from sfjm_sym.embedded.sampled import plant_rk4_expr
 
     m = default_model()
     t, x, u, p = cs.SX.sym("t"), cs.SX.sym("x", m.nx), cs.SX.sym("u"), cs.SX.sym("p", len(layout.P))
     w0, wh, w1 = (cs.SX.sym(n, m.nw) for n in ("w0", "wh", "w1"))
-    w = stage_sampled(dt, w0, wh, w1)
-    x_next = cs.cse(rk4_step(lambda tau, xx: m.rhs_expr(xx, u, w(tau), p), 0.0, x, dt))
+    x_next = cs.cse(plant_rk4_expr(dt, x, u, w0, wh, w1, p))
     return cs.Function("sfjm_plant_step_p", [t, x, u, w0, wh, w1, p], [x_next])
 
 

@@ -18,7 +18,7 @@ import numpy as np
 
 from sfjm_sym.control.tuning import Tuning, noise_weights, tuning_for
 from sfjm_sym.core.errors import ParameterError, SfjmError
-from sfjm_sym.core.validation import finite_number
+from sfjm_sym.core.validation import finite_number, finite_numbers
 from sfjm_sym.model.params import Params
 from sfjm_sym.observers.paper import PaperObserverGains
 from sfjm_sym.simulation.baselines import ADRC, LQG, ConventionalSMC, LQRIntegral, ObserverLQR, baseline_knobs
@@ -255,7 +255,35 @@ def make_scheme(name: str, params: Params, **kw: Any) -> Any:
         factory = _FACTORIES[name]
     except KeyError:
         raise SfjmError(f"unknown scheme {name!r}; valid: {', '.join(_FACTORIES)}") from None
-    return factory(params, **kw)
+    return factory(params, **_checked_options(name, params, kw))
+
+
+def _checked_options(name: str, params: Params, kw: dict[str, Any]) -> dict[str, Any]:
+    """``u_max`` (> 0 or inf), ``noise`` (4 finite σ >= 0) and ``knobs`` (the scheme's own names, > 0) checked
+    once for every scheme, each bad value a one-line :class:`ParameterError`."""
+    out = dict(kw)
+    u_max = out.get("u_max")
+    if u_max is not None:
+        ok = isinstance(u_max, (int, float, np.floating)) and not isinstance(u_max, bool) and float(u_max) > 0
+        if not ok:  # NaN fails the comparison too
+            raise ParameterError(f"{name}: u_max={u_max!r} must be a number > 0 (V) or inf (no limit)")
+        out["u_max"] = float(u_max)
+    if out.get("noise") is not None:
+        sigma = finite_numbers(
+            out["noise"], f"{name}: noise", 4, expected="4 finite standard deviations >= 0", error=ParameterError
+        )
+        if min(sigma) < 0:
+            raise ParameterError(f"{name}: noise={out['noise']!r} must be 4 finite standard deviations >= 0")
+        out["noise"] = sigma
+    knobs = out.get("knobs")
+    if knobs:
+        valid = sorted(baseline_knobs(name, params)) if name in ("adrc", "lqg", "observer-lqr") else []
+        for k, v in dict(knobs).items():
+            if k not in valid:
+                names = ", ".join(valid) if valid else "none (this scheme has no knobs)"
+                raise ParameterError(f"{name}: unknown knob {k!r}; valid: {names}")
+            finite_number(v, f"{name} knob {k}", positive=True, error=ParameterError)
+    return out
 
 
 def run_scheme(

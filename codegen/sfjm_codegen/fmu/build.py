@@ -119,10 +119,11 @@ def build_fmus(
         archives = sources.parent.parent / "build" / "fmu"
     else:
         sources = archives = output_dir(sources, command)
-    from .platforms import ALL_PLATFORMS, add_platform_binaries
+    from .platforms import ALL_PLATFORMS, add_platform_binaries, check_platforms
     from .ssp import write_ssp
 
-    targets = ALL_PLATFORMS if platforms is None else tuple(platforms)
+    # checked before any compilation (a bad name is one line, not an error after the host build)
+    targets = ALL_PLATFORMS if platforms is None else (check_platforms(platforms) if platforms else ())
     fmus = build_all(sources, archives, es)
     for f in fmus if targets else ():
         add_platform_binaries(f, targets)

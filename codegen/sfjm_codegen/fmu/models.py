@@ -32,7 +32,6 @@ from sfjm_sym.control.sliding_mode import (
     DEFAULT_OMEGA,
     zero_dynamics_coefficients,
 )
-from sfjm_sym.core.integrators import rk4_step
 from sfjm_sym.core.layout import P, R, SignalVector, U, W, X, Y, Z, rate_unit
 from sfjm_sym.embedded.registry import PLAUSIBLE, EmbeddedSet, embedded_set
 from sfjm_sym.embedded.sampled import (
@@ -40,6 +39,7 @@ from sfjm_sym.embedded.sampled import (
     closed_loop_sample,
     controller_step_expr,
     plant_rk4_expr,
+    plant_rk4_piece,
 )
 from sfjm_sym.model.params import _NON_NEGATIVE, _STRICTLY_POSITIVE  # the validity rules of Params
 from sfjm_sym.model.plant import default_model
@@ -565,15 +565,9 @@ def plant_cs(es: EmbeddedSet, sc: _Scenario, identifier: str = "sfjm_plant", kin
     x_next = plant_rk4_expr(
         dt, x, u, sc.w(t), sc.w(t_half, cs.if_else(exact, t, t_half)), sc.w(t1, cs.if_else(exact, t, t1)), sc.p
     )
-    model = default_model()
     t0 = k * dt + tau
-    x_sub = rk4_step(
-        lambda s_, xx: model.rhs_expr(xx, u, sc.w(t0 + s_, cs.if_else(exact, t0, t0 + s_)), sc.p),
-        0.0,
-        x,
-        h,  # type: ignore[arg-type]
-    )
-    y = model.output_expr(x, sc.w(t0))
+    x_sub = plant_rk4_piece(h, x, u, lambda s_: sc.w(t0 + s_, cs.if_else(exact, t0, t0 + s_)), sc.p)
+    y = default_model().output_expr(x, sc.w(t0))
     blocks = [sc.w_in, sc.T, sc.on, exact, sc.p, sc.A]
     bnames = ["w_in", "T", "on", "exact", "p", "A"]
     step = cs.Function("sfjm_fmu_plant_step", [k, x, u, *blocks], [x_next], ["k", "x", "u", *bnames], ["x_next"])
@@ -911,12 +905,12 @@ def closed_loop_cs(
         "sfjm_fmu_cl_sample", [k, x, z, *blocks], [u_k, z_k1], ["k", "x", "z", *bnames], ["u", "z_next"]
     )
     t0 = t + tau
-    model = default_model()
 
-    def w_piece(tt):
+    def w_piece(s_):
+        tt = t0 + s_
         return sc.w(tt, cs.if_else(exact, t0, tt), switchable=False)
 
-    x_piece = rk4_step(lambda s_, xx: model.rhs_expr(xx, u_held, w_piece(t0 + s_), sc.p), 0.0, x, h)  # type: ignore[arg-type]
+    x_piece = plant_rk4_piece(h, x, u_held, w_piece, sc.p)
     piece = cs.Function(
         "sfjm_fmu_cl_piece",
         [k, tau, h, x, u_held, *blocks],

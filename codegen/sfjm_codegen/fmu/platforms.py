@@ -54,6 +54,7 @@ __all__ = [
     "PlatformError",
     "Target",
     "add_platform_binaries",
+    "check_platforms",
     "fat_macho",
     "write_zip",
 ]
@@ -373,7 +374,8 @@ def _layout(major: str, ident: str, thin: dict[str, bytes]) -> dict[str, tuple[b
     return out
 
 
-def _check_platforms(platforms: Sequence[str]) -> tuple[str, ...]:
+def check_platforms(platforms: Sequence[str]) -> tuple[str, ...]:
+    """``platforms`` (a name or names of :data:`ALL_PLATFORMS`) in the table's order; PlatformError otherwise."""
     if isinstance(platforms, str):
         platforms = [platforms]
     bad = [p for p in platforms if p not in TARGETS]
@@ -435,7 +437,7 @@ def add_platform_binaries(
     [PlatformBinary(member='binaries/linux64/sfjm_plant.so', platforms=('x86_64-linux',), size=29536)]
     """
     path = Path(fmu)
-    chosen = _check_platforms(platforms)
+    chosen = check_platforms(platforms)
     if jobs is not None and (not isinstance(jobs, int) or jobs < 1):
         raise PlatformError(f"jobs = {jobs!r}: give a positive integer (or None)")
     if not path.is_file() or not zipfile.is_zipfile(path):

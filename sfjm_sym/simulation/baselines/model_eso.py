@@ -13,14 +13,14 @@ import casadi as cs
 import numpy as np
 
 from sfjm_sym.core.errors import ParameterError
-from sfjm_sym.core.layout import Z
 from sfjm_sym.model.params import Params
 from sfjm_sym.observers.implementable import impl_matrices, implementable_observer_function
+from sfjm_sym.simulation.observer_schemes import IMPLEMENTABLE_ESTIMATES
 
 __all__ = ["ESO_ESTIMATES", "ModelESO"]
 
 #: the estimates of the observer state, named as the truths they are compared with
-ESO_ESTIMATES: tuple[str, ...] = tuple(n.removesuffix("_hat") for n in Z.names[:8])
+ESO_ESTIMATES: tuple[str, ...] = IMPLEMENTABLE_ESTIMATES
 
 
 class ModelESO:
